@@ -1,0 +1,73 @@
+cmake_minimum_required(VERSION 3.20)
+project(povtrace VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(POVTRACE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(POVTRACE_WERROR "Treat warnings as errors" OFF)
+option(POVTRACE_TESTS "Build the test suite" ON)
+option(POVTRACE_FUZZ "Build the libFuzzer parser target (clang only)" OFF)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(POVTRACE_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(POVTRACE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(pegtl REQUIRED)
+find_package(glm REQUIRED)
+find_package(TBB REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+
+# scene/: plain value types
+file(GLOB_RECURSE SCENE_SOURCES CONFIGURE_DEPENDS scene/*.cpp)
+add_library(povtrace_scene STATIC ${SCENE_SOURCES})
+target_include_directories(povtrace_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(povtrace_scene PUBLIC glm::glm)
+
+# grammar/: PEGTL rules only (header-only)
+add_library(povtrace_grammar INTERFACE)
+target_include_directories(povtrace_grammar INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(povtrace_grammar INTERFACE taocpp::pegtl)
+
+# parser/: the scene-language interpreter
+file(GLOB_RECURSE PARSER_SOURCES CONFIGURE_DEPENDS parser/*.cpp)
+add_library(povtrace_parser STATIC ${PARSER_SOURCES})
+target_link_libraries(povtrace_parser PUBLIC povtrace_scene povtrace_grammar)
+
+# tracer/geometry/: render form, shapes, CSG interval lists, BVH (no PEGTL, no OpenImageIO)
+file(GLOB_RECURSE GEOMETRY_SOURCES CONFIGURE_DEPENDS tracer/geometry/*.cpp)
+add_library(povtrace_geometry STATIC ${GEOMETRY_SOURCES})
+target_link_libraries(povtrace_geometry PUBLIC povtrace_scene)
+
+# tracer/render/: the Whitted integrator, sampling, the tiled image loop
+file(GLOB_RECURSE RENDER_SOURCES CONFIGURE_DEPENDS tracer/render/*.cpp)
+add_library(povtrace_render STATIC ${RENDER_SOURCES})
+target_link_libraries(povtrace_render PUBLIC povtrace_geometry TBB::tbb)
+
+# tracer/cli/: the command-line program and image output
+file(GLOB_RECURSE CLI_LIB_SOURCES CONFIGURE_DEPENDS tracer/cli/*.cpp)
+list(FILTER CLI_LIB_SOURCES EXCLUDE REGEX ".*/main\\.cpp$")
+add_library(povtrace_cli STATIC ${CLI_LIB_SOURCES})
+target_link_libraries(povtrace_cli PUBLIC povtrace_parser povtrace_render PkgConfig::OIIO)
+
+add_executable(povtrace tracer/cli/main.cpp)
+target_link_libraries(povtrace PRIVATE povtrace_cli)
+set_target_properties(povtrace PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+if(POVTRACE_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,53 @@
+#pragma once
+#include "scene/math.hpp"
+
+namespace pov {
+
+// The final camera frame after POV-Ray's modifier order has been applied
+// (see scene/camera.cpp, Camera::from_spec). Vectors are in world space and keep
+// their lengths: `right` and `up` span the image plane, `direction` reaches it.
+struct Camera {
+    enum class Kind { Perspective, Orthographic };
+    Kind kind = Kind::Perspective;
+    Vec3 location{0.0};
+    Vec3 direction{0.0, 0.0, 1.0};
+    Vec3 up{0.0, 1.0, 0.0};
+    Vec3 right{1.33, 0.0, 0.0};
+
+    // focal blur
+    double aperture = 0.0;
+    int blur_samples_min = 0;  // `blur_samples a, b` -> min a, max b; `blur_samples b` -> min 0? (see spec)
+    int blur_samples_max = 0;
+    Vec3 focal_point{0.0};
+    double confidence = 0.9;
+    double variance = 1.0 / 10000.0;
+
+    bool focal_blur() const { return aperture != 0.0 && blur_samples_max > 0; }
+};
+
+// What the scene file said, in the order-independent form POV-Ray evaluates.
+struct CameraSpec {
+    Camera::Kind kind = Camera::Kind::Perspective;
+    Vec3 location{0.0};
+    Vec3 direction{0.0, 0.0, 1.0};
+    Vec3 up{0.0, 1.0, 0.0};
+    Vec3 right{1.33, 0.0, 0.0};
+    Vec3 sky{0.0, 1.0, 0.0};
+    bool has_angle = false;
+    double angle = 0.0;  // horizontal field of view, degrees
+    bool has_look_at = false;
+    Vec3 look_at{0.0};
+    Transform transform;  // transforms written in the camera block, in order
+    double aperture = 0.0;
+    int blur_samples_min = 0, blur_samples_max = 0;
+    bool has_focal_point = false;
+    Vec3 focal_point{0.0};
+    double confidence = 0.9;
+    double variance = 1.0 / 10000.0;
+};
+
+// Applies right, direction, angle, up, sky, location, look_at, focal_point, then the
+// transforms, as POV-Ray 3.7 does regardless of the written order.
+Camera camera_from_spec(const CameraSpec& spec);
+
+}  // namespace pov

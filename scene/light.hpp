@@ -1,0 +1,30 @@
+#pragma once
+#include "scene/color.hpp"
+#include "scene/diagnostic.hpp"
+
+namespace pov {
+
+struct AreaLight {
+    Vec3 axis1{1.0, 0.0, 0.0}, axis2{0.0, 0.0, 1.0};
+    int size1 = 1, size2 = 1;
+    int adaptive = 0;  // subdivision level; POV default when `adaptive` absent is 0
+    bool jitter = false;
+    bool circular = false;
+    bool orient = false;
+};
+
+struct Light {
+    Vec3 location{0.0};  // world space (transforms already applied)
+    RGB color{1.0};
+    bool spotlight = false;
+    bool parallel = false;
+    Vec3 point_at{0.0, 0.0, 1.0};
+    double radius = 30.0, falloff = 45.0, tightness = 0.0;  // spotlight half-angles, degrees
+    bool shadowless = false;
+    double fade_distance = 0.0, fade_power = 0.0;
+    bool area = false;
+    AreaLight area_light;  // axes in world space
+    SourceLoc where;
+};
+
+}  // namespace pov

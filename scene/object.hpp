@@ -1,0 +1,83 @@
+#pragma once
+// Shapes and CSG as written in the scene: object space geometry, plus the
+// modifiers every object can carry. The tracer prepares its own render form.
+#include <memory>
+#include <variant>
+#include <vector>
+
+#include "scene/diagnostic.hpp"
+#include "scene/math.hpp"
+#include "scene/texture.hpp"
+
+namespace pov {
+
+struct Object;
+
+struct Sphere { Vec3 center{0.0}; double radius = 1.0; };
+struct Box { Vec3 corner1{-1.0}, corner2{1.0}; };  // corners in any order
+struct Cylinder { Vec3 base{0.0}, cap{0.0, 1.0, 0.0}; double radius = 1.0; bool open = false; };
+struct Cone {
+    Vec3 base{0.0}; double base_radius = 1.0;
+    Vec3 cap{0.0, 1.0, 0.0}; double cap_radius = 0.0;
+    bool open = false;
+};
+// Half-space n.p < d is inside; `normal` as written (not necessarily unit).
+struct Plane { Vec3 normal{0.0, 1.0, 0.0}; double distance = 0.0; };
+// In the xz-plane around the y axis.
+struct Torus { double major = 1.0, minor = 0.25; bool sturm = false; };
+struct Disc { Vec3 center{0.0}; Vec3 normal{0.0, 1.0, 0.0}; double radius = 1.0, hole_radius = 0.0; };
+struct Triangle { Vec3 p[3]; };
+struct SmoothTriangle { Vec3 p[3]; Vec3 n[3]; };
+
+// mesh and mesh2 share one representation.
+struct MeshData {
+    struct Face {
+        int v[3] = {0, 0, 0};
+        int n[3] = {-1, -1, -1};    // -1: flat (geometric normal)
+        int uv[3] = {-1, -1, -1};
+        int tex[3] = {-1, -1, -1};  // index into textures; -1: the object's texture
+    };
+    std::vector<Vec3> vertices;
+    std::vector<Vec3> normals;
+    std::vector<Vec2> uvs;
+    std::vector<Face> faces;
+    std::vector<std::shared_ptr<const Texture>> textures;  // texture_list / per-triangle textures
+    bool has_inside_vector = false;  // without it a mesh is a surface, never "inside"
+    Vec3 inside_vector{0.0, 0.0, 1.0};
+};
+struct Mesh { std::shared_ptr<const MeshData> data; };
+
+// One or more closed planar outlines (POV-Ray polygon semantics: even-odd over all points).
+struct Polygon { std::vector<Vec3> points; };
+
+enum class CsgOp { Union, Merge, Intersection, Difference };
+struct Csg {
+    CsgOp op = CsgOp::Union;
+    std::vector<Object> children;
+};
+
+using Geometry = std::variant<Sphere, Box, Cylinder, Cone, Plane, Torus, Disc, Triangle,
+                              SmoothTriangle, Mesh, Polygon, Csg>;
+
+struct ObjectFlags {
+    bool no_shadow = false;
+    bool no_image = false;
+    bool no_reflection = false;
+    bool hollow = false;
+    bool double_illuminate = false;
+};
+
+struct Object {
+    Geometry geometry;
+    Transform transform;  // object space -> world space (children of CSG: relative to parent)
+    std::shared_ptr<const Texture> texture;           // null: inherited from the parent / default
+    std::shared_ptr<const Texture> interior_texture;  // null: none
+    std::shared_ptr<const Interior> interior;         // null: inherited / default
+    ObjectFlags flags;
+    bool inverse = false;
+    std::vector<Object> clipped_by;  // in this object's space (transformed with it)
+    std::vector<Object> bounded_by;
+    SourceLoc where;  // the shape keyword
+};
+
+}  // namespace pov

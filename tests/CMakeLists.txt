@@ -1,0 +1,28 @@
+find_package(Catch2 REQUIRED)
+include(Catch)
+
+add_library(povtrace_catch_main OBJECT catch_main.cpp)
+target_link_libraries(povtrace_catch_main PUBLIC Catch2::Catch2)
+
+# Unit tests: one executable per area, tests/unit/<area>/*.cpp, linked against that
+# area's library (parser, geometry, render, cli).
+function(povtrace_unit_tests area lib)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/${area}/*.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(povtrace_${area}_tests ${sources} $<TARGET_OBJECTS:povtrace_catch_main>)
+  target_link_libraries(povtrace_${area}_tests PRIVATE ${lib} Catch2::Catch2)
+  target_compile_definitions(povtrace_${area}_tests PRIVATE
+    POVTRACE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" POVTRACE_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  catch_discover_tests(povtrace_${area}_tests TEST_PREFIX "${area}: ")
+endfunction()
+
+povtrace_unit_tests(parser povtrace_parser)
+povtrace_unit_tests(geometry povtrace_geometry)
+povtrace_unit_tests(render povtrace_render)
+povtrace_unit_tests(cli povtrace_cli)
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/image/CMakeLists.txt)
+  add_subdirectory(image)
+endif()

@@ -1,0 +1,39 @@
+#pragma once
+#include "scene/math.hpp"
+#include "scene/object.hpp"
+
+namespace pov::trace {
+
+struct Ray {
+    Vec3 origin{0.0};
+    Vec3 dir{0.0, 0.0, 1.0};  // unit length for every ray the integrator makes
+};
+
+// Why a ray is traced: no_image objects are invisible to Camera rays,
+// no_reflection objects to Reflected rays, no_shadow objects to Shadow rays.
+enum class RayKind { Camera, Reflected, Refracted, Shadow };
+
+// Per-solid facts the shader needs, after parent -> child push-down.
+struct SurfaceInfo {
+    const Texture* texture = nullptr;           // never null (default texture filled in)
+    const Texture* interior_texture = nullptr;  // may be null
+    const Interior* interior = nullptr;         // never null (default interior filled in)
+    ObjectFlags flags;
+};
+
+// The nearest (or any) surface crossing along a ray, in world space.
+struct SurfaceHit {
+    double t = 0.0;
+    Vec3 point{0.0};
+    Vec3 normal{0.0};           // shading normal, unit, pointing OUT of the solid (never flipped to the ray)
+    Vec3 geometric_normal{0.0}; // unit, same orientation rule
+    Vec2 uv{0.0};
+    const SurfaceInfo* info = nullptr;
+    // The medium this crossing belongs to: `solid_id` names the region whose spans produced it
+    // (a primitive, or a merge/intersection/difference as a whole); `entering` is true when the
+    // ray goes from outside that region to inside it. Exact, from the interval lists.
+    int solid_id = -1;
+    bool entering = true;
+};
+
+}  // namespace pov::trace

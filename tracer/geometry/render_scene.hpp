@@ -1,0 +1,45 @@
+#pragma once
+// The immutable render form of a scene: flattened CSG with interval lists, a BVH over
+// bounded solids, infinite solids kept aside. Built once, shared read-only by all threads.
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include "scene/scene.hpp"
+#include "tracer/geometry/ray.hpp"
+
+namespace pov::trace {
+
+class RenderScene {
+public:
+    // Throws pov::SceneError for degenerate input that cannot be rendered.
+    explicit RenderScene(const Scene& scene);
+    ~RenderScene();
+    RenderScene(const RenderScene&) = delete;
+    RenderScene& operator=(const RenderScene&) = delete;
+
+    // Nearest crossing with tmin < t < tmax, skipping solids invisible to `kind`.
+    bool closest_hit(const Ray& ray, double tmin, double tmax, RayKind kind, SurfaceHit& hit) const;
+
+    // Every crossing with tmin < t < tmax of solids that cast shadows, in no particular
+    // order; `visit` returns false to stop (an opaque blocker). Returns false if stopped.
+    bool for_each_shadow_hit(const Ray& ray, double tmin, double tmax,
+                             const std::function<bool(const SurfaceHit&)>& visit) const;
+
+    // The solids whose inside contains p (for rays that start inside glass, e.g. the camera).
+    // Each entry: solid_id and its surface info.
+    struct Containing { int solid_id; const SurfaceInfo* info; };
+    std::vector<Containing> containing(const Vec3& p) const;
+
+    const Scene& scene() const { return scene_; }
+
+    // Statistics for the summary line.
+    size_t solid_count() const;
+
+private:
+    const Scene& scene_;
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace pov::trace

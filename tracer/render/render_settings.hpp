@@ -1,0 +1,22 @@
+#pragma once
+#include <cstdint>
+
+namespace pov::trace {
+
+// Options from the command line / INI that shape the render (not the output file).
+struct RenderSettings {
+    int width = 800;
+    int height = 600;
+    bool antialias = false;
+    double aa_threshold = 0.3;
+    int aa_method = 1;      // +AM1 / +AM2
+    int aa_depth = 3;       // +R
+    bool jitter = true;     // +J / -J (only matters when antialiasing)
+    double jitter_amount = 1.0;
+    double aa_gamma = 2.5;
+    int threads = 0;        // 0 = all cores
+    int tile_size = 32;     // must not change the image
+    bool progress = true;   // percentage of rows on stderr
+};
+
+}  // namespace pov::trace
