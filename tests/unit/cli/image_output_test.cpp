@@ -1,0 +1,76 @@
+#include <catch2/catch.hpp>
+
+#include <OpenImageIO/imageinput.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "tracer/cli/image_output.hpp"
+
+using namespace pov;
+using namespace pov::cli;
+
+// POV-Ray 3.7 figures (facts §6): rgb 0.5 at ambient 1 with no lights.
+TEST_CASE("gamma encoding matches POV-Ray's checks", "[cli]") {
+    CHECK(encode_channel(0.5, 1.0, 255) == 188);          // #version 3.7, assumed_gamma 1
+    CHECK(encode_channel(0.5, std::nullopt, 255) == 128); // #version 3.6, no assumed_gamma
+    CHECK(encode_channel(0.5, 2.2, 255) == 128);          // assumed_gamma 2.2
+    CHECK(encode_channel(0.0, 1.0, 255) == 0);
+    CHECK(encode_channel(1.0, 1.0, 255) == 255);
+    CHECK(encode_channel(7.0, 1.0, 255) == 255);   // clipped
+    CHECK(encode_channel(-1.0, 1.0, 255) == 0);
+    CHECK(encode_channel(1.0, 1.0, 65535) == 65535);
+    // sRGB curve: linear 0.2140 encodes to 0.5 (IEC 61966-2-1)
+    CHECK(srgb_encode(0.214041) == Approx(0.5).epsilon(1e-5));
+    CHECK(srgb_encode(0.002) == Approx(0.02584));
+}
+
+namespace {
+trace::Image gradient_image(int w, int h) {
+    trace::Image img;
+    img.width = w;
+    img.height = h;
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            img.color.emplace_back(double(x) / (w - 1), double(y) / (h - 1), 0.5);
+            img.alpha.push_back(1.0);
+        }
+    return img;
+}
+}  // namespace
+
+TEST_CASE("write_image writes PNG 8/16, EXR, TGA, PPM, HDR that read back", "[cli]") {
+    const auto dir = std::filesystem::temp_directory_path() / "povtrace_image_output_test";
+    std::filesystem::create_directories(dir);
+    const trace::Image img = gradient_image(8, 4);
+    struct Case { const char* name; FileType type; int bits; };
+    for (const Case c : {Case{"a.png", FileType::PNG, 8}, Case{"b.png", FileType::PNG, 16},
+                         Case{"c.exr", FileType::EXR, 8}, Case{"d.tga", FileType::TGA, 8},
+                         Case{"e.ppm", FileType::PPM, 8}, Case{"f.hdr", FileType::HDR, 8}}) {
+        const std::string path = (dir / c.name).string();
+        write_image(img, 1.0, OutputSpec{path, c.type, c.bits, false});
+        auto in = OIIO::ImageInput::open(path);
+        REQUIRE(in);
+        const auto& spec = in->spec();
+        CHECK(spec.width == 8);
+        CHECK(spec.height == 4);
+        std::vector<float> px(static_cast<size_t>(spec.width * spec.height * spec.nchannels));
+        REQUIRE(in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, px.data()));
+        in->close();
+        // top-right pixel: red = 1, green = 0, blue = 0.5 working
+        const size_t tr = static_cast<size_t>(7 * spec.nchannels);
+        CHECK(px[tr + 0] == Approx(1.0).margin(0.01));
+        CHECK(px[tr + 1] == Approx(0.0).margin(0.01));
+        const bool linear_file = c.type == FileType::EXR || c.type == FileType::HDR;
+        CHECK(px[tr + 2] == Approx(linear_file ? 0.5 : srgb_encode(0.5)).margin(0.01));
+    }
+    // no temporary files are left behind
+    for (const auto& entry : std::filesystem::directory_iterator(dir))
+        CHECK(entry.path().filename().string().find(".tmp") == std::string::npos);
+    std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("output checks fail early for a missing folder", "[cli]") {
+    CHECK_THROWS_WITH(check_output_writable("/nonexistent-povtrace-dir/x.png"), Catch::Contains("does not exist"));
+    CHECK_NOTHROW(check_output_writable((std::filesystem::temp_directory_path() / "x.png").string()));
+}

@@ -1,0 +1,59 @@
+#pragma once
+// POV-Ray's command line and INI options, as far as they shape a povtrace run.
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "tracer/render/render_settings.hpp"
+
+namespace pov::cli {
+
+enum class FileType { PNG, EXR, TGA, PPM, HDR };
+
+struct Options {
+    std::string input;
+    std::string output;               // empty: <input basename>.<ext> in the current folder
+    std::optional<FileType> file_type; // +F; unset: from the output's extension, else PNG
+    int bits_per_color = 8;           // +FN16 -> 16
+    bool output_to_file = true;       // -F: render without writing
+    bool output_alpha = false;        // +UA
+    std::vector<std::string> library_paths;
+    std::vector<std::pair<std::string, std::string>> declares;
+    double clock = 0.0;
+    trace::RenderSettings render;
+    bool show_help = false;
+    bool show_version = false;
+    std::vector<std::string> ignored;  // options accepted without effect (for --verbose reporting)
+};
+
+// A bad option: the message names it.
+class OptionError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+// Parses argv[1..]: +X/-X switches, Key=Value pairs (INI syntax on the command line, e.g.
+// Declare=Name=Value), INI files (bare names ending in .ini, optionally file.ini[Section]) and a
+// bare scene file name. Later settings override earlier ones, as in POV-Ray.
+Options parse_command_line(const std::vector<std::string>& args);
+
+// Applies one argument as parse_command_line does (switch, Key=Value, INI file or scene file).
+void apply_argument(Options& options, const std::string& arg);
+
+// Applies one INI-style `Key=Value` setting. `origin` names where it came from, for messages.
+void apply_ini_setting(Options& options, const std::string& key, const std::string& value,
+                       const std::string& origin);
+
+// Reads an INI file (comments with ';', `[Section]` headers; without a section name only the
+// part before the first section is read, as POV-Ray does).
+void apply_ini_file(Options& options, const std::string& path, const std::string& section);
+
+// The output file name POV-Ray would choose, and the type it implies.
+std::string resolved_output_path(const Options& options);
+FileType resolved_file_type(const Options& options);
+
+std::string help_text();
+
+}  // namespace pov::cli
