@@ -26,3 +26,8 @@ povtrace_unit_tests(cli povtrace_cli)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/image/CMakeLists.txt)
   add_subdirectory(image)
 endif()
+
+# The cli tests run the povtrace executable end to end.
+if(TARGET povtrace_cli_tests)
+  add_dependencies(povtrace_cli_tests povtrace)
+endif()

@@ -1,6 +1,6 @@
 #include <catch2/catch.hpp>
 
-#include <OpenImageIO/imageinput.h>
+#include <OpenImageIO/imageio.h>
 
 #include <filesystem>
 #include <fstream>

@@ -1,0 +1,111 @@
+// End-to-end tests of the povtrace executable: exit codes, messages, and that a failed
+// render never touches an existing output image.
+#include <catch2/catch.hpp>
+
+#include <OpenImageIO/imageio.h>
+
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct RunResult {
+    int exit_code;
+    std::string err;
+};
+
+fs::path scratch() {
+    const fs::path dir = fs::temp_directory_path() / "povtrace_app_test";
+    fs::create_directories(dir);
+    return dir;
+}
+
+std::string slurp(const fs::path& p) {
+    std::ifstream f(p, std::ios::binary);
+    std::stringstream s;
+    s << f.rdbuf();
+    return s.str();
+}
+
+void write_file(const fs::path& p, const std::string& text) {
+    std::ofstream f(p, std::ios::binary);
+    f << text;
+}
+
+RunResult povtrace(const std::string& args) {
+    const fs::path err = scratch() / "stderr.txt";
+    const std::string cmd = std::string(POVTRACE_BINARY_DIR) + "/povtrace " + args + " 2>" + err.string() + " >/dev/null";
+    const int status = std::system(cmd.c_str());
+    return {WEXITSTATUS(status), slurp(err)};
+}
+
+}  // namespace
+
+TEST_CASE("a malformed scene: file:line:column, caret, exit 1, existing image kept", "[cli][e2e]") {
+    const fs::path dir = scratch();
+    write_file(dir / "bad.pov", "#version 3.7;\nsphere { <0,0,0>, 1\n  pigment { color rgb <1,0,0> }\n");
+    const std::string sentinel = "not really a png, but it must survive";
+    write_file(dir / "keep.png", sentinel);
+    const RunResult r = povtrace("+I" + (dir / "bad.pov").string() + " +O" + (dir / "keep.png").string() + " +W16 +H16");
+    CHECK(r.exit_code == 1);
+    CHECK_THAT(r.err, Catch::Contains("bad.pov:"));
+    CHECK_THAT(r.err, Catch::Contains(": error: "));
+    CHECK_THAT(r.err, Catch::Contains("^"));
+    CHECK(slurp(dir / "keep.png") == sentinel);
+}
+
+TEST_CASE("an unknown option and a missing output folder are errors", "[cli][e2e]") {
+    RunResult r = povtrace("+Ifoo.pov +Qz9 +Zbogus");
+    CHECK(r.exit_code == 1);
+    CHECK_THAT(r.err, Catch::Contains("+Zbogus"));
+    const fs::path dir = scratch();
+    write_file(dir / "ok.pov", "#version 3.7; background { rgb 0.5 }\n");
+    r = povtrace("+I" + (dir / "ok.pov").string() + " +O/nonexistent-povtrace/x.png +W4 +H4");
+    CHECK(r.exit_code == 1);
+    CHECK_THAT(r.err, Catch::Contains("does not exist"));
+    r = povtrace("+I" + (dir / "missing.pov").string() + " +O" + (dir / "m.png").string());
+    CHECK(r.exit_code == 1);
+    CHECK_FALSE(fs::exists(dir / "m.png"));
+}
+
+TEST_CASE("a background-only scene encodes as POV-Ray 3.7 does", "[cli][e2e]") {
+    // facts §6: working value 0.5 -> 188 with assumed_gamma 1 (3.7), 128 for #version 3.6.
+    const fs::path dir = scratch();
+    struct Case { const char* scene; int expected; };
+    for (const Case c : {Case{"#version 3.7; global_settings { assumed_gamma 1.0 } background { rgb 0.5 }\n", 188},
+                         Case{"#version 3.6; background { rgb 0.5 }\n", 128},
+                         Case{"#version 3.7; global_settings { assumed_gamma 2.2 } background { rgb 0.5 }\n", 128}}) {
+        write_file(dir / "bg.pov", c.scene);
+        fs::remove(dir / "bg.png");
+        const RunResult r = povtrace("+I" + (dir / "bg.pov").string() + " +O" + (dir / "bg.png").string() + " +W6 +H4 -D");
+        REQUIRE(r.exit_code == 0);
+        auto in = OIIO::ImageInput::open((dir / "bg.png").string());
+        REQUIRE(in);
+        CHECK(in->spec().width == 6);
+        CHECK(in->spec().height == 4);
+        std::vector<unsigned char> px(static_cast<size_t>(6 * 4 * in->spec().nchannels));
+        REQUIRE(in->read_image(0, 0, 0, in->spec().nchannels, OIIO::TypeDesc::UINT8, px.data()));
+        for (unsigned char v : px) CHECK(int(v) == c.expected);
+    }
+}
+
+TEST_CASE("an INI file drives a render", "[cli][e2e]") {
+    const fs::path dir = scratch();
+    write_file(dir / "s.pov", "#version 3.7; background { rgb <1,0,0> }\n");
+    write_file(dir / "s.ini", "Input_File_Name=" + (dir / "s.pov").string() + "\nOutput_File_Name=" +
+                                  (dir / "s.png").string() + "\nWidth=5\nHeight=3\nAntialias=Off\nDisplay=Off\n");
+    fs::remove(dir / "s.png");
+    const RunResult r = povtrace((dir / "s.ini").string());
+    REQUIRE(r.exit_code == 0);
+    auto in = OIIO::ImageInput::open((dir / "s.png").string());
+    REQUIRE(in);
+    CHECK(in->spec().width == 5);
+    CHECK(in->spec().height == 3);
+}
