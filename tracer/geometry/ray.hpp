@@ -34,6 +34,10 @@ struct SurfaceHit {
     // ray goes from outside that region to inside it. Exact, from the interval lists.
     int solid_id = -1;
     bool entering = true;
+    // True for a crossing of an infinitely thin surface (triangle, disc, open cylinder, polygon,
+    // mesh without inside_vector): it bounds no volume, and `entering` then only tells whether
+    // the ray meets the side the normal points to (d . geometric_normal < 0).
+    bool surface_only = false;
 };
 
 }  // namespace pov::trace

@@ -1,0 +1,176 @@
+#include "tracer/geometry/csg_tree.hpp"
+
+#include "tracer/geometry/mesh.hpp"
+
+namespace pov::trace {
+
+const SurfaceInfo* Leaf::info_for(int part) const {
+    if (!face_info.empty()) {
+        if (const auto* m = std::get_if<MeshShape>(&shape)) {
+            const int t = m->mesh->face_texture(part);
+            if (t >= 0 && std::size_t(t) < face_info.size()) return face_info[std::size_t(t)];
+        }
+    }
+    return info;
+}
+
+void CsgTree::evaluate(int index, const Ray& ray, const RaySlab& slab, double wlo, double whi, Hits& out) const {
+    const Node& n = nodes[std::size_t(index)];
+    out.clear();
+    // A whole-line box test: spans outside [wlo, whi] still matter for classification.
+    if (n.empty || (n.finite && slab.enter(n.box, -kInf, kInf) == kInf)) return;
+    switch (n.kind) {
+    case NodeKind::Leaf: {
+        const Leaf& l = *n.leaf;
+        shape_hits(l.shape, &l, l.obj_point(ray.origin), l.obj_vector(ray.dir), wlo, whi, out);
+        break;
+    }
+    case NodeKind::Union:
+    case NodeKind::Merge: {
+        Hits child;
+        bool first = true;
+        for (int c : n.children) {
+            if (first) {
+                evaluate(c, ray, slab, wlo, whi, out);
+                first = false;
+                continue;
+            }
+            evaluate(c, ray, slab, wlo, whi, child);
+            if (n.kind == NodeKind::Union) combine_union(out, child);
+            else combine_merge(out, child);
+        }
+        break;
+    }
+    case NodeKind::Intersection:
+    case NodeKind::Difference: {
+        // Early out: an empty first operand (or empty intersection operand) empties the node.
+        Hits child;
+        bool first = true;
+        for (int c : n.children) {
+            if (first) {
+                evaluate(c, ray, slab, wlo, whi, out);
+                first = false;
+                if (out.spans.empty() && out.sheets.empty()) break;
+                continue;
+            }
+            evaluate(c, ray, slab, wlo, whi, child);
+            if (n.kind == NodeKind::Difference) {
+                if (child.spans.empty() && child.sheets.empty()) continue;
+                complement(child);
+            } else if (child.spans.empty() && child.sheets.empty()) {
+                out.clear();
+                break;
+            }
+            combine_intersection(out, child);
+            if (out.spans.empty() && out.sheets.empty()) break;
+        }
+        break;
+    }
+    }
+    if (n.inverse) complement(out);
+    if (!n.clips.empty()) {
+        Hits clip;
+        for (int c : n.clips) {
+            if (out.spans.empty() && out.sheets.empty()) break;
+            evaluate(c, ray, slab, -kInf, kInf, clip);
+            apply_clip(out, clip);
+        }
+    }
+}
+
+bool CsgTree::inside(int index, const Vec3& p) const {
+    const Node& n = nodes[std::size_t(index)];
+    // The box bounds the final volume (after inverse and clips).
+    if (n.empty) return false;
+    if (n.finite && !(p.x >= n.box.lo.x && p.x <= n.box.hi.x && p.y >= n.box.lo.y && p.y <= n.box.hi.y &&
+                      p.z >= n.box.lo.z && p.z <= n.box.hi.z))
+        return false;
+    bool in = false;
+    switch (n.kind) {
+        case NodeKind::Leaf: in = shape_inside(n.leaf->shape, n.leaf->obj_point(p)); break;
+        case NodeKind::Union:
+        case NodeKind::Merge:
+            for (int c : n.children)
+                if (inside(c, p)) {
+                    in = true;
+                    break;
+                }
+            break;
+        case NodeKind::Intersection:
+            in = !n.children.empty();
+            for (int c : n.children)
+                if (!inside(c, p)) {
+                    in = false;
+                    break;
+                }
+            break;
+        case NodeKind::Difference:
+            in = !n.children.empty() && inside(n.children[0], p);
+            for (std::size_t i = 1; in && i < n.children.size(); ++i)
+                if (inside(n.children[i], p)) in = false;
+            break;
+        }
+    if (n.inverse) in = !in;
+    for (int c : n.clips)
+        if (in && !inside(c, p)) in = false;
+    return in;
+}
+
+// Bounds (facts §1/§8): union/merge = union of child boxes; intersection = intersection of
+// the non-inverted children's boxes; difference = the first operand's box; inverse = infinite;
+// clipped_by intersects with the clip objects' boxes.
+void CsgTree::compute_bounds(int index) {
+    Node& n = nodes[std::size_t(index)];
+    AABB b;
+    switch (n.kind) {
+    case NodeKind::Leaf:
+        b = shape_bounds(n.leaf->shape);
+        if (!b.infinite()) b = transform_box(b, n.leaf->to_world);
+        else b = AABB::everything();
+        break;
+    case NodeKind::Union:
+    case NodeKind::Merge:
+        for (int c : n.children) {
+            compute_bounds(c);
+            b.extend(nodes[std::size_t(c)].box);
+        }
+        break;
+    case NodeKind::Intersection:
+        b = AABB::everything();
+        for (int c : n.children) {
+            compute_bounds(c);
+            b = intersect(b, nodes[std::size_t(c)].box);
+        }
+        break;
+    case NodeKind::Difference:
+        for (int c : n.children) compute_bounds(c);
+        b = n.children.empty() ? AABB{} : nodes[std::size_t(n.children[0])].box;
+        break;
+    }
+    if (n.inverse) b = AABB::everything();
+    for (int c : n.clips) {
+        compute_bounds(c);
+        b = intersect(b, nodes[std::size_t(c)].box);
+    }
+    if (b.empty()) {
+        n.box = b;
+        n.finite = true;
+        n.empty = true;  // nothing to hit
+        return;
+    }
+    n.finite = !b.infinite();
+    n.box = n.finite ? padded(b) : b;
+}
+
+AABB transform_box(const AABB& b, const Transform& t) {
+    if (b.empty()) return b;
+    if (t.identity) return b;
+    AABB r;
+    for (int i = 0; i < 8; ++i) {
+        const Vec3 c((i & 1) ? b.hi.x : b.lo.x, (i & 2) ? b.hi.y : b.lo.y, (i & 4) ? b.hi.z : b.lo.z);
+        r.extend(t.point(c));
+    }
+    return r;
+}
+
+}  // namespace pov::trace

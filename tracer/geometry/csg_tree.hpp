@@ -1,0 +1,59 @@
+#pragma once
+// The prepared object tree: leaves (a shape with its world transform and surface info) and
+// CSG nodes evaluated as interval lists along whole ray lines (see spans.hpp).
+#include <deque>
+#include <vector>
+
+#include "tracer/geometry/ray.hpp"
+#include "tracer/geometry/shapes.hpp"
+
+namespace pov::trace {
+
+struct Leaf {
+    Shape shape;
+    Transform to_world;        // object -> world (includes any canonical shape frame)
+    glm::dmat3 inv3{1.0};      // world -> object, linear part
+    Vec3 inv_t{0.0};           // world -> object, translation
+    glm::dmat3 normal3{1.0};   // inverse transpose: object normals -> world normals
+    bool identity = true;
+    const SurfaceInfo* info = nullptr;
+    std::vector<const SurfaceInfo*> face_info;  // meshes: one per MeshData::textures entry
+
+    void set_transform(const Transform& t) {
+        to_world = t;
+        identity = t.identity;
+        inv3 = glm::dmat3(t.inv);
+        inv_t = Vec3(t.inv[3]);
+        normal3 = glm::transpose(glm::dmat3(t.inv));
+    }
+    Vec3 obj_point(const Vec3& p) const { return identity ? p : inv3 * p + inv_t; }
+    Vec3 obj_vector(const Vec3& v) const { return identity ? v : inv3 * v; }
+    const SurfaceInfo* info_for(int part) const;
+};
+
+enum class NodeKind { Leaf, Union, Merge, Intersection, Difference };
+
+struct Node {
+    NodeKind kind = NodeKind::Leaf;
+    const Leaf* leaf = nullptr;
+    std::vector<int> children;
+    std::vector<int> clips;  // clipped_by objects (world space nodes)
+    bool inverse = false;
+    AABB box = AABB::everything();  // world bounds of this node's crossings (padded)
+    bool finite = false;
+    bool empty = false;  // the bounds prove the node has no volume and no surface
+};
+
+class CsgTree {
+public:
+    std::vector<Node> nodes;
+    std::deque<Leaf> leaves;  // stable addresses: boundaries point at leaves
+
+    // All spans/sheets of `node` along the whole line of `ray` (sheets restricted to [wlo, whi]).
+    void evaluate(int node, const Ray& ray, const RaySlab& slab, double wlo, double whi, Hits& out) const;
+    bool inside(int node, const Vec3& p) const;
+    // World bounds, computed bottom-up with POV-Ray's rules (see csg_tree.cpp).
+    void compute_bounds(int node);
+};
+
+}  // namespace pov::trace

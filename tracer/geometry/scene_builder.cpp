@@ -1,0 +1,283 @@
+#include "tracer/geometry/scene_builder.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "tracer/geometry/mesh.hpp"
+
+namespace pov::trace {
+
+namespace {
+
+struct Inherit {
+    std::shared_ptr<const Texture> texture, interior_texture;
+    std::shared_ptr<const Interior> interior;
+    ObjectFlags flags;
+};
+
+// Facts §1: a child keeps what it has and takes the parent's texture/interior otherwise;
+// flags set on a parent apply to every child.
+Inherit resolve(const Object& o, const Inherit& parent) {
+    Inherit r;
+    r.texture = o.texture ? o.texture : parent.texture;
+    r.interior_texture = o.interior_texture ? o.interior_texture : parent.interior_texture;
+    r.interior = o.interior ? o.interior : parent.interior;
+    r.flags.no_shadow = o.flags.no_shadow || parent.flags.no_shadow;
+    r.flags.no_image = o.flags.no_image || parent.flags.no_image;
+    r.flags.no_reflection = o.flags.no_reflection || parent.flags.no_reflection;
+    r.flags.hollow = o.flags.hollow || parent.flags.hollow;
+    r.flags.double_illuminate = o.flags.double_illuminate || parent.flags.double_illuminate;
+    return r;
+}
+
+// The affine map from a canonical frustum (0 <= z <= 1, unit radius scale) to the shape.
+Transform canonical_frame(const Vec3& base, const Vec3& cap, double radius) {
+    const Vec3 axis = cap - base;
+    const double len = glm::length(axis);
+    const Vec3 w = axis / len;
+    const Vec3 helper = std::abs(w.x) < 0.9 ? Vec3(1.0, 0.0, 0.0) : Vec3(0.0, 1.0, 0.0);
+    const Vec3 u = glm::normalize(glm::cross(helper, w));
+    const Vec3 v = glm::cross(w, u);
+    Transform t;
+    t.m = Mat4(Vec4(u * radius, 0.0), Vec4(v * radius, 0.0), Vec4(w * len, 0.0), Vec4(base, 1.0));
+    Mat4 inv(1.0);
+    // rows of the inverse: u/r, v/r, w/len
+    for (int c = 0; c < 3; ++c) {
+        inv[c][0] = u[c] / radius;
+        inv[c][1] = v[c] / radius;
+        inv[c][2] = w[c] / len;
+    }
+    inv[3] = Vec4(-glm::dot(u, base) / radius, -glm::dot(v, base) / radius, -glm::dot(w, base) / len, 1.0);
+    t.inv = inv;
+    t.identity = false;
+    return t;
+}
+
+PolygonShape make_polygon(const Polygon& poly, const SourceLoc& where) {
+    const auto& pts = poly.points;
+    if (pts.size() < 3) throw SceneError(where, "polygon needs at least 3 points");
+    std::vector<std::pair<Vec3, Vec3>> edges;
+    Vec3 first_normal(0.0);
+    std::size_t i = 0;
+    bool first_outline = true;
+    while (i < pts.size()) {
+        const Vec3 start = pts[i];
+        std::size_t j = i;
+        bool closed = false;
+        while (j + 1 < pts.size()) {
+            edges.emplace_back(pts[j], pts[j + 1]);
+            ++j;
+            if (pts[j] == start) {
+                closed = true;
+                break;
+            }
+        }
+        if (!closed && pts[j] != start) edges.emplace_back(pts[j], start);  // POV closes it (with a warning)
+        if (first_outline) {
+            for (const auto& e : edges) first_normal += glm::cross(e.first, e.second);  // Newell
+            first_outline = false;
+        }
+        i = j + 1;
+    }
+    Vec3 n = first_normal;
+    if (glm::dot(n, n) == 0.0)
+        for (const auto& e : edges) n += glm::cross(e.first, e.second);
+    const double len = glm::length(n);
+    if (!(len > 0.0)) throw SceneError(where, "degenerate polygon (all points on a line)");
+    PolygonShape s;
+    s.n = n / len;
+    s.d = glm::dot(s.n, pts[0]);
+    const Vec3 an = glm::abs(s.n);
+    const int az = (an.x >= an.y && an.x >= an.z) ? 0 : (an.y >= an.z ? 1 : 2);
+    s.ax = (az + 1) % 3;
+    s.ay = (az + 2) % 3;
+    for (const auto& e : edges) {
+        s.a.emplace_back(e.first[s.ax], e.first[s.ay]);
+        s.b.emplace_back(e.second[s.ax], e.second[s.ay]);
+    }
+    return s;
+}
+
+class Builder {
+public:
+    Builder(const Scene& scene, BuiltScene& out) : scene_(scene), out_(out) {
+        auto pig = std::make_shared<Pigment>();  // default: solid black
+        auto fin = std::make_shared<Finish>();
+        out_.default_texture.layers.push_back(TextureLayer{pig, fin, nullptr});
+    }
+
+    void run() {
+        for (const Object& o : scene_.objects) flatten(o, Transform{}, Inherit{}, {}, {});
+    }
+
+private:
+    const SurfaceInfo* make_info(const Inherit& r) {
+        SurfaceInfo si;
+        si.texture = r.texture ? r.texture.get() : &out_.default_texture;
+        si.interior_texture = r.interior_texture.get();
+        si.interior = r.interior ? r.interior.get() : &out_.default_interior;
+        si.flags = r.flags;
+        if (r.texture) out_.keep_alive.push_back(r.texture);
+        if (r.interior_texture) out_.keep_alive.push_back(r.interior_texture);
+        if (r.interior) out_.keep_alive.push_back(r.interior);
+        out_.infos.push_back(si);
+        return &out_.infos.back();
+    }
+
+    int add_node(Node n) {
+        out_.tree.nodes.push_back(std::move(n));
+        return int(out_.tree.nodes.size()) - 1;
+    }
+
+    int empty_node() {
+        Node n;
+        n.kind = NodeKind::Union;  // no children: no volume, no surface
+        return add_node(std::move(n));
+    }
+
+    int leaf_node(Shape shape, const Transform& world, const Inherit& r) {
+        Leaf& l = out_.tree.leaves.emplace_back();
+        l.shape = std::move(shape);
+        l.set_transform(world);
+        l.info = make_info(r);
+        Node n;
+        n.kind = NodeKind::Leaf;
+        n.leaf = &l;
+        return add_node(std::move(n));
+    }
+
+    int build_geometry(const Object& o, const Transform& world, const Inherit& r) {
+        const Geometry& g = o.geometry;
+        if (const auto* s = std::get_if<Sphere>(&g)) return leaf_node(SphereShape{s->center, s->radius}, world, r);
+        if (const auto* b = std::get_if<Box>(&g))
+            return leaf_node(BoxShape{glm::min(b->corner1, b->corner2), glm::max(b->corner1, b->corner2)}, world, r);
+        if (const auto* p = std::get_if<Plane>(&g)) {
+            if (glm::dot(p->normal, p->normal) == 0.0) throw SceneError(o.where, "degenerate plane normal");
+            return leaf_node(PlaneShape{p->normal, p->distance}, world, r);
+        }
+        if (const auto* c = std::get_if<Cylinder>(&g)) {
+            if (c->base == c->cap) throw SceneError(o.where, "degenerate cylinder: base point = cap point");
+            if (c->radius == 0.0) return empty_node();
+            return leaf_node(ConeShape{1.0, 1.0, c->open}, canonical_frame(c->base, c->cap, std::abs(c->radius)).then(world), r);
+        }
+        if (const auto* c = std::get_if<Cone>(&g)) {
+            if (c->base == c->cap) throw SceneError(o.where, "degenerate cone: base point = cap point");
+            const double m = std::max(std::abs(c->base_radius), std::abs(c->cap_radius));
+            if (m == 0.0) return empty_node();
+            return leaf_node(ConeShape{std::abs(c->base_radius) / m, std::abs(c->cap_radius) / m, c->open},
+                             canonical_frame(c->base, c->cap, m).then(world), r);
+        }
+        if (const auto* t = std::get_if<Torus>(&g)) {
+            if (!(t->major > 0.0) || !(t->minor > 0.0)) return empty_node();
+            return leaf_node(TorusShape{t->major, t->minor}, world, r);
+        }
+        if (const auto* d = std::get_if<Disc>(&g)) {
+            const double len = glm::length(d->normal);
+            if (!(len > 0.0)) throw SceneError(o.where, "degenerate disc normal");
+            return leaf_node(DiscShape{d->center, d->normal / len, d->radius * d->radius, d->hole_radius * d->hole_radius},
+                             world, r);
+        }
+        if (const auto* t = std::get_if<Triangle>(&g)) {
+            TriangleShape s;
+            for (int i = 0; i < 3; ++i) s.p[i] = t->p[i];
+            return leaf_node(s, world, r);
+        }
+        if (const auto* t = std::get_if<SmoothTriangle>(&g)) {
+            TriangleShape s;
+            for (int i = 0; i < 3; ++i) {
+                s.p[i] = t->p[i];
+                s.n[i] = t->n[i];
+            }
+            s.smooth = true;
+            return leaf_node(s, world, r);
+        }
+        if (const auto* m = std::get_if<Mesh>(&g)) {
+            if (!m->data || m->data->faces.empty()) return empty_node();
+            auto& cached = out_.meshes[m->data.get()];
+            if (!cached) {
+                try {
+                    cached = std::make_shared<MeshAccel>(m->data);
+                } catch (const std::out_of_range&) {
+                    throw SceneError(o.where, "mesh index out of range");
+                }
+            }
+            const int idx = leaf_node(MeshShape{cached}, world, r);
+            Leaf& l = out_.tree.leaves.back();
+            for (const auto& tex : m->data->textures) {
+                Inherit rr = r;
+                if (tex) rr.texture = tex;
+                l.face_info.push_back(make_info(rr));
+            }
+            return idx;
+        }
+        if (const auto* p = std::get_if<Polygon>(&g)) return leaf_node(make_polygon(*p, o.where), world, r);
+        throw SceneError(o.where, "object type not supported by the tracer");
+    }
+
+    int build_node(const Object& o, const Transform& parent_world, const Inherit& parent) {
+        const Inherit r = resolve(o, parent);
+        const Transform world = o.transform.then(parent_world);
+        int idx;
+        if (const auto* csg = std::get_if<Csg>(&o.geometry)) {
+            Node n;
+            switch (csg->op) {
+            case CsgOp::Union: n.kind = NodeKind::Union; break;
+            case CsgOp::Merge: n.kind = NodeKind::Merge; break;
+            case CsgOp::Intersection: n.kind = NodeKind::Intersection; break;
+            case CsgOp::Difference: n.kind = NodeKind::Difference; break;
+            }
+            for (const Object& c : csg->children) n.children.push_back(build_node(c, world, r));
+            idx = add_node(std::move(n));
+        } else {
+            idx = build_geometry(o, world, r);
+        }
+        std::vector<int> clips;
+        for (const Object& c : o.clipped_by) clips.push_back(build_node(c, world, Inherit{}));
+        Node& n = out_.tree.nodes[std::size_t(idx)];
+        n.inverse = o.inverse;
+        n.clips.insert(n.clips.end(), clips.begin(), clips.end());
+        return idx;
+    }
+
+    // Top level: a union (not inverted) is split into its children, as POV-Ray does; its
+    // clipped_by and bounded_by move down to every child (equivalent for a union).
+    void flatten(const Object& o, const Transform& parent_world, const Inherit& parent, std::vector<int> clips,
+                 std::vector<int> bounds) {
+        const auto* csg = std::get_if<Csg>(&o.geometry);
+        const Transform world = o.transform.then(parent_world);
+        for (const Object& b : o.bounded_by) bounds.push_back(build_node(b, world, Inherit{}));
+        if (csg && csg->op == CsgOp::Union && !o.inverse) {
+            const Inherit r = resolve(o, parent);
+            for (const Object& c : o.clipped_by) clips.push_back(build_node(c, world, Inherit{}));
+            for (const Object& c : csg->children) flatten(c, world, r, clips, bounds);
+            return;
+        }
+        const int node = build_node(o, parent_world, parent);
+        Node& n = out_.tree.nodes[std::size_t(node)];
+        n.clips.insert(n.clips.end(), clips.begin(), clips.end());
+        out_.tree.compute_bounds(node);
+        Solid s;
+        s.node = node;
+        s.id = int(out_.solids.size());
+        s.info = make_info(resolve(o, parent));
+        s.box = out_.tree.nodes[std::size_t(node)].box;
+        s.empty = out_.tree.nodes[std::size_t(node)].empty;
+        for (int b : bounds) {
+            out_.tree.compute_bounds(b);
+            if (out_.tree.nodes[std::size_t(b)].finite) s.box = intersect(s.box, out_.tree.nodes[std::size_t(b)].box);
+        }
+        s.bounds = std::move(bounds);
+        if (s.box.empty()) s.empty = true;
+        s.finite = !s.box.infinite();
+        out_.solids.push_back(std::move(s));
+    }
+
+    const Scene& scene_;
+    BuiltScene& out_;
+};
+
+}  // namespace
+
+void build_scene(const Scene& scene, BuiltScene& out) { Builder(scene, out).run(); }
+
+}  // namespace pov::trace

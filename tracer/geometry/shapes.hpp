@@ -1,0 +1,79 @@
+#pragma once
+// The render form of every primitive, in its own object space. Each shape offers all
+// crossings along a line (volume spans or surface sheets), an inside test and a normal.
+// Lines are o + t d with d not necessarily unit: t is the world ray's parameter, because
+// the ray is carried into object space by the affine inverse without renormalising.
+#include <memory>
+#include <variant>
+#include <vector>
+
+#include "tracer/geometry/spans.hpp"
+
+namespace pov::trace {
+
+struct SphereShape { Vec3 c{0.0}; double r = 1.0; };
+struct BoxShape { Vec3 lo{-1.0}, hi{1.0}; };
+// Half-space n.p < d.
+struct PlaneShape { Vec3 n{0.0, 1.0, 0.0}; double d = 0.0; };
+// Canonical frustum: 0 <= z <= 1, radius r0 + (r1 - r0) z (a cylinder has r0 = r1 = 1).
+// The map from the written base/cap/radii is folded into the leaf transform.
+// Parts: 0 side, 1 base cap (z = 0), 2 top cap (z = 1).
+struct ConeShape { double r0 = 1.0, r1 = 1.0; bool open = false; };
+// Around the y axis in the xz-plane.
+struct TorusShape { double R = 1.0, r = 0.25; };
+struct DiscShape { Vec3 c{0.0}, n{0.0, 1.0, 0.0}; double r2 = 1.0, h2 = 0.0; };
+// One triangle; `smooth` interpolates n[] by barycentrics.
+struct TriangleShape {
+    Vec3 p[3];
+    Vec3 n[3];
+    bool smooth = false;
+};
+struct PolygonShape {
+    Vec3 n{0.0, 0.0, 1.0};  // unit plane normal (Newell)
+    double d = 0.0;         // plane n.p = d
+    int ax = 0, ay = 1;     // projection axes for the 2D even-odd test
+    std::vector<Vec2> a, b; // edges, projected
+};
+class MeshAccel;  // mesh.hpp
+struct MeshShape { std::shared_ptr<const MeshAccel> mesh; };
+
+using Shape = std::variant<SphereShape, BoxShape, PlaneShape, ConeShape, TorusShape, DiscShape,
+                           TriangleShape, PolygonShape, MeshShape>;
+
+// Appends this shape's spans/sheets for the whole line. Sheets may be restricted to
+// [wlo, whi] (they never influence anything outside their own t).
+void shape_hits(const Shape& s, const Leaf* leaf, const Vec3& o, const Vec3& d, double wlo, double whi,
+                Hits& out);
+// POV-Ray's inside test (sphere strict, box/torus inclusive; thin surfaces: false).
+bool shape_inside(const Shape& s, const Vec3& p);
+// Object-space normal at p on `part`, pointing out of the primitive (not normalised).
+// uv is filled where the shape has texture coordinates (meshes).
+Vec3 shape_normal(const Shape& s, const Vec3& p, int part, Vec2& uv);
+// The geometric (unsmoothed) normal; equals shape_normal except for smooth triangles/meshes.
+Vec3 shape_geometric_normal(const Shape& s, const Vec3& p, int part);
+// Object-space bounds (may be infinite).
+AABB shape_bounds(const Shape& s);
+// Whether the shape encloses a volume (else it only produces sheets).
+bool shape_solid(const Shape& s);
+
+// Per-shape kernels (one source file per family).
+void sphere_hits(const SphereShape& s, const Leaf* leaf, const Vec3& o, const Vec3& d, Hits& out);
+void box_hits(const BoxShape& s, const Leaf* leaf, const Vec3& o, const Vec3& d, Hits& out);
+int box_face(const BoxShape& s, const Vec3& p);
+void plane_hits(const PlaneShape& s, const Leaf* leaf, const Vec3& o, const Vec3& d, Hits& out);
+void cone_hits(const ConeShape& s, const Leaf* leaf, const Vec3& o, const Vec3& d, double wlo, double whi,
+               Hits& out);
+Vec3 cone_normal(const ConeShape& s, const Vec3& p, int part);
+void torus_hits(const TorusShape& s, const Leaf* leaf, const Vec3& o, const Vec3& d, Hits& out);
+void disc_hits(const DiscShape& s, const Leaf* leaf, const Vec3& o, const Vec3& d, double wlo, double whi,
+               Hits& out);
+// Moller-Trumbore with inclusive edges; returns false on a miss. u, v barycentrics of p1, p2.
+bool triangle_intersect(const Vec3& p0, const Vec3& p1, const Vec3& p2, const Vec3& o, const Vec3& d,
+                        double& t, double& u, double& v);
+void triangle_hits(const TriangleShape& s, const Leaf* leaf, const Vec3& o, const Vec3& d, double wlo,
+                   double whi, Hits& out);
+Vec3 triangle_normal(const TriangleShape& s, const Vec3& p);
+void polygon_hits(const PolygonShape& s, const Leaf* leaf, const Vec3& o, const Vec3& d, double wlo, double whi,
+                  Hits& out);
+
+}  // namespace pov::trace

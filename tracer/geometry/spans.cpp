@@ -1,0 +1,127 @@
+#include "tracer/geometry/spans.hpp"
+
+#include <algorithm>
+
+namespace pov::trace {
+
+bool in_spans(const SpanList& s, double t) {
+    for (const Span& sp : s) {
+        if (t < sp.t0) return false;
+        if (t <= sp.t1) return true;
+    }
+    return false;
+}
+
+void complement(Hits& h) {
+    SpanList out;
+    double prev = -kInf;
+    Boundary prev_b;  // null surface for the -inf end
+    for (const Span& s : h.spans) {
+        if (s.t0 > prev) {
+            Boundary b = s.b0;
+            b.flip = !b.flip;
+            out.push_back(Span{prev, s.t0, prev_b, b});
+        }
+        prev = s.t1;
+        prev_b = s.b1;
+        prev_b.flip = !prev_b.flip;
+    }
+    if (prev < kInf) out.push_back(Span{prev, kInf, prev_b, Boundary{}});
+    h.spans = out;
+}
+
+namespace {
+
+// Walks the ends of a span list in order: even index = entry, odd = exit.
+struct EndStream {
+    const SpanList& s;
+    std::size_t k = 0;
+    bool done() const { return k >= 2 * s.size(); }
+    double t() const { return (k & 1) ? s[k >> 1].t1 : s[k >> 1].t0; }
+    bool exit() const { return (k & 1) != 0; }
+    const Boundary& b() const { return (k & 1) ? s[k >> 1].b1 : s[k >> 1].b0; }
+};
+
+// The sweep behind every binary operator; see the coincidence rule in spans.hpp.
+void sweep(const SpanList& a, const SpanList& b, bool intersect, bool hide_b, SpanList& out) {
+    out.clear();
+    EndStream ea{a}, eb{b};
+    bool in_a = false, in_b = false, in_r = false;
+    Span cur;
+    while (!ea.done() || !eb.done()) {
+        bool take_a;
+        if (ea.done()) take_a = false;
+        else if (eb.done()) take_a = true;
+        else if (ea.t() != eb.t()) take_a = ea.t() < eb.t();
+        else if (ea.exit() != eb.exit()) take_a = !ea.exit();  // entries first
+        else take_a = true;
+        EndStream& e = take_a ? ea : eb;
+        const double t = e.t();
+        Boundary bd = e.b();
+        if (!take_a && hide_b) bd.leaf = nullptr;
+        (take_a ? in_a : in_b) = !e.exit();
+        ++e.k;
+        const bool r = intersect ? (in_a && in_b) : (in_a || in_b);
+        if (r == in_r) continue;
+        in_r = r;
+        if (r) {
+            cur.t0 = t;
+            cur.b0 = bd;
+        } else if (t > cur.t0) {
+            cur.t1 = t;
+            cur.b1 = bd;
+            out.push_back(cur);
+        }
+    }
+}
+
+void keep_sheets(SheetList& out, const SheetList& from, const SpanList& other, bool inside) {
+    for (const Sheet& s : from)
+        if (in_spans(other, s.t) == inside) out.push_back(s);
+}
+
+void merge_sorted(SheetList& a, const SheetList& b) {
+    if (b.empty()) return;
+    SheetList out;
+    std::size_t i = 0, j = 0;
+    while (i < a.size() || j < b.size()) {
+        if (j >= b.size() || (i < a.size() && a[i].t <= b[j].t)) out.push_back(a[i++]);
+        else out.push_back(b[j++]);
+    }
+    a = out;
+}
+
+void combine(Hits& a, const Hits& b, bool intersect, int sheet_rule) {
+    // sheet_rule: 0 keep all, 1 keep outside the other volume, 2 keep inside it
+    if (sheet_rule != 0 && (!a.sheets.empty() || !b.sheets.empty())) {
+        SheetList sa, sb;
+        keep_sheets(sa, a.sheets, b.spans, sheet_rule == 2);
+        keep_sheets(sb, b.sheets, a.spans, sheet_rule == 2);
+        merge_sorted(sa, sb);
+        a.sheets = sa;
+    } else {
+        merge_sorted(a.sheets, b.sheets);
+    }
+    SpanList out;
+    sweep(a.spans, b.spans, intersect, false, out);
+    a.spans = out;
+}
+
+}  // namespace
+
+void combine_union(Hits& a, const Hits& b) { combine(a, b, false, 0); }
+void combine_merge(Hits& a, const Hits& b) { combine(a, b, false, 1); }
+void combine_intersection(Hits& a, const Hits& b) { combine(a, b, true, 2); }
+
+void apply_clip(Hits& a, const Hits& clip) {
+    if (!a.sheets.empty()) {
+        SheetList kept;
+        keep_sheets(kept, a.sheets, clip.spans, true);
+        a.sheets = kept;
+    }
+    SpanList out;
+    sweep(a.spans, clip.spans, true, true, out);
+    a.spans = out;
+}
+
+}  // namespace pov::trace

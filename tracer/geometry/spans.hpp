@@ -1,0 +1,68 @@
+#pragma once
+// Exact ray-interval lists for CSG (Roth 1982). Along the whole line of a ray, a node's
+// volume is a sorted list of disjoint closed spans [t0, t1]; each end remembers the
+// surface that bounds it. Infinitely thin surfaces (triangles, discs, open cylinders,
+// meshes without inside_vector, polygons) have no volume: they produce "sheets", point
+// crossings that CSG keeps or drops with POV-Ray's inside rules.
+//
+// Coincident surfaces (one deterministic rule): all span ends are swept in order of t; at
+// equal t, entries are processed before exits (and the left operand before the right);
+// a result span of zero length is dropped. Consequences:
+//   - union/merge of touching solids has no internal surface at the shared face;
+//   - intersection of solids that only touch is empty;
+//   - A - B where B shares a face with A removes that face (no zero-thickness skin);
+//   - A - A is empty and A * A is A.
+// Ties are exact floating-point equality: faces computed through different transforms may
+// still differ in the last bits, which then decides like any other ordering.
+#include "tracer/geometry/aabb.hpp"
+#include "tracer/geometry/small_vector.hpp"
+
+namespace pov::trace {
+
+struct Leaf;
+
+struct Boundary {
+    const Leaf* leaf = nullptr;  // null: no visible surface (an infinite end or a clipped_by cut)
+    int part = 0;                // shape specific: box face, cylinder cap, mesh triangle
+    bool flip = false;           // the normal points into the leaf primitive (complemented side)
+};
+
+struct Span {
+    double t0 = -kInf, t1 = kInf;
+    Boundary b0, b1;
+};
+
+struct Sheet {
+    double t = 0.0;
+    Boundary b;
+};
+
+using SpanList = SmallVec<Span, 4>;
+using SheetList = SmallVec<Sheet, 4>;
+
+struct Hits {
+    SpanList spans;    // sorted, disjoint, t0 < t1, never touching
+    SheetList sheets;  // sorted by t
+    void clear() {
+        spans.clear();
+        sheets.clear();
+    }
+};
+
+// True if t lies in one of the (closed) spans.
+bool in_spans(const SpanList& s, double t);
+
+// Volume complement (ends keep their surfaces with the normal flipped); sheets unchanged.
+void complement(Hits& h);
+
+// a := a op b. Sheets follow POV-Ray's per-operator inside rules:
+//   union: all sheets kept; merge: a sheet is kept only outside the other operand's volume;
+//   intersection: only inside the other operand's volume.
+void combine_union(Hits& a, const Hits& b);
+void combine_merge(Hits& a, const Hits& b);
+void combine_intersection(Hits& a, const Hits& b);
+// clipped_by: the volume is cut by the clip volume, but the clip's own surfaces stay
+// invisible (the result is open); a's sheets survive only inside the clip volume.
+void apply_clip(Hits& a, const Hits& clip);
+
+}  // namespace pov::trace
