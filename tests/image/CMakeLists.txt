@@ -1,0 +1,161 @@
+# Image tests: render each examples/*.pov with povtrace at the reference settings and
+# compare with the POV-Ray 3.7 render in reference/ (made by reference/render_references.sh).
+#
+#   ctest -L image                       all image tests (+ the compare tool's own tests)
+#   ctest -R image:csg_merge             one scene
+# On failure: ${CMAKE_BINARY_DIR}/image-test-failures/<name>/{ours,reference,difference}.png
+# (difference = |ours - reference| x 8). Renders are kept in ${CMAKE_CURRENT_BINARY_DIR}/renders.
+# ctest does not build: build `povtrace` and `compare_images` first.
+# Thresholds: PSNR over RGB on the 8-bit scale, and the fraction of pixels where any
+# channel differs by more than 2/255 (see compare_images.cpp).
+
+add_executable(compare_images compare_images.cpp)
+target_link_libraries(compare_images PRIVATE PkgConfig::OIIO)
+
+set(POVTRACE_EXAMPLES_DIR ${PROJECT_SOURCE_DIR}/examples)
+set(POVTRACE_REFERENCE_DIR ${PROJECT_SOURCE_DIR}/reference)
+set(POVTRACE_POV_INCLUDE_DIR /usr/share/povray-3.7/include CACHE PATH
+    "POV-Ray include folder passed to povtrace as +L in the image tests")
+set(IMAGE_TEST_SIZE +W320 +H240)
+set(IMAGE_TEST_AA +A0.3 +AM1 +R3 -J)   # the standard settings of every reference
+set(IMAGE_TEST_FAILURES ${CMAKE_BINARY_DIR}/image-test-failures)
+# The renderer under test; empty = the povtrace target. Any program taking POV-Ray's
+# command line works, e.g. tests/image/povray_as_renderer.sh to check the harness
+# against POV-Ray itself (every test must then pass).
+set(POVTRACE_IMAGE_TEST_RENDERER "" CACHE FILEPATH
+    "Renderer run by the image tests (empty: the povtrace target)")
+if(POVTRACE_IMAGE_TEST_RENDERER)
+  set(_renderer ${POVTRACE_IMAGE_TEST_RENDERER})
+else()
+  set(_renderer $<TARGET_FILE:povtrace>)
+endif()
+
+# Variants (other anti-aliasing settings of a scene) come from reference/variants.txt,
+# the file render_references.sh reads too: "<image-name> <scene> <options...>".
+file(STRINGS ${POVTRACE_REFERENCE_DIR}/variants.txt _variant_lines)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${POVTRACE_REFERENCE_DIR}/variants.txt)
+foreach(line IN LISTS _variant_lines)
+  string(STRIP "${line}" line)
+  if(line STREQUAL "" OR line MATCHES "^#")
+    continue()
+  endif()
+  separate_arguments(words UNIX_COMMAND "${line}")
+  list(POP_FRONT words vname vscene)
+  set(_variant_scene_${vname} ${vscene})
+  set(_variant_aa_${vname} ${words})
+endforeach()
+
+set(_image_tests_declared "")
+
+# povtrace_image_test(<image-name> <min PSNR dB> <max fraction of pixels off by > 2/255>)
+function(povtrace_image_test name min_psnr max_fraction)
+  if(DEFINED _variant_scene_${name})
+    set(scene ${_variant_scene_${name}})
+    set(aa ${_variant_aa_${name}})
+  else()
+    set(scene ${name})
+    set(aa ${IMAGE_TEST_AA})
+  endif()
+  if(NOT EXISTS ${POVTRACE_REFERENCE_DIR}/${name}.png)
+    message(WARNING "image test ${name}: reference/${name}.png missing (run reference/render_references.sh)")
+    return()
+  endif()
+  # lists travel to the script with "|" separators (";" would split the argument)
+  string(REPLACE ";" "|" size "${IMAGE_TEST_SIZE}")
+  string(REPLACE ";" "|" aa "${aa}")
+  add_test(NAME image:${name}
+    COMMAND ${CMAKE_COMMAND}
+      -DPOVTRACE=${_renderer}
+      -DCOMPARE=$<TARGET_FILE:compare_images>
+      -DSCENE=${POVTRACE_EXAMPLES_DIR}/${scene}.pov
+      -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/renders/${name}.png
+      -DREFERENCE=${POVTRACE_REFERENCE_DIR}/${name}.png
+      "-DSIZE=${size}"
+      "-DAA=${aa}"
+      -DINCLUDE=${POVTRACE_POV_INCLUDE_DIR}
+      -DMIN_PSNR=${min_psnr}
+      -DMAX_FRACTION=${max_fraction}
+      -DFAIL_DIR=${IMAGE_TEST_FAILURES}/${name}
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/run_image_test.cmake)
+  set_tests_properties(image:${name} PROPERTIES LABELS image TIMEOUT 300)
+  set(_image_tests_declared ${_image_tests_declared} ${name} PARENT_SCOPE)
+endfunction()
+
+# ---- one test per example; thresholds beside each -------------------------------------
+#                   name              PSNR  fraction
+povtrace_image_test(default             40  0.005)
+povtrace_image_test(shadows             40  0.005)
+povtrace_image_test(mirror              40  0.005)
+povtrace_image_test(fresnel             40  0.005)
+povtrace_image_test(refraction          40  0.005)
+povtrace_image_test(tir                 40  0.005)
+povtrace_image_test(sidedness           40  0.005)
+povtrace_image_test(recursion           40  0.005)
+povtrace_image_test(soft_shadows        40  0.005)
+povtrace_image_test(antialiasing        40  0.005)
+povtrace_image_test(antialiasing_noaa   40  0.005)   # same scene, -A
+povtrace_image_test(antialiasing_am2    40  0.005)   # same scene, +AM2
+povtrace_image_test(spotlight           40  0.005)
+povtrace_image_test(lights              40  0.005)
+povtrace_image_test(finishes            40  0.005)
+povtrace_image_test(transparency        40  0.005)
+povtrace_image_test(camera_ortho        40  0.005)
+povtrace_image_test(csg_union           40  0.005)
+povtrace_image_test(csg_merge           40  0.005)
+povtrace_image_test(csg_intersection    40  0.005)
+povtrace_image_test(csg_difference      40  0.005)
+povtrace_image_test(csg_inverse         40  0.005)
+povtrace_image_test(csg_nested_glass    40  0.005)
+povtrace_image_test(macros_loops        40  0.005)
+povtrace_image_test(torus               40  0.005)
+povtrace_image_test(mesh2               40  0.005)
+povtrace_image_test(cylinders_cones     40  0.005)
+povtrace_image_test(flat_shapes         40  0.005)
+# Focal blur: POV-Ray's aperture samples are pseudo-random (reproducible run to run, but
+# a renderer with other random numbers gives another noise pattern). Measured: this
+# reference differs from a converged render (blur_samples 150,300) by 39.4 dB with 24% of
+# pixels off by > 2/255, so two independent renders at the scene's settings are expected
+# near 36 dB / 40%: only the overall picture can be checked.
+povtrace_image_test(depth_of_field      32  0.60)
+
+# Any example without a line above still gets a test, at the standard thresholds.
+file(GLOB _all_examples CONFIGURE_DEPENDS ${POVTRACE_EXAMPLES_DIR}/*.pov)
+foreach(f IN LISTS _all_examples)
+  get_filename_component(n ${f} NAME_WE)
+  if(NOT n IN_LIST _image_tests_declared)
+    message(STATUS "image test ${n}: no entry in tests/image/CMakeLists.txt, using 40 dB / 0.5%")
+    povtrace_image_test(${n} 40 0.005)
+  endif()
+endforeach()
+
+# ---- the compare tool's own tests: the harness must be able to fail --------------------
+set(_check ${CMAKE_CURRENT_SOURCE_DIR}/run_compare_check.cmake)
+set(_self ${CMAKE_CURRENT_BINARY_DIR}/compare-self-test)
+function(compare_check name expect)
+  cmake_parse_arguments(C "" "CLEAN_DIR" "ARGS;FILES" ${ARGN})
+  string(REPLACE ";" "|" C_ARGS "${C_ARGS}")
+  string(REPLACE ";" "|" C_FILES "${C_FILES}")
+  add_test(NAME image-harness:${name}
+    COMMAND ${CMAKE_COMMAND} -DCOMPARE=$<TARGET_FILE:compare_images> "-DARGS=${C_ARGS}"
+      -DEXPECT=${expect} "-DEXPECT_FILES=${C_FILES}" -DCLEAN_DIR=${C_CLEAN_DIR} -P ${_check})
+  set_tests_properties(image-harness:${name} PROPERTIES LABELS "image;harness" TIMEOUT 60)
+endfunction()
+set(_a ${POVTRACE_REFERENCE_DIR}/antialiasing.png)
+set(_b ${POVTRACE_REFERENCE_DIR}/antialiasing_noaa.png)
+set(_c ${POVTRACE_REFERENCE_DIR}/csg_union.png)
+# identical images pass (PSNR inf, 0 pixels off) even at the strictest thresholds
+compare_check(identical_pass 0 ARGS ${_a} ${_a} --min-psnr 1000 --max-fraction 0)
+# the same scene with and without anti-aliasing: differs only along edges -> fails at
+# the standard thresholds and writes the three images
+compare_check(modified_fails 1 ARGS ${_a} ${_b} --out-dir ${_self}/modified
+  CLEAN_DIR ${_self}/modified
+  FILES ${_self}/modified/ours.png ${_self}/modified/reference.png ${_self}/modified/difference.png)
+# ... passes when the thresholds allow everything
+compare_check(loose_thresholds_pass 0 ARGS ${_a} ${_b} --min-psnr 0 --max-fraction 1)
+# each criterion fails on its own: PSNR alone, then the pixel fraction alone
+compare_check(psnr_criterion_fails 1 ARGS ${_a} ${_b} --min-psnr 99 --max-fraction 1)
+compare_check(fraction_criterion_fails 1 ARGS ${_a} ${_b} --min-psnr 0 --max-fraction 0)
+# unrelated scenes fail
+compare_check(different_scene_fails 1 ARGS ${_a} ${_c})
+# a missing file is an error (2), not a pass
+compare_check(missing_file_error 2 ARGS ${_a} ${_self}/does-not-exist.png)
