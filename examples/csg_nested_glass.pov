@@ -11,7 +11,7 @@ global_settings { assumed_gamma 1.0 max_trace_level 12 }
 camera { location <0, 2.8, -7> look_at <0, 1.0, 0> angle 45 }
 background { rgb <0.7, 0.75, 0.85> }
 light_source { <-5, 10, -7> rgb 1 }
-plane { y, 0 pigment { checker rgb 0.95, rgb <0.6, 0.2, 0.2> scale 0.5 } }
+plane { y, 0 pigment { checker rgb 0.95, rgb <0.6, 0.2, 0.2> } }
 
 #declare ClearGlass = texture {
   pigment { rgbf <1, 1, 1, 0.97> }

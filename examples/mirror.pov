@@ -1,7 +1,8 @@
 // mirror.pov -- perfect mirror reflection.
 // Demonstrates: a flat mirror panel (reflection 1, no diffuse) behind a group of
-// coloured spheres, and a chrome sphere, both reflecting the scene and the checker
-// floor. Reflected rays are traced recursively (default max_trace_level 5).
+// coloured spheres, and a chrome sphere, both reflecting the striped wall behind
+// the camera and the checker floor. Reflected rays are traced recursively (default
+// max_trace_level 5).
 // Meant for: +W320 +H240 +A0.3 +AM1 +R3 -J.
 #version 3.7;
 global_settings { assumed_gamma 1.0 }
@@ -11,6 +12,8 @@ background { rgb <0.3, 0.4, 0.6> }
 light_source { <-5, 8, -6> rgb 1 }
 
 plane { y, 0 pigment { checker rgb 0.9, rgb 0.15 } }
+// a striped wall behind the camera: seen only in the mirrors
+plane { z, -10 pigment { gradient x color_map { [0 rgb <0.95, 0.75, 0.2>] [0.5 rgb <0.9, 0.25, 0.3>] [1 rgb <0.95, 0.75, 0.2>] } scale 3 } }
 
 // The mirror: a thin box, dark frame around a perfect reflector.
 box { <-3.2, 0, 2>, <3.2, 3.2, 2.2> pigment { rgb 0.1 } }

@@ -15,8 +15,8 @@ plane { y, 0 pigment { checker rgb 0.85, rgb <0.3, 0.3, 0.35> scale 0.5 } }
 
 // two mirrors facing each other along z, slightly tinted so the copies darken
 #declare MirrorFinish = finish { ambient 0 diffuse 0.05 reflection rgb <0.92, 0.95, 0.9> }
-box { <-2.5, 0, 3>, <2.5, 2.6, 3.1> pigment { rgb 0 } finish { MirrorFinish } }
-box { <-2.5, 0, -3.1>, <2.5, 2.6, -3> pigment { rgb 0 } finish { MirrorFinish } }
+box { <-3.5, 0, 3>, <3.5, 6, 3.1> pigment { rgb 0 } finish { MirrorFinish } }
+box { <-3.5, 0, -3.1>, <3.5, 6, -3> pigment { rgb 0 } finish { MirrorFinish } }
 
 sphere { <0.6, 0.5, 0>, 0.5 pigment { rgb <0.9, 0.2, 0.1> } finish { phong 0.5 } }
 sphere { <-0.6, 0.35, 1.2>, 0.35 pigment { rgb <0.1, 0.6, 0.9> } finish { phong 0.5 } }

@@ -1,6 +1,6 @@
 // shadows.pov -- hard shadows and the self-shadowing epsilon.
 // Demonstrates: a single point light casting sharp shadows of a sphere, a box and a
-// thin post onto a floor and onto each other. The light is low, so the big sphere's
+// thin post (front right) onto a floor and onto each other. The light is low, so the big sphere's
 // terminator (where N.L crosses 0) runs across its front: a correct shadow-ray
 // epsilon gives a clean, smooth terminator with no "shadow acne" speckles.
 // Meant for: +W320 +H240 +A0.3 +AM1 +R3 -J (the image-test settings).
@@ -19,5 +19,5 @@ plane { z, 4 pigment { rgb <0.75, 0.78, 0.85> } }
 
 sphere { <-0.6, 1.2, 0>, 1.2 pigment { rgb <0.9, 0.25, 0.2> } finish { diffuse 0.9 } }
 sphere { < 1.9, 0.5, -1.0>, 0.5 pigment { rgb <0.2, 0.7, 0.3> } finish { diffuse 0.9 } }
-box { <2.0, 0, 1.0>, <3.0, 1.6, 2.0> rotate y*20 pigment { rgb <0.3, 0.4, 0.9> } }
-cylinder { <-3, 0, -1.2>, <-3, 2.4, -1.2>, 0.08 pigment { rgb 0.9 } }
+box { <1.0, 0, 1.2>, <2.0, 1.6, 2.2> rotate y*20 pigment { rgb <0.3, 0.4, 0.9> } }
+cylinder { <1.0, 0, -2.4>, <1.0, 2.4, -2.4>, 0.06 pigment { rgb 0.9 } }
