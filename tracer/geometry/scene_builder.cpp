@@ -153,7 +153,9 @@ private:
             return leaf_node(BoxShape{glm::min(b->corner1, b->corner2), glm::max(b->corner1, b->corner2)}, world, r);
         if (const auto* p = std::get_if<Plane>(&g)) {
             if (glm::dot(p->normal, p->normal) == 0.0) throw SceneError(o.where, "degenerate plane normal");
-            return leaf_node(PlaneShape{p->normal, p->distance}, world, r);
+            // POV-Ray normalises the normal and keeps the distance: plane{<0,2,0>, 1} is y = 1
+            // (checked against POV-Ray 3.7).
+            return leaf_node(PlaneShape{glm::normalize(p->normal), p->distance}, world, r);
         }
         if (const auto* c = std::get_if<Cylinder>(&g)) {
             if (c->base == c->cap) throw SceneError(o.where, "degenerate cylinder: base point = cap point");

@@ -1,0 +1,110 @@
+#include "tracer/geometry/polynomial.hpp"
+
+#include <cmath>
+#include <limits>
+
+namespace pov::trace {
+
+double poly_eval(const double* c, int degree, double x) {
+    double v = c[degree];
+    for (int i = degree - 1; i >= 0; --i) v = v * x + c[i];
+    return v;
+}
+
+namespace {
+
+void eval_with_derivative(const double* c, int degree, double x, double& f, double& df) {
+    f = c[degree];
+    df = 0.0;
+    for (int i = degree - 1; i >= 0; --i) {
+        df = df * x + f;
+        f = f * x + c[i];
+    }
+}
+
+// The single root in [a, b] given p(a), p(b) of opposite signs.
+double bracketed_root(const double* c, int degree, double a, double b, double fa, double fb) {
+    constexpr double eps = std::numeric_limits<double>::epsilon();
+    // regula falsi start: good when the piece is nearly linear
+    double x = a - fa * (b - a) / (fb - fa);
+    if (!(x > a && x < b)) x = 0.5 * (a + b);
+    const bool neg_a = fa < 0.0;
+    for (int it = 0; it < 200; ++it) {
+        double f, df;
+        eval_with_derivative(c, degree, x, f, df);
+        if (f == 0.0) return x;
+        if ((f < 0.0) == neg_a) a = x;
+        else b = x;
+        double xn = (df != 0.0) ? x - f / df : a;
+        if (!(xn > a && xn < b)) xn = 0.5 * (a + b);  // Newton left the bracket: bisect
+        const double scale = std::max(std::abs(xn), std::numeric_limits<double>::min());
+        if (std::abs(xn - x) <= 2.0 * eps * scale || (b - a) <= 2.0 * eps * std::max(std::abs(a), std::abs(b)))
+            return xn;
+        x = xn;
+    }
+    return x;
+}
+
+int quadratic_roots(const double* c, double lo, double hi, double* roots) {
+    const double a = c[2], b = c[1], k = c[0];
+    const double disc = b * b - 4.0 * a * k;
+    if (disc < 0.0) return 0;
+    const double q = -0.5 * (b + std::copysign(std::sqrt(disc), b));
+    double r0, r1;
+    if (q == 0.0) {
+        r0 = r1 = 0.0;
+    } else {
+        r0 = q / a;
+        r1 = k / q;
+    }
+    if (r0 > r1) std::swap(r0, r1);
+    int n = 0;
+    if (r0 >= lo && r0 <= hi) roots[n++] = r0;
+    if (r1 >= lo && r1 <= hi && (n == 0 || r1 != roots[0])) roots[n++] = r1;
+    return n;
+}
+
+}  // namespace
+
+int polynomial_roots(const double* c, int degree, double lo, double hi, double* roots) {
+    while (degree > 0 && c[degree] == 0.0) --degree;
+    if (degree <= 0 || !(lo <= hi)) return 0;
+    if (degree == 1) {
+        const double x = -c[0] / c[1];
+        if (x >= lo && x <= hi) {
+            roots[0] = x;
+            return 1;
+        }
+        return 0;
+    }
+    if (degree == 2) return quadratic_roots(c, lo, hi, roots);
+    if (degree > kMaxPolyDegree) return 0;
+
+    double dc[kMaxPolyDegree];
+    for (int i = 0; i < degree; ++i) dc[i] = c[i + 1] * double(i + 1);
+    double pts[kMaxPolyDegree + 1];
+    int np = 0;
+    pts[np++] = lo;
+    double crit[kMaxPolyDegree];
+    const int nc = polynomial_roots(dc, degree - 1, lo, hi, crit);
+    for (int i = 0; i < nc; ++i)
+        if (crit[i] > pts[np - 1]) pts[np++] = crit[i];
+    if (hi > pts[np - 1]) pts[np++] = hi;
+
+    int n = 0;
+    double fa = poly_eval(c, degree, pts[0]);
+    if (fa == 0.0) roots[n++] = pts[0];
+    for (int i = 0; i + 1 < np; ++i) {
+        const double a = pts[i], b = pts[i + 1];
+        const double fb = poly_eval(c, degree, b);
+        if (fb == 0.0) {
+            if (n == 0 || roots[n - 1] != b) roots[n++] = b;
+        } else if (fa != 0.0 && ((fa < 0.0) != (fb < 0.0))) {
+            roots[n++] = bracketed_root(c, degree, a, b, fa, fb);
+        }
+        fa = fb;
+    }
+    return n;
+}
+
+}  // namespace pov::trace

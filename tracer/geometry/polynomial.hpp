@@ -1,0 +1,18 @@
+#pragma once
+// Real polynomial roots on an interval, after Yuksel 2022 ("High-Performance Polynomial Root
+// Finding for Graphics"): the roots of the derivative split [lo, hi] into monotonic pieces;
+// each piece whose ends differ in sign holds exactly one root, found by Newton's method
+// safeguarded by bisection inside the bracket. Recursion on the derivative handles any degree.
+namespace pov::trace {
+
+constexpr int kMaxPolyDegree = 8;
+
+// p(x) = c[0] + c[1] x + ... + c[degree] x^degree.
+double poly_eval(const double* c, int degree, double x);
+
+// Roots of odd multiplicity in [lo, hi] (where p changes sign), sorted ascending, written to
+// roots[] (room for `degree` values). A root of even multiplicity (a tangency) is reported
+// only when p is exactly zero at a critical point. Returns the number of roots.
+int polynomial_roots(const double* c, int degree, double lo, double hi, double* roots);
+
+}  // namespace pov::trace
