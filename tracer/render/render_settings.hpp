@@ -17,6 +17,11 @@ struct RenderSettings {
     int threads = 0;        // 0 = all cores
     int tile_size = 32;     // must not change the image
     bool progress = true;   // percentage of rows on stderr
+    bool alpha = false;     // +UA: the background's filter/transmit show as alpha (POV-Ray Output_Alpha)
+    // POV-Ray's render block size (+BS, default 32). +AM1 decides supersampling inside
+    // such blocks exactly as POV-Ray does; it is fixed by this value, never by tile_size or
+    // the thread count, so the image stays identical for any tiling.
+    int aa_block_size = 32;
 };
 
 }  // namespace pov::trace

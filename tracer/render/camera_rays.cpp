@@ -1,0 +1,202 @@
+#include "tracer/render/camera_rays.hpp"
+
+#include <cmath>
+#include <numbers>
+
+namespace pov::trace {
+
+namespace {
+
+// POV-Ray's aperture grids: a 4-point square and hexagonal grids of 7, 19 and 37 points,
+// in rings so that each confidence test sees a symmetric set (points on a hex lattice of
+// unit diameter, listed ring by ring).
+const Vec2 kGrid4[] = {{-0.25, 0.25}, {0.25, 0.25}, {-0.25, -0.25}, {0.25, -0.25}};
+const Vec2 kHex7[] = {{-0.288675, 0.0},      {0.0, 0.0},           {0.288675, 0.0},
+                      {-0.144338, 0.25},     {-0.144338, -0.25},   {0.144338, 0.25},
+                      {0.144338, -0.25}};
+const int kHex7Steps[] = {7, 0};
+const Vec2 kHex19[] = {{-0.192450, 0.333333},  {-0.192450, -0.333333}, {0.192450, 0.333333},
+                       {0.192450, -0.333333},  {0.384900, 0.0},        {-0.384900, 0.0},
+                       {0.0, 0.0},             {0.0, 0.333333},        {0.0, -0.333333},
+                       {-0.288675, 0.166667},  {-0.288675, -0.166667}, {0.288675, 0.166667},
+                       {0.288675, -0.166667},  {-0.096225, 0.166667},  {-0.096225, -0.166667},
+                       {0.096225, 0.166667},   {0.096225, -0.166667},  {-0.192450, 0.0},
+                       {0.192450, 0.0}};
+const int kHex19Steps[] = {7, 6, 6, 0};
+const Vec2 kHex37[] = {
+    {0.0, 0.0},         {-0.216506, 0.375},  {0.216506, -0.375}, {-0.216506, -0.375},
+    {0.216506, 0.375},  {-0.433013, 0.0},    {0.433013, 0.0},    {-0.144338, 0.25},
+    {0.144338, -0.25},  {-0.144338, -0.25},  {0.144338, 0.25},   {-0.288675, 0.0},
+    {0.288675, 0.0},    {-0.072169, 0.125},  {0.072169, -0.125}, {-0.072169, -0.125},
+    {0.072169, 0.125},  {-0.144338, 0.0},    {0.144338, 0.0},    {-0.360844, 0.125},
+    {-0.360844, -0.125}, {0.360844, 0.125},  {0.360844, -0.125}, {-0.288675, 0.25},
+    {-0.288675, -0.25}, {0.288675, 0.25},    {0.288675, -0.25},  {-0.072169, 0.375},
+    {-0.072169, -0.375}, {0.072169, 0.375},  {0.072169, -0.375}, {-0.216506, 0.125},
+    {-0.216506, -0.125}, {0.216506, 0.125},  {0.216506, -0.125}, {0.0, 0.25},
+    {0.0, -0.25}};
+const int kHex37Steps[] = {7, 6, 6, 4, 4, 4, 4, 2, 0};
+
+// Regularised upper incomplete gamma Q(a, x): series for x < a + 1, continued fraction
+// otherwise (Numerical Recipes section 6.2 formulation).
+double gamma_q(double a, double x) {
+    if (x <= 0.0) return 1.0;
+    const double lg = std::lgamma(a);
+    if (x < a + 1.0) {
+        double sum = 1.0 / a, term = sum, ap = a;
+        for (int i = 0; i < 1000; ++i) {
+            ap += 1.0;
+            term *= x / ap;
+            sum += term;
+            if (std::abs(term) < std::abs(sum) * 1e-16) break;
+        }
+        return 1.0 - sum * std::exp(-x + a * std::log(x) - lg);
+    }
+    double b = x + 1.0 - a, c = 1e300, d = 1.0 / b, h = d;
+    for (int i = 1; i < 1000; ++i) {
+        const double an = -i * (i - a);
+        b += 2.0;
+        d = an * d + b;
+        if (std::abs(d) < 1e-300) d = 1e-300;
+        c = b + an / c;
+        if (std::abs(c) < 1e-300) c = 1e-300;
+        d = 1.0 / d;
+        const double del = d * c;
+        h *= del;
+        if (std::abs(del - 1.0) < 1e-16) break;
+    }
+    return std::exp(-x + a * std::log(x) - lg) * h;
+}
+
+// A low-discrepancy point in the disc of radius 0.5 (Halton bases 2 and 3, polar map),
+// standing in for POV-Ray's sub-random disc generator.
+double radical_inverse(unsigned i, unsigned base) {
+    double f = 1.0, r = 0.0;
+    while (i > 0) {
+        f /= base;
+        r += f * (i % base);
+        i /= base;
+    }
+    return r;
+}
+Vec2 disc_point(unsigned i) {
+    const double r = 0.5 * std::sqrt(radical_inverse(i, 2));
+    const double phi = 2.0 * std::numbers::pi * radical_inverse(i, 3);
+    return {r * std::cos(phi), r * std::sin(phi)};
+}
+
+}  // namespace
+
+double chi_square_inverse_complemented(double df, double p) {
+    // Q(df/2, x/2) falls monotonically from 1 to 0: bisect on x.
+    if (p >= 1.0) return 0.0;
+    const double a = 0.5 * df;
+    double lo = 0.0, hi = std::max(1.0, df);
+    while (gamma_q(a, 0.5 * hi) > p) hi *= 2.0;
+    for (int i = 0; i < 200; ++i) {
+        const double mid = 0.5 * (lo + hi);
+        if (gamma_q(a, 0.5 * mid) > p) lo = mid; else hi = mid;
+    }
+    return 0.5 * (lo + hi);
+}
+
+CameraRays::CameraRays(const Camera& camera, int width, int height)
+    : cam_(camera), width_(width), height_(height) {
+    if (cam_.focal_blur()) setup_focal_blur();
+}
+
+Vec2 CameraRays::plane_offset(double x, double y) const {
+    return {(x + 0.5) / width_ - 0.5, 0.5 - (y + 0.5) / height_};
+}
+
+Ray CameraRays::ray(double x, double y) const {
+    const Vec2 o = plane_offset(x, y);
+    Ray r;
+    if (orthographic()) {
+        r.origin = cam_.location + o.x * cam_.right + o.y * cam_.up;
+        r.dir = glm::normalize(cam_.direction);
+    } else {
+        r.origin = cam_.location;
+        r.dir = glm::normalize(cam_.direction + o.x * cam_.right + o.y * cam_.up);
+    }
+    return r;
+}
+
+void CameraRays::setup_focal_blur() {
+    blur_ = true;
+    const int n = cam_.blur_samples_max;
+    thresholds_.assign(n, 0.0);
+    if (n > 1) {
+        const double t1 = cam_.variance / chi_square_inverse_complemented(n - 1, cam_.confidence);
+        for (int i = 0; i < n; ++i)
+            thresholds_[i] = t1 * chi_square_inverse_complemented(i + 1, cam_.confidence);
+    }
+
+    const Vec2* base = kGrid4;
+    int base_size = 4;
+    const int* steps = nullptr;
+    if (n >= 37) { base = kHex37; base_size = 37; steps = kHex37Steps; }
+    else if (n >= 19) { base = kHex19; base_size = 19; steps = kHex19Steps; }
+    else if (n >= 7) { base = kHex7; base_size = 7; steps = kHex7Steps; }
+    if (steps)
+        for (const int* s = steps;; ++s) {
+            steps_.push_back(*s);
+            if (*s == 0) break;
+        }
+    switch (n) {
+        case 7: max_jitter_ = 0.144338; break;
+        case 19: max_jitter_ = 0.096225; break;
+        case 37: max_jitter_ = 0.0721688; break;
+        default: max_jitter_ = 0.5 / std::sqrt(double(n)); break;
+    }
+    grid_.assign(base, base + std::min(base_size, n));
+    if (n > base_size) {
+        // Remaining samples: sub-random points in the disc, one per free cell of an odd grid
+        // (as POV-Ray does, so samples spread evenly).
+        const int gs = 2 * int(std::ceil(std::sqrt(n / std::numbers::pi))) + 1;
+        std::vector<int> used(gs * gs, 0);
+        auto cell = [gs](const Vec2& v) {
+            const int xi = std::min(int((v.x + 0.5) * gs), gs - 1);
+            const int yi = std::min(int((v.y + 0.5) * gs), gs - 1);
+            return std::max(0, yi) * gs + std::max(0, xi);
+        };
+        for (const Vec2& v : grid_) used[cell(v)]++;
+        unsigned next = 1;
+        long remain = long(n) * 10;
+        for (int i = base_size; i < n; ++i) {
+            Vec2 v = disc_point(next++);
+            --remain;
+            while ((used[cell(v)] || glm::dot(v, v) > 0.25) && remain > n - i) {
+                v = disc_point(next++);
+                --remain;
+            }
+            grid_.push_back(v);
+            used[cell(v)]++;
+        }
+    }
+    xperp_ = glm::normalize(glm::cross(cam_.up, cam_.direction));
+    yperp_ = glm::normalize(glm::cross(cam_.direction, xperp_));
+    focal_scale_ = glm::length(cam_.focal_point - cam_.location) / glm::length(cam_.direction);
+}
+
+Ray CameraRays::blur_ray(double x, double y, int index, double jx, double jy) const {
+    const Vec2 o = plane_offset(x, y);
+    Vec3 dir;
+    Vec3 origin = cam_.location;
+    if (orthographic()) {
+        origin += o.x * cam_.right + o.y * cam_.up;
+        dir = cam_.direction;
+    } else {
+        dir = cam_.direction + o.x * cam_.right + o.y * cam_.up;
+    }
+    // Move the eye inside the aperture and aim back at the same focal-plane point.
+    const double r = cam_.aperture * 0.5;
+    const double xlen = r * (grid_[index].x + jx * max_jitter_ * 2.0);
+    const double ylen = r * (grid_[index].y + jy * max_jitter_ * 2.0);
+    const Vec3 deflection = xperp_ * xlen - yperp_ * ylen;
+    Ray ray;
+    ray.origin = origin + deflection;
+    ray.dir = glm::normalize(dir * focal_scale_ - deflection);
+    return ray;
+}
+
+}  // namespace pov::trace

@@ -1,0 +1,106 @@
+#pragma once
+// The Whitted integrator: POV-Ray 3.7's trace / texture / lighting rules (facts sections
+// 2-4). Immutable after construction and shared by all threads; per-sample state lives in
+// a TraceContext owned by the caller.
+#include <vector>
+
+#include "tracer/geometry/render_scene.hpp"
+#include "tracer/render/camera_rays.hpp"
+#include "tracer/render/interior_stack.hpp"
+#include "tracer/render/random.hpp"
+#include "tracer/render/render_settings.hpp"
+#include "tracer/render/renderer.hpp"
+
+namespace pov::trace {
+
+// A traced colour: linear RGB plus the transmittance seen through it (alpha = 1 - transmit).
+struct TraceColour {
+    RGB rgb{0.0};
+    double transmit = 0.0;
+};
+
+// Per-sample mutable state: ray counters of the tracing thread and the sample's own
+// random stream (area-light jitter), seeded from the sample position.
+struct TraceContext {
+    RayCounts* counts = nullptr;
+    Rng rng;
+    // POV-Ray's ticket.alphaBackground: the background's filter/transmit count for the
+    // colour (alpha output); cleared while tracing reflections.
+    bool alpha_background = false;
+};
+
+// A light with the values shading needs precomputed once.
+struct PreparedLight {
+    const Light* light = nullptr;
+    Vec3 axis{0.0, 0.0, 1.0};  // normalize(point_at - location): spot axis, parallel direction
+    double cos_radius = 0.0, cos_falloff = 0.0;
+};
+
+class Integrator {
+public:
+    Integrator(const RenderScene& scene, const RenderSettings& settings);
+
+    // Colour of one image-plane sample; x, y in POV-Ray pixel units (integers are pixel
+    // centres, row 0 at the top). Handles focal blur. Deterministic in (x, y).
+    TraceColour sample(double x, double y, RayCounts& counts) const;
+
+    // Traces one ray (POV-Ray's TraceRay). `level` is the trace level of the ray's parent
+    // (0 for camera rays); `continued` rays pass same-ior surfaces without a new level.
+    TraceColour trace(const Ray& ray, TraceContext& ctx, int level, double weight,
+                      const InteriorStack& media, RayKind kind, bool continued) const;
+
+    const CameraRays& camera() const { return camera_; }
+    const std::vector<PreparedLight>& lights() const { return lights_; }
+
+private:
+    struct LayerReflection {
+        double weight = 0.0;
+        RGB reflectivity{0.0};
+        double exponent_inv = 1.0;  // POV-Ray's Reflect_Exp = 1 / exponent
+        const Finish* finish = nullptr;
+    };
+
+    TraceColour sample_pinhole(double x, double y, TraceContext& ctx) const;
+    TraceColour sample_focal_blur(double x, double y, TraceContext& ctx) const;
+    InteriorStack media_at(const Vec3& p) const;
+
+    TraceColour sky(bool alpha_background) const;
+    TraceColour shade(const Ray& ray, const SurfaceHit& hit, TraceContext& ctx, int level,
+                      double weight, const InteriorStack& media) const;
+    TraceColour refract(const Ray& ray, const SurfaceHit& hit, const Vec3& normal,
+                        TraceContext& ctx, int level, double weight, const InteriorStack& media,
+                        bool& total_internal_reflection) const;
+    TraceColour reflect(const Ray& ray, const Vec3& point, const Vec3& normal, TraceContext& ctx,
+                        int level, double weight, const InteriorStack& media) const;
+
+    // Diffuse, phong and specular from every light for one texture layer.
+    // `shadow_cache` holds per light the filtered light colour once tested (-1 = untested).
+    RGB lights_for_layer(const Finish& finish, const Vec3& point, const Vec3& dir,
+                         const Vec3& normal, const RGB& pigment, double attenuation,
+                         const SurfaceInfo& info, const InteriorStack& media, TraceContext& ctx,
+                         RGB* shadow_cache) const;
+    // Direction and distance to a light (optionally to an offset point of an area light);
+    // POV-Ray's ComputeOneWhiteLightRay.
+    void light_ray(const PreparedLight& pl, const Vec3& point, const Vec3& offset, Vec3& dir,
+                   double& depth) const;
+    double light_attenuation(const PreparedLight& pl, const Vec3& dir, double depth) const;
+    // The light colour after blockers between point and light (TraceShadowRay).
+    RGB shadow_colour(const PreparedLight& pl, const Vec3& point, const Vec3& dir, double depth,
+                      const RGB& colour, const InteriorStack& media, TraceContext& ctx) const;
+    RGB point_shadow(const Vec3& point, const Vec3& dir, double depth, const RGB& colour,
+                     const InteriorStack& media, TraceContext& ctx) const;
+    RGB area_shadow(const PreparedLight& pl, const Vec3& point, const Vec3& centre_dir,
+                    const RGB& colour, const InteriorStack& media, TraceContext& ctx) const;
+
+    const RenderScene& scene_;
+    const Scene& pov_;
+    RenderSettings settings_;
+    CameraRays camera_;
+    std::vector<PreparedLight> lights_;
+    InteriorStack camera_media_;  // media containing the camera location
+    int max_trace_level_ = 5;
+    double adc_bailout_ = 1.0 / 255.0;
+    bool legacy_opacity_ = false;  // #version < 3.7 opacity formula
+};
+
+}  // namespace pov::trace

@@ -1,0 +1,268 @@
+// Light sources and shadows: POV-Ray 3.7's ComputeDiffuseLight, ComputeOneWhiteLightRay,
+// Attenuate_Light, TraceShadowRay and the adaptive area-light recursion (facts section 3).
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <vector>
+
+#include "tracer/render/constants.hpp"
+#include "tracer/render/integrator.hpp"
+#include "tracer/render/optics.hpp"
+
+namespace pov::trace {
+
+namespace {
+
+bool is_black(const RGB& c) {
+    return std::abs(c.r) < kEpsilon && std::abs(c.g) < kEpsilon && std::abs(c.b) < kEpsilon;
+}
+
+}  // namespace
+
+void Integrator::light_ray(const PreparedLight& pl, const Vec3& point, const Vec3& offset,
+                           Vec3& dir, double& depth) const {
+    const Light& l = *pl.light;
+    const Vec3 centre = l.location + offset;
+    const Vec3 v = centre - point;
+    depth = glm::length(v);
+    dir = depth > 0.0 ? v / depth : pl.axis;
+    if (l.parallel) {
+        // Parallel light: constant direction; distance projected on it so shadows end at
+        // the plane through the light.
+        if (l.area) {
+            const Vec3 v1 = glm::normalize(centre - l.point_at);
+            depth *= glm::dot(v1, dir);
+            dir = v1;
+        } else {
+            depth *= -glm::dot(pl.axis, dir);
+            dir = -pl.axis;
+        }
+    }
+}
+
+double Integrator::light_attenuation(const PreparedLight& pl, const Vec3& dir,
+                                     double depth) const {
+    const Light& l = *pl.light;
+    double a = 1.0;
+    if (l.spotlight) {
+        const double cos_theta = depth > 0.0 ? -glm::dot(dir, pl.axis) : glm::dot(dir, pl.axis);
+        a = spotlight_factor(cos_theta, l.tightness, pl.cos_radius, pl.cos_falloff);
+    }
+    if (a > 0.0) a *= light_fade(l, depth);
+    return a;
+}
+
+RGB Integrator::lights_for_layer(const Finish& fin, const Vec3& point, const Vec3& d,
+                                 const Vec3& normal, const RGB& pigment, double attenuation,
+                                 const SurfaceInfo& info, const InteriorStack& media,
+                                 TraceContext& ctx, RGB* shadow_cache) const {
+    RGB out(0.0);
+    for (size_t i = 0; i < lights_.size(); ++i) {
+        const PreparedLight& pl = lights_[i];
+        const Light& l = *pl.light;
+        Vec3 ldir;
+        double depth;
+        light_ray(pl, point, Vec3(0.0), ldir, depth);
+        RGB lc = l.color * light_attenuation(pl, ldir, depth);
+        if (is_black(lc)) continue;  // outside a spotlight cone: no shadow ray either
+
+        bool backside = false;
+        if (!info.flags.double_illuminate) {
+            if (glm::dot(normal, ldir) < kEpsilon) {
+                if (fin.diffuse_back == 0.0) continue;
+                backside = true;
+            }
+        }
+        if (!l.shadowless) {
+            // One shadow test per light and shading point, shared by all layers.
+            if (shadow_cache[i].r < 0.0)
+                shadow_cache[i] = shadow_colour(pl, point, ldir, depth, lc, media, ctx);
+            lc = shadow_cache[i];
+        }
+        if (is_black(lc)) continue;
+
+        const double diffuse = backside ? fin.diffuse_back : fin.diffuse;
+        if (diffuse > 0.0) {
+            const double cos_in = std::abs(glm::dot(normal, ldir));
+            double intensity = fin.brilliance != 1.0 ? std::pow(cos_in, fin.brilliance) : cos_in;
+            intensity *= diffuse * attenuation;
+            out += intensity * pigment * lc;
+        }
+        // Highlights: not for shadowless (fill) lights nor for back-side illumination.
+        if (l.shadowless || backside) continue;
+        const double n_dot_l = glm::dot(normal, ldir);
+        if (fin.phong > 0.0) {
+            const Vec3 r = d - 2.0 * glm::dot(d, normal) * normal;
+            const double c = glm::dot(r, ldir);
+            if (c > 0.0) {
+                const double intensity = (fin.phong_size < 60.0 || c > 0.0008)
+                                             ? fin.phong * std::pow(c, fin.phong_size)
+                                             : 0.0;
+                const RGB cs = fin.metallic > 0.0
+                                   ? lc * metallic_tint(fin.metallic, n_dot_l, pigment)
+                                   : lc;
+                out += intensity * cs;
+            }
+        }
+        if (fin.specular > 0.0) {
+            const Vec3 h = 0.5 * (-d + ldir);
+            const double hl = glm::length(h);
+            if (hl > 0.0) {
+                const double c = glm::dot(h, normal) / hl;
+                if (c > 0.0) {
+                    const double intensity = fin.specular * std::pow(c, 1.0 / fin.roughness);
+                    const RGB cs = fin.metallic > 0.0
+                                       ? lc * metallic_tint(fin.metallic, n_dot_l, pigment)
+                                       : lc;
+                    out += intensity * cs;
+                }
+            }
+        }
+    }
+    return out;
+}
+
+RGB Integrator::shadow_colour(const PreparedLight& pl, const Vec3& point, const Vec3& dir,
+                              double depth, const RGB& colour, const InteriorStack& media,
+                              TraceContext& ctx) const {
+    if (pl.light->area) return area_shadow(pl, point, dir, colour, media, ctx);
+    return point_shadow(point, dir, depth, colour, media, ctx);
+}
+
+RGB Integrator::point_shadow(const Vec3& point, const Vec3& dir, double depth,
+                             const RGB& colour, const InteriorStack& media,
+                             TraceContext& ctx) const {
+    ++ctx.counts->shadow;
+    const double tmax = depth - kShadowTolerance;
+    if (!(tmax > kShadowTolerance)) return colour;
+    struct Blocker {
+        double t;
+        RGB filter;
+        int solid_id;
+        const Interior* interior;
+    };
+    std::array<Blocker, 16> small;
+    std::vector<Blocker> big;
+    size_t count = 0;
+    Ray ray{point, dir};
+    bool blocked = false;
+    scene_.for_each_shadow_hit(ray, kShadowTolerance, tmax, [&](const SurfaceHit& h) {
+        const SurfaceInfo& info = *h.info;
+        const bool leaving = glm::dot(h.normal, dir) > 0.0;
+        const Texture* tex = (leaving && info.interior_texture) ? info.interior_texture
+                                                                : info.texture;
+        // Product over layers of (f C + t); caustics fakes focusing by the view angle.
+        RGB f(1.0);
+        const double caustics = info.interior->caustics;
+        for (const TextureLayer& layer : tex->layers) {
+            const RGBFT c = layer.pigment->eval(h.point);
+            f *= c.filter * c.rgb + RGB(c.transmit);
+            if (caustics != 0.0) {
+                const double dv = std::abs(glm::dot(leaving ? -h.normal : h.normal, dir));
+                f *= 1.0 + std::pow(dv, caustics);
+            }
+        }
+        if (is_black(f)) {
+            blocked = true;  // opaque blocker: the light is gone whatever else is in the way
+            return false;
+        }
+        const Blocker b{h.t, f, h.solid_id, info.interior};
+        if (count < small.size()) small[count] = b;
+        else {
+            if (big.empty()) big.assign(small.begin(), small.end());
+            big.push_back(b);
+        }
+        ++count;
+        return true;
+    });
+    if (blocked) return RGB(0.0);
+    if (count == 0) return colour;
+    Blocker* bs = big.empty() ? small.data() : big.data();
+    // Fade needs the blockers in ray order, with the medium bookkeeping of POV-Ray's
+    // shadow rays (start with the lit ray's media; toggle each blocker's solid).
+    std::sort(bs, bs + count, [](const Blocker& a, const Blocker& b) { return a.t < b.t; });
+    InteriorStack inside = media;
+    RGB c = colour;
+    double prev_t = 0.0;
+    for (size_t i = 0; i < count; ++i) {
+        const Blocker& b = bs[i];
+        c *= b.filter;
+        if (inside.contains(b.solid_id)) {
+            const Interior& in = *b.interior;
+            if (in.fade_power > 0.0) c *= interior_fade(in, b.t - prev_t);
+            inside.remove(b.solid_id);
+        } else {
+            inside.push(b.solid_id, b.interior);
+        }
+        prev_t = b.t;
+    }
+    return c;
+}
+
+RGB Integrator::area_shadow(const PreparedLight& pl, const Vec3& point, const Vec3& centre_dir,
+                            const RGB& colour, const InteriorStack& media,
+                            TraceContext& ctx) const {
+    const Light& l = *pl.light;
+    const AreaLight& al = l.area_light;
+    const int n1 = std::max(1, al.size1), n2 = std::max(1, al.size2);
+    Vec3 axis1 = al.axis1, axis2 = al.axis2;
+    if (al.orient) {
+        // Turn the light to face the point; both axes take axis1's length (square light).
+        const double len = glm::length(axis1);
+        const Vec3 up = std::abs(std::abs(centre_dir.z) - 1.0) < 0.01 ? Vec3(0.0, 1.0, 0.0)
+                                                                      : Vec3(0.0, 0.0, 1.0);
+        axis1 = glm::normalize(glm::cross(centre_dir, up));
+        axis2 = glm::normalize(glm::cross(centre_dir, axis1));
+        axis1 *= len;
+        axis2 *= len;
+    }
+    std::vector<RGB> grid(size_t(n1) * n2, RGB(-1.0));  // -1 = not sampled yet
+
+    auto sample = [&](int u, int v) -> RGB {
+        RGB& cell = grid[size_t(u) * n2 + v];
+        if (cell.r >= 0.0) return cell;
+        double ju = u, jv = v;
+        if (al.jitter) {
+            ju += ctx.rng.next() - 0.5;
+            jv += ctx.rng.next() - 0.5;
+        }
+        Vec3 offset(0.0);
+        if (al.circular) {
+            // Map the square grid onto a disc (POV-Ray's shell mapping).
+            double cu = n1 > 1 ? ju / (n1 - 1) - 0.5 + 0.001 : 0.001;
+            double cv = n2 > 1 ? jv / (n2 - 1) - 0.5 + 0.001 : 0.001;
+            double scale = std::max(std::abs(cu), std::abs(cv)) / std::sqrt(cu * cu + cv * cv);
+            offset = axis1 * (cu * scale) + axis2 * (cv * scale);
+        } else {
+            if (n1 > 1) offset += axis1 * (ju / double(n1 - 1) - 0.5);
+            if (n2 > 1) offset += axis2 * (jv / double(n2 - 1) - 0.5);
+        }
+        Vec3 dir;
+        double depth;
+        light_ray(pl, point, offset, dir, depth);
+        cell = point_shadow(point, dir, depth, colour, media, ctx);
+        return cell;
+    };
+
+    // Corners first; split into quadrants while below the adaptive level or while
+    // neighbouring corners differ by more than 0.1.
+    auto recurse = [&](auto&& self, int u1, int v1, int u2, int v2, int level) -> RGB {
+        RGB s[4] = {sample(u1, v1), sample(u2, v1), sample(u1, v2), sample(u2, v2)};
+        if ((u2 - u1 > 1) || (v2 - v1 > 1)) {
+            if (level < al.adaptive || colour_distance(s[0], s[1]) > 0.1 ||
+                colour_distance(s[1], s[3]) > 0.1 || colour_distance(s[3], s[2]) > 0.1 ||
+                colour_distance(s[2], s[0]) > 0.1) {
+                const int ul = int(std::floor((u1 + u2) / 2.0)), uh = int(std::ceil((u1 + u2) / 2.0));
+                const int vl = int(std::floor((v1 + v2) / 2.0)), vh = int(std::ceil((v1 + v2) / 2.0));
+                s[0] = self(self, u1, v1, ul, vl, level + 1);
+                s[1] = self(self, uh, v1, u2, vl, level + 1);
+                s[2] = self(self, u1, vh, ul, v2, level + 1);
+                s[3] = self(self, uh, vh, u2, v2, level + 1);
+            }
+        }
+        return (s[0] + s[1] + s[2] + s[3]) * 0.25;
+    };
+    return recurse(recurse, 0, 0, n1 - 1, n2 - 1, 0);
+}
+
+}  // namespace pov::trace

@@ -1,0 +1,332 @@
+// The image loop: tiles traced in parallel with oneTBB, then POV-Ray's anti-aliasing
+// (facts section 5). Every sample is a pure function of its image position, and the AA
+// decisions are taken on fixed POV-Ray render blocks (RenderSettings::aa_block_size) from
+// a first pass over all pixel centres, so neither the thread count nor the tile size can
+// change the image.
+#include "tracer/render/renderer.hpp"
+
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/info.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+#include "tracer/render/aa_metric.hpp"
+#include "tracer/render/constants.hpp"
+#include "tracer/render/integrator.hpp"
+
+namespace pov::trace {
+
+namespace {
+
+constexpr uint64_t kAaJitterSalt = 0x6a6974746572ull;  // "jitter"
+
+// Prints "Rendering: NN%" on stderr whenever the finished share of the image grows by 1%.
+class Progress {
+public:
+    Progress(bool on, uint64_t total) : on_(on), total_(std::max<uint64_t>(total, 1)) {}
+    void add(uint64_t units) {
+        if (!on_) return;
+        const uint64_t done = done_.fetch_add(units) + units;
+        const int pct = int(done * 100 / total_);
+        int shown = shown_.load();
+        while (pct > shown) {
+            if (shown_.compare_exchange_weak(shown, pct)) {
+                std::fprintf(stderr, "\rRendering: %3d%%", pct);
+                if (pct >= 100) std::fprintf(stderr, "\n");
+                std::fflush(stderr);
+                break;
+            }
+        }
+    }
+
+private:
+    bool on_;
+    uint64_t total_;
+    std::atomic<uint64_t> done_{0};
+    std::atomic<int> shown_{-1};
+};
+
+struct Tile {
+    int x0, y0, x1, y1;  // half-open
+};
+
+std::vector<Tile> make_tiles(int x0, int y0, int x1, int y1, int size) {
+    size = std::max(1, size);
+    std::vector<Tile> tiles;
+    for (int y = y0; y < y1; y += size)
+        for (int x = x0; x < x1; x += size)
+            tiles.push_back({x, y, std::min(x + size, x1), std::min(y + size, y1)});
+    return tiles;
+}
+
+// A (w+1) x (h+1) grid of colours addressed from (-1, -1): POV-Ray's pixel block with its
+// frame (the row above and the column left of it).
+class FramedGrid {
+public:
+    FramedGrid(int w, int h) : w_(w), h_(h), c_(size_t(w + 1) * (h + 1)) {}
+    TraceColour& at(int x, int y) { return c_[size_t(y + 1) * (w_ + 1) + (x + 1)]; }
+
+private:
+    int w_, h_;
+    std::vector<TraceColour> c_;
+};
+
+TraceColour operator+(const TraceColour& a, const TraceColour& b) {
+    return {a.rgb + b.rgb, a.transmit + b.transmit};
+}
+TraceColour scaled(const TraceColour& a, double s) { return {a.rgb * s, a.transmit * s}; }
+
+class ImageRenderer {
+public:
+    ImageRenderer(const Integrator& integ, const RenderSettings& s, const AaMetric& metric)
+        : integ_(integ), s_(s), metric_(metric), progress_(s.progress, work_units(s)) {}
+
+    void run(Image& img) {
+        if (!s_.antialias) plain(img);
+        else if (s_.aa_method == 2) adaptive_m2(img);
+        else grid_m1(img);
+    }
+
+    RayCounts counts() {
+        RayCounts total;
+        for (const RayCounts& c : counts_) {
+            total.camera += c.camera;
+            total.reflected += c.reflected;
+            total.refracted += c.refracted;
+            total.shadow += c.shadow;
+        }
+        return total;
+    }
+
+private:
+    static uint64_t work_units(const RenderSettings& s) {
+        const uint64_t px = uint64_t(s.width) * uint64_t(s.height);
+        return s.antialias ? 2 * px : px;
+    }
+
+    TraceColour trace(double x, double y) { return integ_.sample(x, y, counts_.local()); }
+
+    // Traces every position of [x0,x1) x [y0,y1) into `out(x, y)` in parallel tiles.
+    template <class Out>
+    void trace_region(int x0, int y0, int x1, int y1, double dx, double dy, Out&& out) {
+        const std::vector<Tile> tiles = make_tiles(x0, y0, x1, y1, s_.tile_size);
+        tbb::parallel_for(size_t(0), tiles.size(), [&](size_t i) {
+            const Tile& t = tiles[i];
+            for (int y = t.y0; y < t.y1; ++y)
+                for (int x = t.x0; x < t.x1; ++x) out(x, y, trace(x + dx, y + dy));
+            progress_.add(uint64_t(t.x1 - t.x0) * uint64_t(t.y1 - t.y0));
+        });
+    }
+
+    void store(Image& img, int x, int y, const TraceColour& c) {
+        const size_t i = size_t(y) * img.width + x;
+        img.color[i] = c.rgb;
+        img.alpha[i] = 1.0 - c.transmit;
+    }
+
+    void plain(Image& img) {
+        trace_region(0, 0, s_.width, s_.height, 0.0, 0.0,
+                     [&](int x, int y, const TraceColour& c) { store(img, x, y, c); });
+    }
+
+    double jitter_scale(double divisor) const {
+        if (!s_.jitter) return 0.0;
+        return std::clamp(s_.jitter_amount, 0.0, 1.0) / divisor;
+    }
+
+    // +AM1: POV-Ray's NonAdaptiveSupersamplingM1, block by block.
+    void grid_m1(Image& img) {
+        const int w = s_.width, h = s_.height, n = std::clamp(s_.aa_depth, 1, 9);
+        const double js = jitter_scale(n);
+        FramedGrid centres(w, h);
+        // Pass 1: every centre, plus the row above and the column left of the image.
+        trace_region(-1, -1, w, h, 0.0, 0.0, [&](int x, int y, const TraceColour& c) {
+            if (x >= 0 || y >= 0) centres.at(x, y) = c;
+        });
+        const int bs = std::max(1, s_.aa_block_size);
+        const std::vector<Tile> blocks = make_tiles(0, 0, w, h, bs);
+        tbb::parallel_for(size_t(0), blocks.size(), [&](size_t bi) {
+            const Tile& b = blocks[bi];
+            const int bw = b.x1 - b.x0, bh = b.y1 - b.y0;
+            FramedGrid px(bw, bh);
+            std::vector<char> done(size_t(bw + 1) * (bh + 1), 0);
+            auto flag = [&](int x, int y) -> char& { return done[size_t(y + 1) * (bw + 1) + (x + 1)]; };
+            for (int y = -1; y < bh; ++y)
+                for (int x = -1; x < bw; ++x) {
+                    if (x < 0 && y < 0) continue;
+                    px.at(x, y) = centres.at(b.x0 + x, b.y0 + y);
+                    // The frame cannot be supersampled from this block: claim it was.
+                    flag(x, y) = (x < 0 || y < 0) ? 1 : 0;
+                }
+            for (int y = 0; y < bh; ++y)
+                for (int x = 0; x < bw; ++x) {
+                    TraceColour& cur = px.at(x, y);
+                    TraceColour& left = px.at(x - 1, y);
+                    TraceColour& top = px.at(x, y - 1);
+                    const bool leftdiff = metric_.differs(left, cur);
+                    const bool topdiff = metric_.differs(top, cur);
+                    const double X = b.x0 + x, Y = b.y0 + y;
+                    if (!flag(x - 1, y) && leftdiff) {
+                        supersample_m1(X - 1.0, Y, n, js, left);
+                        flag(x - 1, y) = 1;
+                    }
+                    if (!flag(x, y - 1) && topdiff) {
+                        supersample_m1(X, Y - 1.0, n, js, top);
+                        flag(x, y - 1) = 1;
+                    }
+                    if (leftdiff || topdiff) {
+                        supersample_m1(X, Y, n, js, cur);
+                        flag(x, y) = 1;
+                    }
+                }
+            for (int y = 0; y < bh; ++y)
+                for (int x = 0; x < bw; ++x) store(img, b.x0 + x, b.y0 + y, px.at(x, y));
+            progress_.add(uint64_t(bw) * uint64_t(bh));
+        });
+    }
+
+    // n x n cell centres (jittered), averaged with the centre sample already in `col`.
+    void supersample_m1(double x, double y, int n, double js, TraceColour& col) {
+        const double step = 1.0 / n;
+        const double range = 0.5 - step * 0.5;
+        for (double yy = -range; yy <= range + kEpsilon; yy += step)
+            for (double xx = -range; xx <= range + kEpsilon; xx += step) {
+                double sx = x + xx, sy = y + yy;
+                if (js > 0.0) {
+                    double rx, ry;
+                    jitter2d(sx, sy, kAaJitterSalt, rx, ry);
+                    sx += rx * js;
+                    sy += ry * js;
+                }
+                col = col + trace(sx, sy);
+            }
+        col = scaled(col, 1.0 / (n * n + 1));
+    }
+
+    // +AM2: POV-Ray's AdaptiveSupersamplingM2: shared pixel corners, recursive
+    // subdivision of each pixel independently.
+    void adaptive_m2(Image& img) {
+        const int w = s_.width, h = s_.height, depth = std::clamp(s_.aa_depth, 1, 9);
+        const int sub = 1 << depth;
+        const double js = jitter_scale(double(sub + 1));
+        FramedGrid corners(w, h);  // corner (x, y) stored at (x - 1, y - 1)
+        trace_region(0, 0, w + 1, h + 1, -0.5, -0.5, [&](int x, int y, const TraceColour& c) {
+            corners.at(x - 1, y - 1) = c;
+        });
+        tbb::enumerable_thread_specific<SubdivisionBuffer> buffers(
+            [sub] { return SubdivisionBuffer(sub + 1); });
+        const std::vector<Tile> tiles = make_tiles(0, 0, w, h, s_.tile_size);
+        tbb::parallel_for(size_t(0), tiles.size(), [&](size_t i) {
+            const Tile& t = tiles[i];
+            SubdivisionBuffer& buf = buffers.local();
+            for (int y = t.y0; y < t.y1; ++y)
+                for (int x = t.x0; x < t.x1; ++x) {
+                    buf.clear();
+                    buf.set(0, 0, corners.at(x - 1, y - 1));
+                    buf.set(0, sub, corners.at(x - 1, y));
+                    buf.set(sub, 0, corners.at(x, y - 1));
+                    buf.set(sub, sub, corners.at(x, y));
+                    TraceColour result;
+                    subdivide(x, y, 0.5, 0, 0, sub, buf, result, depth - 1, js);
+                    store(img, x, y, result);
+                }
+            progress_.add(uint64_t(t.x1 - t.x0) * uint64_t(t.y1 - t.y0));
+        });
+    }
+
+    class SubdivisionBuffer {
+    public:
+        explicit SubdivisionBuffer(int size) : size_(size), c_(size_t(size) * size), stamp_(c_.size(), 0) {}
+        void clear() { ++gen_; }
+        bool sampled(int x, int y) const { return stamp_[idx(x, y)] == gen_; }
+        void set(int x, int y, const TraceColour& c) {
+            c_[idx(x, y)] = c;
+            stamp_[idx(x, y)] = gen_;
+        }
+        const TraceColour& at(int x, int y) const { return c_[idx(x, y)]; }
+
+    private:
+        size_t idx(int x, int y) const { return size_t(x) + size_t(y) * size_; }
+        int size_;
+        std::vector<TraceColour> c_;
+        std::vector<uint32_t> stamp_;
+        uint32_t gen_ = 1;
+    };
+
+    void sample_into(SubdivisionBuffer& buf, int bx, int by, double x, double y, double js) {
+        if (buf.sampled(bx, by)) return;
+        if (js > 0.0) {
+            double rx, ry;
+            jitter2d(x, y, kAaJitterSalt, rx, ry);
+            buf.set(bx, by, trace(x + rx * js, y + ry * js));
+        } else {
+            buf.set(bx, by, trace(x, y));
+        }
+    }
+
+    void subdivide(double x, double y, double d, int bx, int by, int bstep,
+                   SubdivisionBuffer& buf, TraceColour& result, int level, double js) {
+        const TraceColour c00 = buf.at(bx, by), c02 = buf.at(bx, by + bstep);
+        const TraceColour c20 = buf.at(bx + bstep, by), c22 = buf.at(bx + bstep, by + bstep);
+        const int half = bstep / 2;
+        if (level > 0 && (metric_.differs(c00, c02) || metric_.differs(c00, c20) ||
+                          metric_.differs(c00, c22) || metric_.differs(c02, c20) ||
+                          metric_.differs(c02, c22) || metric_.differs(c20, c22))) {
+            sample_into(buf, bx, by + half, x - d, y, js);
+            sample_into(buf, bx + half, by, x, y - d, js);
+            sample_into(buf, bx + bstep, by + half, x + d, y, js);
+            sample_into(buf, bx + half, by + bstep, x, y + d, js);
+            sample_into(buf, bx + half, by + half, x, y, js);
+            const double d2 = d * 0.5;
+            TraceColour r00, r01, r10, r11;
+            subdivide(x - d2, y - d2, d2, bx, by, half, buf, r00, level - 1, js);
+            subdivide(x - d2, y + d2, d2, bx, by + half, half, buf, r01, level - 1, js);
+            subdivide(x + d2, y - d2, d2, bx + half, by, half, buf, r10, level - 1, js);
+            subdivide(x + d2, y + d2, d2, bx + half, by + half, half, buf, r11, level - 1, js);
+            result = scaled(r00 + r01 + r10 + r11, 0.25);
+        } else {
+            result = scaled(c00 + c02 + c20 + c22, 0.25);
+        }
+    }
+
+    const Integrator& integ_;
+    const RenderSettings& s_;
+    const AaMetric& metric_;
+    Progress progress_;
+    tbb::enumerable_thread_specific<RayCounts> counts_;
+};
+
+}  // namespace
+
+RenderResult render(const RenderScene& scene, const RenderSettings& settings) {
+    if (settings.width <= 0 || settings.height <= 0)
+        throw std::invalid_argument("render: image size must be positive");
+    const auto start = std::chrono::steady_clock::now();
+    const Integrator integ(scene, settings);
+    const AaMetric metric(settings, scene.scene().working_gamma());
+
+    RenderResult result;
+    result.threads = settings.threads > 0 ? settings.threads : tbb::info::default_concurrency();
+    Image& img = result.image;
+    img.width = settings.width;
+    img.height = settings.height;
+    img.color.assign(size_t(img.width) * img.height, RGB(0.0));
+    img.alpha.assign(img.color.size(), 1.0);
+
+    ImageRenderer r(integ, settings, metric);
+    tbb::task_arena arena(result.threads);
+    arena.execute([&] { r.run(img); });
+    result.rays = r.counts();
+    result.seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return result;
+}
+
+}  // namespace pov::trace

@@ -1,0 +1,200 @@
+// Tracing and surface shading: POV-Ray 3.7's TraceRay, ComputeLightedTexture,
+// ComputeRefraction and ComputeReflection (facts sections 2-4).
+#include <array>
+#include <cmath>
+
+#include "tracer/render/constants.hpp"
+#include "tracer/render/integrator.hpp"
+#include "tracer/render/optics.hpp"
+
+namespace pov::trace {
+
+Integrator::Integrator(const RenderScene& scene, const RenderSettings& settings)
+    : scene_(scene),
+      pov_(scene.scene()),
+      settings_(settings),
+      camera_(scene.scene().camera, settings.width, settings.height) {
+    max_trace_level_ = pov_.settings.max_trace_level;
+    adc_bailout_ = pov_.settings.adc_bailout;
+    legacy_opacity_ = pov_.version < 3.7;
+    for (const Light& l : pov_.lights) {
+        PreparedLight pl;
+        pl.light = &l;
+        const Vec3 axis = l.point_at - l.location;
+        const double len = glm::length(axis);
+        pl.axis = len > 0.0 ? axis / len : Vec3(0.0, 0.0, 1.0);
+        pl.cos_radius = std::cos(glm::radians(l.radius));
+        pl.cos_falloff = std::cos(glm::radians(l.falloff));
+        lights_.push_back(pl);
+    }
+    camera_media_ = media_at(pov_.camera.location);
+}
+
+InteriorStack Integrator::media_at(const Vec3& p) const {
+    InteriorStack s;
+    for (const auto& c : scene_.containing(p)) s.push(c.solid_id, c.info->interior);
+    return s;
+}
+
+TraceColour Integrator::sky(bool alpha_background) const {
+    // #version >= 3.7: the background acts as a last uniform sky layer; without an alpha
+    // channel its filter and transmit are ignored for the colour. The transmit is still
+    // reported so the caller can form alpha.
+    const RGBFT& bg = pov_.background;
+    TraceColour c;
+    const RGB filtered = bg.filter * bg.rgb + RGB(bg.transmit);
+    c.transmit = glm::min(1.0, std::abs(grey(filtered)));
+    c.rgb = alpha_background ? bg.rgb * bg.opacity() : bg.rgb;
+    return c;
+}
+
+TraceColour Integrator::trace(const Ray& ray, TraceContext& ctx, int level, double weight,
+                              const InteriorStack& media, RayKind kind, bool continued) const {
+    // A ray that runs out of trace levels or weight is black, not background.
+    if (level >= max_trace_level_ || weight < adc_bailout_) return {};
+    if (!continued) ++level;
+    SurfaceHit hit;
+    if (!scene_.closest_hit(ray, kMinIsectDepth, kMaxDistance, kind, hit))
+        return sky(ctx.alpha_background);
+    return shade(ray, hit, ctx, level, weight, media);
+}
+
+TraceColour Integrator::shade(const Ray& ray, const SurfaceHit& hit, TraceContext& ctx,
+                              int level, double weight, const InteriorStack& media) const {
+    const SurfaceInfo& info = *hit.info;
+    const Vec3& d = ray.dir;
+    const Vec3& p = hit.point;
+    // Geometry gives normals pointing out of the solid; shading wants them facing the ray.
+    const bool leaving = glm::dot(hit.normal, d) > 0.0;
+    const Vec3 normal = leaving ? -hit.normal : hit.normal;
+    const Texture* texture =
+        (leaving && info.interior_texture != nullptr) ? info.interior_texture : info.texture;
+
+    TraceColour result;
+    RGB filter(1.0);  // accumulated filter of the layers above (filCol)
+    double trans = 1.0;
+    std::array<LayerReflection, 16> refl_small;
+    std::vector<LayerReflection> refl_big;
+    LayerReflection* refl = refl_small.data();
+    if (texture->layers.size() > refl_small.size()) {
+        refl_big.resize(texture->layers.size());
+        refl = refl_big.data();
+    }
+    std::array<RGB, 16> cache_small;
+    std::vector<RGB> cache_big;
+    RGB* shadow_cache = cache_small.data();
+    if (lights_.size() > cache_small.size()) {
+        cache_big.resize(lights_.size());
+        shadow_cache = cache_big.data();
+    }
+    for (size_t i = 0; i < lights_.size(); ++i) shadow_cache[i] = RGB(-1.0);
+
+    const double cos_incidence = -glm::dot(d, normal);
+    size_t layer_count = 0;
+    for (const TextureLayer& layer : texture->layers) {
+        if (!(trans > adc_bailout_)) break;
+        const Finish& fin = *layer.finish;
+        const RGBFT c = layer.pigment->eval(p);
+
+        // Reflectivity of this layer, kept for after the transmitted ray.
+        LayerReflection& lr = refl[layer_count++];
+        lr.weight = weight * trans;
+        lr.finish = &fin;
+        lr.exponent_inv = fin.reflection.exponent != 0.0 ? 1.0 / fin.reflection.exponent : 1.0;
+        double ior_ratio = 1.0;
+        if (fin.reflection.fresnel) {
+            InteriorStack beyond = media;
+            const double eta = beyond.cross(hit.solid_id, info.interior, hit.entering);
+            ior_ratio = 1.0 / eta;
+        }
+        lr.reflectivity = reflectivity(fin.reflection, cos_incidence, ior_ratio, lr.weight);
+        if (fin.reflection.metallic != 0.0)
+            lr.reflectivity *= metallic_tint(fin.reflection.metallic, cos_incidence, c.rgb);
+
+        // A transparent layer shows less of itself.
+        const double att = legacy_opacity_ ? 1.0 - (c.filter * max3(c.rgb) + c.transmit)
+                                           : c.opacity();
+        RGB local = c.rgb * fin.ambient * pov_.settings.ambient_light * att +
+                    c.rgb * fin.emission * att;
+        if (fin.diffuse != 0.0 || fin.diffuse_back != 0.0 || fin.specular != 0.0 ||
+            fin.phong != 0.0)
+            local += lights_for_layer(fin, p, d, normal, c.rgb, att, info, media, ctx,
+                                      shadow_cache);
+        result.rgb += local * filter;
+
+        filter *= c.filter * c.rgb + RGB(c.transmit);
+        if (fin.conserve_energy)
+            filter *= glm::min(RGB(1.0), RGB(1.0) - lr.reflectivity);
+        trans = glm::min(1.0, std::abs(grey(filter)));
+    }
+
+    // Light through the surface, filtered by all layers.
+    bool tir = false;
+    if (trans > adc_bailout_) {
+        const double w1 = max3(glm::abs(filter));
+        const TraceColour t =
+            refract(ray, hit, normal, ctx, level, weight * w1, media, tir);
+        RGB att(1.0);
+        // Fade only on exit surfaces: the incoming ray travelled inside this interior.
+        if (media.contains(hit.solid_id)) att = interior_fade(*info.interior, hit.t);
+        if (tir) {
+            result.rgb += att * t.rgb;  // total internal reflection is not filtered
+        } else {
+            result.rgb += att * t.rgb * filter;
+            result.transmit = grey(att) * t.transmit * trans;
+        }
+    }
+
+    // Reflections of every layer; after total internal reflection the layers sharing the
+    // top normal (all of them: no normal perturbation yet) are skipped.
+    if (!tir) {
+        for (size_t i = 0; i < layer_count; ++i) {
+            const LayerReflection& lr = refl[i];
+            if (lr.reflectivity == RGB(0.0)) continue;
+            const TraceColour r = reflect(ray, p, normal, ctx, level, lr.weight, media);
+            if (lr.exponent_inv != 1.0)
+                result.rgb += lr.reflectivity * glm::pow(r.rgb, RGB(lr.exponent_inv));
+            else
+                result.rgb += lr.reflectivity * r.rgb;
+        }
+    }
+    return result;
+}
+
+TraceColour Integrator::reflect(const Ray& ray, const Vec3& point, const Vec3& normal,
+                                TraceContext& ctx, int level, double weight,
+                                const InteriorStack& media) const {
+    Ray r;
+    r.origin = point;
+    r.dir = glm::normalize(ray.dir - 2.0 * glm::dot(ray.dir, normal) * normal);
+    ++ctx.counts->reflected;
+    // Reflected rays never see the background's alpha (POV-Ray clears alphaBackground).
+    const bool alpha = ctx.alpha_background;
+    ctx.alpha_background = false;
+    const TraceColour c = trace(r, ctx, level, weight, media, RayKind::Reflected, false);
+    ctx.alpha_background = alpha;
+    return c;
+}
+
+TraceColour Integrator::refract(const Ray& ray, const SurfaceHit& hit, const Vec3& normal,
+                                TraceContext& ctx, int level, double weight,
+                                const InteriorStack& media, bool& tir) const {
+    InteriorStack beyond = media;
+    const double eta = beyond.cross(hit.solid_id, hit.info->interior, hit.entering);
+    Ray r;
+    r.origin = hit.point;
+    ++ctx.counts->refracted;
+    if (std::abs(eta - 1.0) < kEpsilon) {
+        // Same ior on both sides: straight through, without a new trace level.
+        r.dir = ray.dir;
+        return trace(r, ctx, level, weight, beyond, RayKind::Refracted, true);
+    }
+    if (!refract_direction(ray.dir, normal, eta, r.dir)) {
+        tir = true;
+        --ctx.counts->refracted;
+        return reflect(ray, hit.point, normal, ctx, level, weight, media);
+    }
+    return trace(r, ctx, level, weight, beyond, RayKind::Refracted, false);
+}
+
+}  // namespace pov::trace
