@@ -1,7 +1,7 @@
 // compare_images: compares a render with a reference image, for the image tests.
 //
 //   compare_images <ours> <reference> [--min-psnr DB] [--max-fraction F]
-//                  [--tolerance N] [--out-dir DIR]
+//                  [--tolerance N] [--out-dir DIR] [--list N]
 //
 // Both images are read as RGB on the 8-bit scale (0..255; alpha and further channels are
 // ignored). It prints
@@ -11,7 +11,8 @@
 // 0.005), 1 when the images differ more than that (or differ in size), 2 on bad usage or
 // an unreadable file. When the comparison fails and --out-dir is given, it writes
 // ours.png, reference.png and difference.png (|ours - reference| amplified 8 times) there
-// so that a failure can be looked at.
+// so that a failure can be looked at. --list N prints the first N off pixels (x y and
+// both colours) for debugging.
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
@@ -92,7 +93,7 @@ void write_failure_images(const std::string& dir, const Image& ours, const Image
 int usage() {
     std::fprintf(stderr,
                  "usage: compare_images <ours> <reference> [--min-psnr DB] [--max-fraction F]\n"
-                 "                      [--tolerance N] [--out-dir DIR]\n");
+                 "                      [--tolerance N] [--out-dir DIR] [--list N]\n");
     return 2;
 }
 
@@ -100,7 +101,7 @@ int usage() {
 
 int main(int argc, char** argv) {
     std::vector<std::string> files;
-    double min_psnr = 40.0, max_fraction = 0.005, tolerance = 2.0;
+    double min_psnr = 40.0, max_fraction = 0.005, tolerance = 2.0, list = 0.0;
     std::string out_dir;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
@@ -116,6 +117,8 @@ int main(int argc, char** argv) {
             if (!value(max_fraction)) return usage();
         } else if (a == "--tolerance") {
             if (!value(tolerance)) return usage();
+        } else if (a == "--list") {
+            if (!value(list)) return usage();
         } else if (a == "--out-dir") {
             if (i + 1 >= argc) return usage();
             out_dir = argv[++i];
@@ -151,7 +154,15 @@ int main(int argc, char** argv) {
             max_diff = std::max(max_diff, d);
             if (d > tolerance) pixel_off = true;
         }
-        if (pixel_off) ++off;
+        if (pixel_off) {
+            if (off < static_cast<size_t>(list)) {
+                const double* o = &ours.rgb[p * 3];
+                const double* r = &ref.rgb[p * 3];
+                std::printf("off pixel x %zu y %zu: ours %g %g %g, reference %g %g %g\n",
+                            p % ours.width, p / ours.width, o[0], o[1], o[2], r[0], r[1], r[2]);
+            }
+            ++off;
+        }
     }
     const double mse = pixels ? sum_sq / (3.0 * pixels) : 0.0;
     const double psnr = mse > 0.0 ? 10.0 * std::log10(255.0 * 255.0 / mse)
