@@ -1,6 +1,8 @@
 #pragma once
 // Small builders for geometry tests.
+#include <algorithm>
 #include <memory>
+#include <vector>
 
 #include "scene/scene.hpp"
 #include "tracer/geometry/render_scene.hpp"
@@ -25,5 +27,29 @@ inline pov::Object csg(pov::CsgOp op, std::vector<pov::Object> children) {
 }
 
 inline pov::trace::Ray ray(pov::Vec3 o, pov::Vec3 d) { return {o, glm::normalize(d)}; }
+
+}  // namespace geomtest
+
+namespace geomtest {
+
+// Every crossing along the whole line of `r` within (tmin, tmax), sorted by t.
+inline std::vector<pov::trace::SurfaceHit> crossings(const pov::trace::RenderScene& rs, const pov::trace::Ray& r,
+                                                     double tmin = -1e9, double tmax = 1e9) {
+    std::vector<pov::trace::SurfaceHit> out;
+    rs.for_each_shadow_hit(r, tmin, tmax, [&](const pov::trace::SurfaceHit& h) {
+        out.push_back(h);
+        return true;
+    });
+    std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.t < b.t; });
+    return out;
+}
+
+inline std::vector<pov::trace::SurfaceHit> crossings_of(const pov::Object& o, const pov::trace::Ray& r,
+                                                        double tmin = -1e9, double tmax = 1e9) {
+    pov::Scene sc;
+    sc.objects.push_back(o);
+    pov::trace::RenderScene rs(sc);
+    return crossings(rs, r, tmin, tmax);
+}
 
 }  // namespace geomtest
