@@ -23,7 +23,7 @@ void eval_with_derivative(const double* c, int degree, double x, double& f, doub
 }
 
 // The single root in [a, b] given p(a), p(b) of opposite signs.
-double bracketed_root(const double* c, int degree, double a, double b, double fa, double fb) {
+double bracketed_root(const double* c, int degree, double a, double b, double fa, double fb, double tol) {
     constexpr double eps = std::numeric_limits<double>::epsilon();
     // regula falsi start: good when the piece is nearly linear
     double x = a - fa * (b - a) / (fb - fa);
@@ -38,7 +38,7 @@ double bracketed_root(const double* c, int degree, double a, double b, double fa
         double xn = (df != 0.0) ? x - f / df : a;
         if (!(xn > a && xn < b)) xn = 0.5 * (a + b);  // Newton left the bracket: bisect
         const double scale = std::max(std::abs(xn), std::numeric_limits<double>::min());
-        if (std::abs(xn - x) <= 2.0 * eps * scale || (b - a) <= 2.0 * eps * std::max(std::abs(a), std::abs(b)))
+        if (std::abs(xn - x) <= tol * scale || (b - a) <= 2.0 * eps * std::max(std::abs(a), std::abs(b)))
             return xn;
         x = xn;
     }
@@ -66,7 +66,10 @@ int quadratic_roots(const double* c, double lo, double hi, double* roots) {
 
 }  // namespace
 
-int polynomial_roots(const double* c, int degree, double lo, double hi, double* roots) {
+// `tol`: relative step size at which Newton stops. Roots of derivatives only split the
+// interval into monotonic pieces; an error d in a critical point changes p there by
+// O(d^2) only, so they are found to 1e-9 instead of full precision (about half the work).
+static int roots_impl(const double* c, int degree, double lo, double hi, double* roots, double tol) {
     while (degree > 0 && c[degree] == 0.0) --degree;
     if (degree <= 0 || !(lo <= hi)) return 0;
     if (degree == 1) {
@@ -86,7 +89,7 @@ int polynomial_roots(const double* c, int degree, double lo, double hi, double* 
     int np = 0;
     pts[np++] = lo;
     double crit[kMaxPolyDegree];
-    const int nc = polynomial_roots(dc, degree - 1, lo, hi, crit);
+    const int nc = roots_impl(dc, degree - 1, lo, hi, crit, 1e-9);
     for (int i = 0; i < nc; ++i)
         if (crit[i] > pts[np - 1]) pts[np++] = crit[i];
     if (hi > pts[np - 1]) pts[np++] = hi;
@@ -100,11 +103,15 @@ int polynomial_roots(const double* c, int degree, double lo, double hi, double* 
         if (fb == 0.0) {
             if (n == 0 || roots[n - 1] != b) roots[n++] = b;
         } else if (fa != 0.0 && ((fa < 0.0) != (fb < 0.0))) {
-            roots[n++] = bracketed_root(c, degree, a, b, fa, fb);
+            roots[n++] = bracketed_root(c, degree, a, b, fa, fb, tol);
         }
         fa = fb;
     }
     return n;
+}
+
+int polynomial_roots(const double* c, int degree, double lo, double hi, double* roots) {
+    return roots_impl(c, degree, lo, hi, roots, 2.0 * std::numeric_limits<double>::epsilon());
 }
 
 }  // namespace pov::trace

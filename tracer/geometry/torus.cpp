@@ -22,6 +22,19 @@ void torus_hits(const TorusShape& s, const Leaf* leaf, const Vec3& o, const Vec3
     const double h2 = bound * bound - glm::dot(p, p);
     if (!(h2 > 0.0)) return;
     const double h = std::sqrt(h2) * (1.0 + 1e-9) + 1e-12 * bound;
+    double lo = -h, hi = h;
+    // the torus also lies in the slab |y| <= r: most rays near a torus miss it there
+    const double ymargin = s.r * (1.0 + 1e-9);
+    if (u.y == 0.0) {
+        if (std::abs(p.y) > ymargin) return;
+    } else {
+        double s0 = (-ymargin - p.y) / u.y, s1 = (ymargin - p.y) / u.y;
+        if (s0 > s1) std::swap(s0, s1);
+        const double m = 1e-9 * bound;
+        lo = std::max(lo, s0 - m);
+        hi = std::min(hi, s1 + m);
+        if (!(lo < hi)) return;
+    }
 
     const double R2 = s.R * s.R;
     const double beta = 2.0 * glm::dot(p, u);
@@ -35,7 +48,7 @@ void torus_hits(const TorusShape& s, const Leaf* leaf, const Vec3& o, const Vec3
         1.0,
     };
     double roots[4];
-    const int n = polynomial_roots(c, 4, -h, h, roots);
+    const int n = polynomial_roots(c, 4, lo, hi, roots);
     for (int i = 0; i + 1 < n; ++i) {
         const double mid = 0.5 * (roots[i] + roots[i + 1]);
         if (!(poly_eval(c, 4, mid) < 0.0)) continue;
