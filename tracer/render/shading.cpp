@@ -48,6 +48,18 @@ TraceColour Integrator::sky(bool alpha_background) const {
     return c;
 }
 
+double Integrator::fresnel_ior_ratio(const SurfaceHit& hit, const SurfaceInfo& info,
+                                     const InteriorStack& media) const {
+    // POV-Ray's ComputeRelativeIOR, kept for pixel compatibility: leaving a solid while
+    // other media are on the list gives ior(innermost) / ior(this solid), i.e. exactly 1
+    // when this solid is the innermost (no Fresnel reflection from glass into the water
+    // around it). Everywhere else it is ior beyond / ior here.
+    if (!hit.entering && media.contains(hit.solid_id) && media.size() > 1)
+        return media.current_ior() / ior_of(info.interior);
+    InteriorStack beyond = media;
+    return 1.0 / beyond.cross(hit.solid_id, info.interior, hit.entering);
+}
+
 TraceColour Integrator::trace(const Ray& ray, TraceContext& ctx, int level, double weight,
                               const InteriorStack& media, RayKind kind, bool continued) const {
     // A ray that runs out of trace levels or weight is black, not background.
@@ -102,11 +114,7 @@ TraceColour Integrator::shade(const Ray& ray, const SurfaceHit& hit, TraceContex
         lr.finish = &fin;
         lr.exponent_inv = fin.reflection.exponent != 0.0 ? 1.0 / fin.reflection.exponent : 1.0;
         double ior_ratio = 1.0;
-        if (fin.reflection.fresnel) {
-            InteriorStack beyond = media;
-            const double eta = beyond.cross(hit.solid_id, info.interior, hit.entering);
-            ior_ratio = 1.0 / eta;
-        }
+        if (fin.reflection.fresnel) ior_ratio = fresnel_ior_ratio(hit, info, media);
         lr.reflectivity = reflectivity(fin.reflection, cos_incidence, ior_ratio, lr.weight);
         if (fin.reflection.metallic != 0.0)
             lr.reflectivity *= metallic_tint(fin.reflection.metallic, cos_incidence, c.rgb);
