@@ -216,7 +216,16 @@ RGB Integrator::area_shadow(const PreparedLight& pl, const Vec3& point, const Ve
         axis1 *= len;
         axis2 *= len;
     }
-    std::vector<RGB> grid(size_t(n1) * n2, RGB(-1.0));  // -1 = not sampled yet
+    // Samples already taken, -1 = not yet (corners are shared between quadrants).
+    std::array<RGB, 100> grid_small;
+    std::vector<RGB> grid_big;
+    RGB* grid = grid_small.data();
+    const size_t cells = size_t(n1) * size_t(n2);
+    if (cells > grid_small.size()) {
+        grid_big.resize(cells);
+        grid = grid_big.data();
+    }
+    std::fill(grid, grid + cells, RGB(-1.0));
 
     auto sample = [&](int u, int v) -> RGB {
         RGB& cell = grid[size_t(u) * n2 + v];

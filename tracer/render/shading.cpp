@@ -191,17 +191,18 @@ TraceColour Integrator::refract(const Ray& ray, const SurfaceHit& hit, const Vec
     const double eta = beyond.cross(hit.solid_id, hit.info->interior, hit.entering);
     Ray r;
     r.origin = hit.point;
-    ++ctx.counts->refracted;
     if (std::abs(eta - 1.0) < kEpsilon) {
         // Same ior on both sides: straight through, without a new trace level.
         r.dir = ray.dir;
+        ++ctx.counts->refracted;
         return trace(r, ctx, level, weight, beyond, RayKind::Refracted, true);
     }
     if (!refract_direction(ray.dir, normal, eta, r.dir)) {
+        // Total internal reflection: traced with the media of the incoming ray.
         tir = true;
-        --ctx.counts->refracted;
         return reflect(ray, hit.point, normal, ctx, level, weight, media);
     }
+    ++ctx.counts->refracted;
     return trace(r, ctx, level, weight, beyond, RayKind::Refracted, false);
 }
 
