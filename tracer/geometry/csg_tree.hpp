@@ -31,6 +31,15 @@ struct Leaf {
     const SurfaceInfo* info_for(int part) const;
 };
 
+// Operators. Semantics that differ from POV-Ray on purpose (documented simplifications):
+//  - A union nested inside another CSG contributes the union of its children's volumes, so
+//    surfaces of one child inside another child are dropped (POV-Ray keeps them as extra
+//    crossings). A top-level union is split into separate solids first, which keeps them.
+//  - inverse complements the volume and flips every surface normal (POV-Ray's De Morgan
+//    morph gives the same volume); thin surfaces (sheets) are unchanged by inverse.
+//  - difference {A B C} = A * !B * !C.
+//  - bounded_by acts only on top-level solids (a cull of the whole solid); on objects nested
+//    in CSG it is ignored, since a correct bound never changes the image.
 enum class NodeKind { Leaf, Union, Merge, Intersection, Difference };
 
 struct Node {

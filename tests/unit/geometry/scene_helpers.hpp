@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "scene/scene.hpp"
+#include "tracer/geometry/aabb.hpp"
 #include "tracer/geometry/render_scene.hpp"
 
 namespace geomtest {
