@@ -48,16 +48,28 @@ TraceColour Integrator::sky(bool alpha_background) const {
     return c;
 }
 
+namespace {
+
+// Whether a crossing enters its solid. A surface-only crossing (triangle, disc, open mesh)
+// bounds no volume; POV-Ray still toggles such an object's interior on the ray's list, so
+// its first crossing enters and the next one leaves.
+bool enters(const SurfaceHit& hit, const InteriorStack& media) {
+    return hit.surface_only ? !media.contains(hit.solid_id) : hit.entering;
+}
+
+}  // namespace
+
 double Integrator::fresnel_ior_ratio(const SurfaceHit& hit, const SurfaceInfo& info,
                                      const InteriorStack& media) const {
     // POV-Ray's ComputeRelativeIOR, kept for pixel compatibility: leaving a solid while
     // other media are on the list gives ior(innermost) / ior(this solid), i.e. exactly 1
     // when this solid is the innermost (no Fresnel reflection from glass into the water
     // around it). Everywhere else it is ior beyond / ior here.
-    if (!hit.entering && media.contains(hit.solid_id) && media.size() > 1)
+    const bool entering = enters(hit, media);
+    if (!entering && media.contains(hit.solid_id) && media.size() > 1)
         return media.current_ior() / ior_of(info.interior);
     InteriorStack beyond = media;
-    return 1.0 / beyond.cross(hit.solid_id, info.interior, hit.entering);
+    return 1.0 / beyond.cross(hit.solid_id, info.interior, entering);
 }
 
 TraceColour Integrator::trace(const Ray& ray, TraceContext& ctx, int level, double weight,
@@ -188,7 +200,7 @@ TraceColour Integrator::refract(const Ray& ray, const SurfaceHit& hit, const Vec
                                 TraceContext& ctx, int level, double weight,
                                 const InteriorStack& media, bool& tir) const {
     InteriorStack beyond = media;
-    const double eta = beyond.cross(hit.solid_id, hit.info->interior, hit.entering);
+    const double eta = beyond.cross(hit.solid_id, hit.info->interior, enters(hit, media));
     Ray r;
     r.origin = hit.point;
     if (std::abs(eta - 1.0) < kEpsilon) {
