@@ -36,7 +36,8 @@ struct CameraSpec {
     bool has_angle = false;
     double angle = 0.0;  // horizontal field of view, degrees
     bool has_look_at = false;
-    Vec3 look_at{0.0};
+    Vec3 look_at{0.0, 0.0, 1.0};  // POV-Ray's default look_at (used by orthographic sizing)
+    bool has_up = false, has_right = false;  // written in the file (orthographic sizing)
     Transform transform;  // transforms written in the camera block, in order
     double aperture = 0.0;
     int blur_samples_min = 0, blur_samples_max = 0;

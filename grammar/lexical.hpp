@@ -1,0 +1,74 @@
+#pragma once
+// PEGTL lexical grammar of the POV-Ray scene language: whitespace, nested block
+// comments, line comments, numbers, strings, keywords, identifiers, punctuation and
+// `#` directive words. The parser tokenises a whole file with `file` and replays the
+// tokens (POV-Ray's language is token based: macros replay tokens).
+#include <tao/pegtl.hpp>
+
+#include "grammar/keywords.hpp"
+
+namespace pov::grammar {
+
+namespace pegtl = tao::pegtl;
+using namespace pegtl;
+
+// ---- whitespace and comments -------------------------------------------------
+struct line_comment : seq<two<'/'>, until<eolf>> {};
+struct block_comment;
+struct block_comment_body : until<string<'*', '/'>, sor<block_comment, any>> {};
+// Block comments nest, as in POV-Ray.
+struct block_comment : if_must<string<'/', '*'>, block_comment_body> {};
+struct skip : sor<plus<space>, line_comment, block_comment> {};
+struct skips : star<skip> {};
+
+// ---- numbers: 1  1.  1.5  .5  1e-3  2.5E+4 ----------------------------------
+struct exponent : seq<one<'e', 'E'>, opt<one<'+', '-'>>, plus<digit>> {};
+struct number_int_first : seq<plus<digit>, opt<one<'.'>, star<digit>>, opt<exponent>> {};
+struct number_dot_first : seq<one<'.'>, plus<digit>, opt<exponent>> {};
+struct number : sor<number_int_first, number_dot_first> {};
+
+// ---- strings: "text" with backslash escapes (POV-Ray lets them span lines) -----
+struct string_escape : seq<one<'\\'>, any> {};
+struct string_char : sor<string_escape, not_one<'"', '\\'>> {};
+struct string_body : until<one<'"'>, string_char> {};
+struct string_literal : if_must<one<'"'>, string_body> {};
+
+// ---- words -------------------------------------------------------------------
+#define POVTRACE_KEYWORD_RULE(name) TAO_PEGTL_KEYWORD(#name),
+// `keyword<...>` only matches whole words, so `spheres` is an identifier.
+struct keyword : sor<POVTRACE_KEYWORDS(POVTRACE_KEYWORD_RULE) failure> {};
+#undef POVTRACE_KEYWORD_RULE
+struct identifier : pegtl::identifier {};
+
+// `#declare`, `#   debug`: the word after '#' (blanks allowed) names the directive.
+struct directive_word : pegtl::identifier {};
+struct directive : if_must<one<'#'>, star<blank>, directive_word> {};
+
+// ---- punctuation ---------------------------------------------------------------
+struct punct_two : sor<string<'<', '='>, string<'>', '='>, string<'!', '='>> {};
+struct punct_one : one<'{', '}', '(', ')', '[', ']', '<', '>', '=', '!', ',', ';', '?', ':', '+', '-',
+                       '*', '/', '&', '|', '.'> {};
+struct punctuation : sor<punct_two, punct_one> {};
+
+struct token : sor<directive, number, string_literal, keyword, identifier, punctuation> {};
+struct end_of_file : eof {};
+// A whole source file. Anything that is not a token is reported where it starts.
+struct file : seq<skips, star<token, skips>, must<end_of_file>> {};
+
+// ---- error messages (raised by must<> / if_must<>) ---------------------------
+template <typename Rule>
+inline constexpr const char* error_message = nullptr;
+template <> inline constexpr auto error_message<block_comment_body> = "unterminated block comment (missing */)";
+template <> inline constexpr auto error_message<string_body> = "unterminated string (missing closing \")";
+template <> inline constexpr auto error_message<directive_word> = "expected a directive name after '#'";
+template <> inline constexpr auto error_message<end_of_file> = "unexpected character";
+template <> inline constexpr auto error_message<star<blank>> = "expected a directive name after '#'";
+
+struct errors {
+    template <typename Rule>
+    static constexpr auto message = error_message<Rule>;
+};
+template <typename Rule>
+using control = must_if<errors>::control<Rule>;
+
+}  // namespace pov::grammar

@@ -1,0 +1,212 @@
+// Runs the PEGTL lexical grammar over a file and collects tokens.
+#include <cstdlib>
+#include <unordered_map>
+
+#include "grammar/lexical.hpp"
+#include "parser/token.hpp"
+
+namespace pov::parse {
+
+namespace {
+#define POVTRACE_KW_NAME(name) #name,
+const char* const kKeywordNames[] = {"", POVTRACE_KEYWORDS(POVTRACE_KW_NAME) ""};
+#undef POVTRACE_KW_NAME
+
+const std::unordered_map<std::string, Kw>& keyword_table() {
+    static const std::unordered_map<std::string, Kw> table = [] {
+        std::unordered_map<std::string, Kw> t;
+        for (int i = 1; i < static_cast<int>(Kw::count); ++i) t.emplace(kKeywordNames[i], static_cast<Kw>(i));
+        return t;
+    }();
+    return table;
+}
+
+bool is_directive_word(Kw k) {
+    switch (k) {
+        case Kw::k_declare: case Kw::k_local: case Kw::k_undef: case Kw::k_if: case Kw::k_ifdef:
+        case Kw::k_ifndef: case Kw::k_elseif: case Kw::k_else: case Kw::k_end: case Kw::k_switch:
+        case Kw::k_case: case Kw::k_range: case Kw::k_break: case Kw::k_while: case Kw::k_for:
+        case Kw::k_macro: case Kw::k_include: case Kw::k_version: case Kw::k_default: case Kw::k_debug:
+        case Kw::k_warning: case Kw::k_error: case Kw::k_fopen: case Kw::k_fclose: case Kw::k_read:
+        case Kw::k_write: case Kw::k_statistics: case Kw::k_render:
+            return true;
+        default:
+            return false;
+    }
+}
+
+struct LexState {
+    SourceFile* file;
+};
+
+template <typename Input>
+Token make_token(const Input& in, LexState& st, TokKind kind) {
+    Token t;
+    t.kind = kind;
+    t.file = st.file;
+    const auto pos = in.position();
+    t.line = static_cast<int>(pos.line);
+    t.column = static_cast<int>(pos.column);
+    return t;
+}
+
+std::string decode_escapes(const std::string& raw) {
+    std::string out;
+    out.reserve(raw.size());
+    for (std::size_t i = 0; i < raw.size(); ++i) {
+        if (raw[i] != '\\' || i + 1 >= raw.size()) {
+            out += raw[i];
+            continue;
+        }
+        const char c = raw[++i];
+        switch (c) {
+            case 'n': out += '\n'; break;
+            case 't': out += '\t'; break;
+            case 'r': out += '\r'; break;
+            case 'a': out += '\a'; break;
+            case 'b': out += '\b'; break;
+            case 'f': out += '\f'; break;
+            case 'v': out += '\v'; break;
+            case '0': out += '\0'; break;
+            default: out += c; break;  // \\ \" \' and anything else: the character itself
+        }
+    }
+    return out;
+}
+
+template <typename Rule>
+struct action : tao::pegtl::nothing<Rule> {};
+
+template <>
+struct action<grammar::number> {
+    template <typename Input>
+    static void apply(const Input& in, LexState& st) {
+        Token t = make_token(in, st, TokKind::Number);
+        t.number = std::strtod(in.string().c_str(), nullptr);
+        st.file->tokens.push_back(std::move(t));
+    }
+};
+
+template <>
+struct action<grammar::string_literal> {
+    template <typename Input>
+    static void apply(const Input& in, LexState& st) {
+        Token t = make_token(in, st, TokKind::String);
+        const std::string s = in.string();
+        t.text = decode_escapes(s.substr(1, s.size() - 2));
+        st.file->tokens.push_back(std::move(t));
+    }
+};
+
+template <>
+struct action<grammar::keyword> {
+    template <typename Input>
+    static void apply(const Input& in, LexState& st) {
+        Token t = make_token(in, st, TokKind::Keyword);
+        t.text = in.string();
+        t.kw = keyword_from_text(t.text);
+        st.file->tokens.push_back(std::move(t));
+    }
+};
+
+template <>
+struct action<grammar::identifier> {
+    template <typename Input>
+    static void apply(const Input& in, LexState& st) {
+        Token t = make_token(in, st, TokKind::Ident);
+        t.text = in.string();
+        st.file->tokens.push_back(std::move(t));
+    }
+};
+
+template <>
+struct action<grammar::directive> {
+    template <typename Input>
+    static void apply(const Input& in, LexState& st) {
+        Token t = make_token(in, st, TokKind::Directive);
+        std::string s = in.string();
+        std::size_t p = 1;
+        while (p < s.size() && (s[p] == ' ' || s[p] == '\t')) ++p;
+        t.text = s.substr(p);
+        t.kw = keyword_from_text(t.text);
+        if (!is_directive_word(t.kw))
+            throw SceneError(loc_of(t), "unknown directive '#" + t.text + "'", source_line_of(t));
+        st.file->tokens.push_back(std::move(t));
+    }
+};
+
+template <>
+struct action<grammar::punctuation> {
+    template <typename Input>
+    static void apply(const Input& in, LexState& st) {
+        Token t = make_token(in, st, TokKind::Punct);
+        const std::string s = in.string();
+        t.op = s[0];
+        if (s.size() == 2) t.op = s[0] == '<' ? 'l' : s[0] == '>' ? 'g' : 'n';
+        st.file->tokens.push_back(std::move(t));
+    }
+};
+
+}  // namespace
+
+const char* keyword_name(Kw k) {
+    const auto i = static_cast<std::size_t>(k);
+    return i < static_cast<std::size_t>(Kw::count) ? kKeywordNames[i] : "";
+}
+
+Kw keyword_from_text(const std::string& text) {
+    const auto& t = keyword_table();
+    const auto it = t.find(text);
+    return it == t.end() ? Kw::none : it->second;
+}
+
+std::string SourceFile::line_text(int line) const {
+    if (line < 1 || static_cast<std::size_t>(line) > line_starts.size()) return {};
+    const std::size_t b = line_starts[static_cast<std::size_t>(line - 1)];
+    std::size_t e = text.find('\n', b);
+    if (e == std::string::npos) e = text.size();
+    if (e > b && text[e - 1] == '\r') --e;
+    return text.substr(b, e - b);
+}
+
+SourceLoc loc_of(const Token& t) {
+    return SourceLoc{t.file ? t.file->name : std::string(), t.line, t.column};
+}
+
+std::string source_line_of(const Token& t) { return t.file ? t.file->line_text(t.line) : std::string(); }
+
+std::shared_ptr<SourceFile> tokenize(std::string name, std::string dir, std::string text) {
+    auto file = std::make_shared<SourceFile>();
+    file->name = std::move(name);
+    file->dir = std::move(dir);
+    file->text = std::move(text);
+    file->line_starts.push_back(0);
+    for (std::size_t i = 0; i < file->text.size(); ++i)
+        if (file->text[i] == '\n') file->line_starts.push_back(i + 1);
+    LexState st{file.get()};
+    tao::pegtl::memory_input<> in(file->text.data(), file->text.size(), file->name);
+    try {
+        tao::pegtl::parse<grammar::file, action, grammar::control>(in, st);
+    } catch (const tao::pegtl::parse_error& e) {
+        const auto& pos = e.positions().front();
+        Token t;
+        t.file = file.get();
+        t.line = static_cast<int>(pos.line);
+        t.column = static_cast<int>(pos.column);
+        std::string msg(e.message());
+        if (msg == "unexpected character" && pos.byte < file->text.size()) {
+            const unsigned char c = static_cast<unsigned char>(file->text[pos.byte]);
+            msg += c >= 32 && c < 127 ? std::string(" '") + static_cast<char>(c) + "'" : " (byte " + std::to_string(c) + ")";
+        }
+        throw SceneError(loc_of(t), msg, source_line_of(t));
+    }
+    Token end;
+    end.kind = TokKind::End;
+    end.file = file.get();
+    end.line = static_cast<int>(file->line_starts.size());
+    end.column = static_cast<int>(file->text.size() - file->line_starts.back()) + 1;
+    file->tokens.push_back(std::move(end));
+    return file;
+}
+
+}  // namespace pov::parse

@@ -1,0 +1,76 @@
+// load_scene / load_scene_from_string and the search for POV-Ray's include folder.
+#include "parser/load_scene.hpp"
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "parser/parser.hpp"
+
+namespace pov::parse {
+
+namespace fs = std::filesystem;
+
+namespace {
+void add_unique(std::vector<std::string>& v, const std::string& d) {
+    std::error_code ec;
+    if (d.empty() || !fs::is_directory(d, ec)) return;
+    for (const auto& e : v)
+        if (e == d) return;
+    v.push_back(d);
+}
+
+// Library_Path=... lines of a povray.ini (quotes optional).
+void read_ini(const std::string& path, std::vector<std::string>& out) {
+    std::ifstream in(path);
+    std::string line;
+    while (std::getline(in, line)) {
+        const auto start = line.find_first_not_of(" \t");
+        if (start == std::string::npos || line[start] == ';') continue;
+        const std::string key = "library_path";
+        std::string lower = line.substr(start, key.size());
+        for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+        if (lower != key) continue;
+        auto eq = line.find('=', start);
+        if (eq == std::string::npos) continue;
+        std::string v = line.substr(eq + 1);
+        while (!v.empty() && (v.back() == '\r' || v.back() == ' ' || v.back() == '\t')) v.pop_back();
+        const auto b = v.find_first_not_of(" \t");
+        v = b == std::string::npos ? "" : v.substr(b);
+        if (v.size() >= 2 && v.front() == '"' && v.back() == '"') v = v.substr(1, v.size() - 2);
+        add_unique(out, v);
+    }
+}
+
+Scene run_parser(std::shared_ptr<SourceFile> file, const ParseOptions& options) {
+    Parser p(options);
+    return p.run(std::move(file));
+}
+}  // namespace
+
+std::vector<std::string> default_library_paths() {
+    std::vector<std::string> out;
+    if (const char* ini = std::getenv("POVINI")) read_ini(ini, out);
+    if (const char* home = std::getenv("HOME")) read_ini(std::string(home) + "/.povray/3.7/povray.ini", out);
+    read_ini("/etc/povray/3.7/povray.ini", out);
+    read_ini("/usr/local/etc/povray/3.7/povray.ini", out);
+    add_unique(out, "/usr/share/povray-3.7/include");
+    add_unique(out, "/usr/local/share/povray-3.7/include");
+    return out;
+}
+
+Scene load_scene(const std::string& path, const ParseOptions& options) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw SceneError(SourceLoc{path, 0, 0}, "cannot open scene file");
+    std::stringstream ss;
+    ss << in.rdbuf();
+    const std::string dir = fs::path(path).parent_path().string();
+    return run_parser(tokenize(path, dir, ss.str()), options);
+}
+
+Scene load_scene_from_string(const std::string& text, const std::string& name, const ParseOptions& options) {
+    return run_parser(tokenize(name, "", text), options);
+}
+
+}  // namespace pov::parse

@@ -1,0 +1,31 @@
+#pragma once
+// Public entry points of the scene-language interpreter.
+#include <functional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "scene/scene.hpp"
+
+namespace pov::parse {
+
+struct ParseOptions {
+    std::vector<std::string> library_paths;                    // +L dirs, searched after the scene's folder
+    std::vector<std::pair<std::string, std::string>> declares;  // Declare=Name=Value (float text, or a string)
+    double clock = 0.0;                                         // +K
+    int image_width = 800, image_height = 600;                  // for image_width/image_height
+    std::function<void(const std::string&)> message_sink;       // #debug/#warning text and warnings; default: stderr
+    bool use_default_library = true;                            // append POV-Ray's installed include dir
+};
+
+// Throws pov::SceneError (file:line:column + source line) on any error.
+pov::Scene load_scene(const std::string& path, const ParseOptions& options);
+pov::Scene load_scene_from_string(const std::string& text, const std::string& name, const ParseOptions& options);
+
+// POV-Ray's standard include folder(s), found at run time: Library_Path lines of the
+// povray.ini named by $POVINI, ~/.povray/3.7/povray.ini, /etc/povray/3.7/povray.ini,
+// /usr/local/etc/povray/3.7/povray.ini, then /usr/share/povray-3.7/include and
+// /usr/local/share/povray-3.7/include when they exist.
+std::vector<std::string> default_library_paths();
+
+}  // namespace pov::parse

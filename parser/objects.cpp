@@ -1,0 +1,661 @@
+// Shapes, CSG, object modifiers, meshes and light sources.
+#include <array>
+#include <unordered_map>
+
+#include "parser/parser.hpp"
+
+namespace pov::parse {
+
+namespace {
+using TexCache = std::unordered_map<const Texture*, std::shared_ptr<const Texture>>;
+
+bool texture_needs_transform(const Texture& t) {
+    for (const auto& l : t.layers)
+        if ((l.pigment && l.pigment->kind != PatternKind::Solid) || l.normal) return true;
+    return false;
+}
+
+void transform_texture(std::shared_ptr<const Texture>& tex, const Transform& t, TexCache& cache) {
+    if (!tex || !texture_needs_transform(*tex)) return;
+    auto it = cache.find(tex.get());
+    if (it != cache.end()) {
+        tex = it->second;
+        return;
+    }
+    auto copy = std::make_shared<Texture>(*tex);
+    for (auto& l : copy->layers) {
+        if (l.pigment && l.pigment->kind != PatternKind::Solid) {
+            auto p = std::make_shared<Pigment>(*l.pigment);
+            p->transform = p->transform.then(t);
+            l.pigment = p;
+        }
+        if (l.normal) {
+            auto n = std::make_shared<NormalPerturbation>(*l.normal);
+            n->transform = n->transform.then(t);
+            l.normal = n;
+        }
+    }
+    cache[tex.get()] = copy;
+    tex = copy;
+}
+
+// Textures are kept in world space; an object's transform carries the textures of
+// the object and of all its CSG children along (POV-Ray's Transform_Object).
+void transform_object_textures(Object& o, const Transform& t, TexCache& cache) {
+    transform_texture(o.texture, t, cache);
+    transform_texture(o.interior_texture, t, cache);
+    if (auto* m = std::get_if<Mesh>(&o.geometry)) {
+        bool any = false;
+        for (const auto& tx : m->data->textures) any = any || (tx && texture_needs_transform(*tx));
+        if (any) {
+            auto d = std::make_shared<MeshData>(*m->data);
+            for (auto& tx : d->textures) transform_texture(tx, t, cache);
+            m->data = d;
+        }
+    }
+    if (auto* c = std::get_if<Csg>(&o.geometry))
+        for (auto& child : c->children) transform_object_textures(child, t, cache);
+}
+
+void transform_light(Light& l, const Transform& t) {
+    l.location = t.point(l.location);
+    l.point_at = t.point(l.point_at);
+    l.area_light.axis1 = t.vector(l.area_light.axis1);
+    l.area_light.axis2 = t.vector(l.area_light.axis2);
+}
+
+std::shared_ptr<const Texture> layer_on_top(const std::shared_ptr<const Texture>& below,
+                                            const std::shared_ptr<const Texture>& above) {
+    if (!below) return above;
+    auto t = std::make_shared<Texture>(*above);
+    t->layers.insert(t->layers.end(), below->layers.begin(), below->layers.end());
+    return t;
+}
+}  // namespace
+
+void Parser::apply_transform(ObjectVal& ov, const Transform& t) {
+    ov.obj.transform = ov.obj.transform.then(t);
+    TexCache cache;
+    transform_object_textures(ov.obj, t, cache);
+    for (auto& l : ov.lights) transform_light(l, t);
+}
+
+bool Parser::is_object_keyword(Kw k) const {
+    switch (k) {
+        case Kw::k_sphere: case Kw::k_box: case Kw::k_cylinder: case Kw::k_cone: case Kw::k_plane: case Kw::k_torus:
+        case Kw::k_disc: case Kw::k_triangle: case Kw::k_smooth_triangle: case Kw::k_mesh: case Kw::k_mesh2:
+        case Kw::k_polygon: case Kw::k_union: case Kw::k_merge: case Kw::k_intersection: case Kw::k_difference:
+        case Kw::k_object: case Kw::k_light_source:
+        // recognised so that they are reported as not supported, at their location
+        case Kw::k_blob: case Kw::k_lathe: case Kw::k_sor: case Kw::k_prism: case Kw::k_text: case Kw::k_height_field:
+        case Kw::k_superellipsoid: case Kw::k_julia_fractal: case Kw::k_isosurface: case Kw::k_parametric:
+        case Kw::k_bicubic_patch: case Kw::k_sphere_sweep: case Kw::k_quadric: case Kw::k_cubic: case Kw::k_quartic:
+        case Kw::k_poly: case Kw::k_polynomial: case Kw::k_light_group:
+            return true;
+        default: return false;
+    }
+}
+
+void Parser::set_object_pigment(Object& o, const Token& t) {
+    auto tex = std::make_shared<Texture>(o.texture ? *o.texture : *default_texture_);
+    tex->layers.front().pigment = parse_pigment_block(*tex->layers.front().pigment);
+    (void)t;
+    o.texture = tex;
+}
+
+void Parser::set_object_finish(Object& o, const Token& t) {
+    auto tex = std::make_shared<Texture>(o.texture ? *o.texture : *default_texture_);
+    tex->layers.front().finish = parse_finish_block(*tex->layers.front().finish);
+    (void)t;
+    o.texture = tex;
+}
+
+void Parser::set_object_normal(Object& o, const Token& t) {
+    auto tex = std::make_shared<Texture>(o.texture ? *o.texture : *default_texture_);
+    tex->layers.front().normal = parse_normal_block(tex->layers.front().normal.get());
+    (void)t;
+    o.texture = tex;
+}
+
+std::shared_ptr<const ObjectVal> Parser::parse_object(const Token& kw) {
+    DepthGuard guard(*this, kw);
+    if (kw.is(Kw::k_light_source)) return parse_light(kw);
+    ObjectVal ov;
+    ov.obj.where = loc_of(kw);
+    switch (kw.kw) {
+        case Kw::k_sphere: case Kw::k_box: case Kw::k_cylinder: case Kw::k_cone: case Kw::k_plane:
+        case Kw::k_torus: case Kw::k_disc: case Kw::k_triangle: case Kw::k_smooth_triangle: case Kw::k_polygon:
+        case Kw::k_mesh: case Kw::k_mesh2: case Kw::k_union: case Kw::k_merge: case Kw::k_intersection:
+        case Kw::k_difference: case Kw::k_object:
+            break;
+        default: error(kw, kw.text + " is not supported yet");
+    }
+    expect('{', ("after " + kw.text).c_str());
+    switch (kw.kw) {
+        case Kw::k_sphere: {
+            Sphere s;
+            s.center = parse_vector3();
+            optional_comma();
+            s.radius = parse_float();
+            ov.obj.geometry = s;
+            break;
+        }
+        case Kw::k_box: {
+            Box b;
+            b.corner1 = parse_vector3();
+            optional_comma();
+            b.corner2 = parse_vector3();
+            ov.obj.geometry = b;
+            break;
+        }
+        case Kw::k_cylinder: {
+            Cylinder c;
+            c.base = parse_vector3();
+            optional_comma();
+            c.cap = parse_vector3();
+            optional_comma();
+            c.radius = parse_float();
+            if (c.base == c.cap) error(kw, "cylinder with equal base and cap points");
+            ov.obj.geometry = c;
+            break;
+        }
+        case Kw::k_cone: {
+            Cone c;
+            c.base = parse_vector3();
+            optional_comma();
+            c.base_radius = parse_float();
+            optional_comma();
+            c.cap = parse_vector3();
+            optional_comma();
+            c.cap_radius = parse_float();
+            if (c.base == c.cap) error(kw, "cone with equal base and cap points");
+            ov.obj.geometry = c;
+            break;
+        }
+        case Kw::k_plane: {
+            Plane p;
+            p.normal = parse_vector3();
+            optional_comma();
+            p.distance = parse_float();
+            if (p.normal == Vec3(0.0)) error(kw, "plane with a zero normal");
+            ov.obj.geometry = p;
+            break;
+        }
+        case Kw::k_torus: {
+            Torus t;
+            t.major = parse_float();
+            optional_comma();
+            t.minor = parse_float();
+            ov.obj.geometry = t;
+            break;
+        }
+        case Kw::k_disc: {
+            Disc d;
+            d.center = parse_vector3();
+            optional_comma();
+            d.normal = parse_vector3();
+            optional_comma();
+            d.radius = parse_float();
+            if (accept(',')) d.hole_radius = parse_float();
+            else if (starts_expression(peek())) d.hole_radius = parse_float();
+            ov.obj.geometry = d;
+            break;
+        }
+        case Kw::k_triangle: {
+            Triangle t;
+            for (int i = 0; i < 3; ++i) {
+                if (i) optional_comma();
+                t.p[i] = parse_vector3();
+            }
+            ov.obj.geometry = t;
+            break;
+        }
+        case Kw::k_smooth_triangle: {
+            SmoothTriangle t;
+            for (int i = 0; i < 3; ++i) {
+                if (i) optional_comma();
+                t.p[i] = parse_vector3();
+                optional_comma();
+                t.n[i] = parse_vector3();
+            }
+            ov.obj.geometry = t;
+            break;
+        }
+        case Kw::k_polygon: {
+            Polygon poly;
+            const int n = static_cast<int>(parse_float());
+            if (n < 3) error(kw, "a polygon needs at least 3 points");
+            for (int i = 0; i < n; ++i) {
+                optional_comma();
+                const VecVal v = parse_vector_val();
+                poly.points.emplace_back(v.c[0], v.c[1], v.n == 2 ? 0.0 : v.c[2]);
+            }
+            ov.obj.geometry = poly;
+            break;
+        }
+        case Kw::k_mesh: parse_mesh(ov, kw); break;
+        case Kw::k_mesh2: parse_mesh2(ov, kw); break;
+        case Kw::k_union: parse_csg(ov, kw, CsgOp::Union); return std::make_shared<ObjectVal>(std::move(ov));
+        case Kw::k_merge: parse_csg(ov, kw, CsgOp::Merge); return std::make_shared<ObjectVal>(std::move(ov));
+        case Kw::k_intersection: parse_csg(ov, kw, CsgOp::Intersection); return std::make_shared<ObjectVal>(std::move(ov));
+        case Kw::k_difference: parse_csg(ov, kw, CsgOp::Difference); return std::make_shared<ObjectVal>(std::move(ov));
+        case Kw::k_object: {
+            Token t = next();
+            if (t.kind == TokKind::Ident && t.sym && std::holds_alternative<std::shared_ptr<const ObjectVal>>(t.sym->data)) {
+                ov = *std::get<std::shared_ptr<const ObjectVal>>(t.sym->data);
+            } else if (t.kind == TokKind::Keyword && is_object_keyword(t.kw)) {
+                ov = *parse_object(t);
+            } else if (t.kind == TokKind::Ident && !t.sym) {
+                error(t, "undefined identifier '" + t.text + "'");
+            } else {
+                error(t, "expected an object identifier or an object in object { }");
+            }
+            if (ov.light_only) {
+                // object { Light modifiers }: only transforms make sense
+                for (;;) {
+                    Token m = next();
+                    if (m.is('}')) break;
+                    Transform tr;
+                    if (!parse_transform_item(m, tr)) error(m, "unexpected '" + m.text + "' in a light_source object");
+                    apply_transform(ov, tr);
+                }
+                return std::make_shared<ObjectVal>(std::move(ov));
+            }
+            break;
+        }
+        default: break;
+    }
+    parse_object_modifiers(ov, kw.kw);
+    return std::make_shared<ObjectVal>(std::move(ov));
+}
+
+void Parser::parse_object_modifiers(ObjectVal& ov, Kw shape) {
+    for (;;) {
+        Token t = next();
+        if (t.is('}')) return;
+        if (!parse_object_modifier(t, ov, shape)) {
+            if (t.kind == TokKind::End) error(t, "unexpected end of file: missing '}'");
+            if (t.kind == TokKind::Ident && !t.sym) error(t, "undefined identifier '" + t.text + "'");
+            error(t, "unexpected " + (t.kind == TokKind::Punct ? std::string("'") + t.op + "'" : "'" + t.text + "'") +
+                         " in " + keyword_name(shape));
+        }
+    }
+}
+
+bool Parser::parse_object_modifier(const Token& t, ObjectVal& ov, Kw shape) {
+    Object& o = ov.obj;
+    if (t.kind != TokKind::Keyword) return false;
+    Transform tr;
+    if (parse_transform_item(t, tr)) {
+        apply_transform(ov, tr);
+        return true;
+    }
+    switch (t.kw) {
+        case Kw::k_texture: o.texture = layer_on_top(o.texture, parse_layered_texture()); return true;
+        case Kw::k_pigment: set_object_pigment(o, t); return true;
+        case Kw::k_finish: set_object_finish(o, t); return true;
+        case Kw::k_normal: set_object_normal(o, t); return true;
+        case Kw::k_interior: o.interior = parse_interior_block(); return true;
+        case Kw::k_interior_texture: o.interior_texture = parse_layered_texture(); return true;
+        case Kw::k_material: {
+            const auto m = parse_material_block();
+            if (m->texture) o.texture = layer_on_top(o.texture, m->texture);
+            if (m->interior_texture) o.interior_texture = m->interior_texture;
+            if (m->interior) o.interior = m->interior;
+            return true;
+        }
+        case Kw::k_no_shadow: o.flags.no_shadow = true; return true;
+        case Kw::k_no_image: o.flags.no_image = true; return true;
+        case Kw::k_no_reflection: o.flags.no_reflection = true; return true;
+        case Kw::k_double_illuminate: o.flags.double_illuminate = true; return true;
+        case Kw::k_hollow: o.flags.hollow = optional_bool(); return true;
+        case Kw::k_inverse: o.inverse = !o.inverse; return true;
+        case Kw::k_sturm: {
+            const bool on = optional_bool();
+            if (auto* tor = std::get_if<Torus>(&o.geometry)) tor->sturm = on;
+            return true;
+        }
+        case Kw::k_open: {
+            if (auto* c = std::get_if<Cylinder>(&o.geometry)) c->open = true;
+            else if (auto* k = std::get_if<Cone>(&o.geometry)) k->open = true;
+            else warning(t, "'open' has no effect on this object");
+            return true;
+        }
+        case Kw::k_clipped_by:
+        case Kw::k_bounded_by: {
+            const Token open = expect('{', ("after " + t.text).c_str());
+            std::vector<Object> list;
+            for (;;) {
+                Token c = next();
+                if (c.is('}')) break;
+                if (c.is(Kw::k_clipped_by) && t.is(Kw::k_bounded_by)) {
+                    list = o.clipped_by;
+                    continue;
+                }
+                if (c.is(Kw::k_bounded_by) && t.is(Kw::k_clipped_by)) {
+                    list = o.bounded_by;
+                    continue;
+                }
+                if (c.kind != TokKind::Keyword || !is_object_keyword(c.kw) || c.is(Kw::k_light_source))
+                    error(c, "expected an object in " + t.text);
+                auto child = parse_object(c);
+                Object co = child->obj;
+                // stored in this object's space: undo the transforms applied so far
+                co.transform = co.transform.then(o.transform.inverse());
+                list.push_back(std::move(co));
+            }
+            (void)open;
+            if (t.is(Kw::k_clipped_by)) o.clipped_by = std::move(list);
+            else o.bounded_by = std::move(list);
+            return true;
+        }
+        case Kw::k_inside_vector: {
+            const Vec3 v = parse_vector3();
+            if (auto* m = std::get_if<Mesh>(&o.geometry)) {
+                auto d = std::make_shared<MeshData>(*m->data);
+                d->has_inside_vector = true;
+                d->inside_vector = v;
+                m->data = d;
+            }
+            return true;
+        }
+        case Kw::k_photons:
+            warning_once("photons", t, "photons are not supported; photons{} ignored");
+            skip_block(t);
+            return true;
+        case Kw::k_radiosity:
+            warning_once("radiosity-object", t, "radiosity is not supported; radiosity{} ignored");
+            skip_block(t);
+            return true;
+        case Kw::k_no_radiosity:
+            warning_once("no_radiosity", t, "radiosity is not supported; no_radiosity ignored");
+            return true;
+        case Kw::k_split_union: optional_bool(); return true;
+        case Kw::k_cutaway_textures: return true;
+        case Kw::k_uv_mapping:
+            warning_once("uv_mapping", t, "uv_mapping on an object is ignored");
+            return true;
+        case Kw::k_smooth:
+            return shape == Kw::k_mesh;
+        default: break;
+    }
+    switch (t.kw) {
+        case Kw::k_looks_like: case Kw::k_media: case Kw::k_projected_through:
+            error(t, t.text + " is not supported yet");
+        default: return false;
+    }
+}
+
+void Parser::parse_csg(ObjectVal& ov, const Token& kw, CsgOp op) {
+    Csg csg;
+    csg.op = op;
+    ov.obj.geometry = Csg{};
+    for (;;) {
+        Token t = next();
+        if (t.is('}')) break;
+        if (t.kind == TokKind::Keyword && is_object_keyword(t.kw)) {
+            auto child = parse_object(t);
+            if (child->light_only) {
+                for (const auto& l : child->lights) ov.lights.push_back(l);
+                continue;
+            }
+            auto& c = std::get<Csg>(ov.obj.geometry);
+            c.children.push_back(child->obj);
+            for (const auto& l : child->lights) ov.lights.push_back(l);
+            continue;
+        }
+        if (!parse_object_modifier(t, ov, kw.kw)) {
+            if (t.kind == TokKind::End) error(t, "unexpected end of file: missing '}' for " + kw.text);
+            if (t.kind == TokKind::Ident && !t.sym) error(t, "undefined identifier '" + t.text + "'");
+            error(t, "unexpected " + (t.kind == TokKind::Punct ? std::string("'") + t.op + "'" : "'" + t.text + "'") +
+                         " in " + kw.text);
+        }
+    }
+    std::get<Csg>(ov.obj.geometry).op = op;
+}
+
+void Parser::parse_mesh(ObjectVal& ov, const Token& kw) {
+    auto data = std::make_shared<MeshData>();
+    std::unordered_map<const Texture*, int> tex_index;
+    for (;;) {
+        Token t = next();
+        if (t.is(Kw::k_triangle) || t.is(Kw::k_smooth_triangle)) {
+            const bool smooth = t.is(Kw::k_smooth_triangle);
+            expect('{', ("after " + t.text).c_str());
+            MeshData::Face f;
+            for (int i = 0; i < 3; ++i) {
+                if (i) optional_comma();
+                f.v[i] = static_cast<int>(data->vertices.size());
+                data->vertices.push_back(parse_vector3());
+                if (smooth) {
+                    optional_comma();
+                    f.n[i] = static_cast<int>(data->normals.size());
+                    data->normals.push_back(parse_vector3());
+                }
+            }
+            for (;;) {
+                Token m = next();
+                if (m.is('}')) break;
+                if (m.is(Kw::k_texture)) {
+                    auto tex = parse_texture_block();
+                    auto it = tex_index.find(tex.get());
+                    int idx;
+                    if (it == tex_index.end()) {
+                        idx = static_cast<int>(data->textures.size());
+                        data->textures.push_back(tex);
+                        tex_index[tex.get()] = idx;
+                    } else {
+                        idx = it->second;
+                    }
+                    f.tex[0] = f.tex[1] = f.tex[2] = idx;
+                } else if (m.is(Kw::k_uv_vectors)) {
+                    for (int i = 0; i < 3; ++i) {
+                        if (i) optional_comma();
+                        f.uv[i] = static_cast<int>(data->uvs.size());
+                        data->uvs.push_back(parse_vector2());
+                    }
+                } else {
+                    error(m, "unexpected '" + m.text + "' in a mesh triangle");
+                }
+            }
+            data->faces.push_back(f);
+            continue;
+        }
+        if (t.is(Kw::k_inside_vector)) {
+            data->has_inside_vector = true;
+            data->inside_vector = parse_vector3();
+            continue;
+        }
+        unget(t);
+        break;
+    }
+    if (data->faces.empty()) error(kw, "mesh without triangles");
+    ov.obj.geometry = Mesh{data};
+}
+
+void Parser::parse_mesh2(ObjectVal& ov, const Token& kw) {
+    auto data = std::make_shared<MeshData>();
+    auto count_of = [&](const Token& t) {
+        expect('{', ("after " + t.text).c_str());
+        const double n = parse_float();
+        if (n < 0 || n > 1e8) error(t, "invalid count in " + t.text);
+        return static_cast<std::size_t>(n);
+    };
+    std::vector<std::array<int, 3>> normal_idx, uv_idx;
+    bool have_faces = false;
+    for (;;) {
+        Token t = next();
+        if (t.is(Kw::k_vertex_vectors) || t.is(Kw::k_normal_vectors) || t.is(Kw::k_uv_vectors)) {
+            const std::size_t n = count_of(t);
+            for (std::size_t i = 0; i < n; ++i) {
+                optional_comma();
+                if (t.is(Kw::k_uv_vectors)) data->uvs.push_back(parse_vector2());
+                else if (t.is(Kw::k_vertex_vectors)) data->vertices.push_back(parse_vector3());
+                else data->normals.push_back(parse_vector3());
+            }
+            accept(',');
+            expect('}', ("after the values of " + t.text).c_str());
+        } else if (t.is(Kw::k_texture_list)) {
+            const std::size_t n = count_of(t);
+            for (std::size_t i = 0; i < n; ++i) {
+                optional_comma();
+                expect(Kw::k_texture, "in texture_list");
+                data->textures.push_back(parse_texture_block());
+            }
+            accept(',');
+            expect('}', "after the textures of texture_list");
+        } else if (t.is(Kw::k_face_indices)) {
+            have_faces = true;
+            const std::size_t n = count_of(t);
+            data->faces.reserve(n);
+            for (std::size_t i = 0; i < n; ++i) {
+                optional_comma();
+                const Vec3 v = parse_vector3();
+                MeshData::Face f;
+                for (int k = 0; k < 3; ++k) f.v[k] = static_cast<int>(v[k]);
+                // optional texture indices: one (whole face) or three (per vertex)
+                auto index_follows = [&] {
+                    const Token& p = peek();
+                    if (p.is(',')) {
+                        next();
+                        const Token& q = peek();
+                        const bool num = q.kind == TokKind::Number ||
+                                         (q.kind == TokKind::Ident && q.sym && std::holds_alternative<double>(q.sym->data));
+                        return num;
+                    }
+                    return p.kind == TokKind::Number;
+                };
+                if (index_follows()) {
+                    f.tex[0] = f.tex[1] = f.tex[2] = static_cast<int>(parse_float());
+                    if (index_follows()) {
+                        f.tex[1] = static_cast<int>(parse_float());
+                        optional_comma();
+                        f.tex[2] = static_cast<int>(parse_float());
+                    }
+                }
+                data->faces.push_back(f);
+            }
+            accept(',');
+            expect('}', "after the faces of face_indices");
+        } else if (t.is(Kw::k_normal_indices) || t.is(Kw::k_uv_indices)) {
+            const std::size_t n = count_of(t);
+            auto& list = t.is(Kw::k_normal_indices) ? normal_idx : uv_idx;
+            for (std::size_t i = 0; i < n; ++i) {
+                optional_comma();
+                const Vec3 v = parse_vector3();
+                list.push_back({static_cast<int>(v.x), static_cast<int>(v.y), static_cast<int>(v.z)});
+            }
+            accept(',');
+            expect('}', ("after the values of " + t.text).c_str());
+        } else if (t.is(Kw::k_inside_vector)) {
+            data->has_inside_vector = true;
+            data->inside_vector = parse_vector3();
+        } else {
+            unget(t);
+            break;
+        }
+    }
+    if (!have_faces) error(kw, "mesh2 without face_indices");
+    const int nv = static_cast<int>(data->vertices.size());
+    const int nt = static_cast<int>(data->textures.size());
+    for (std::size_t i = 0; i < data->faces.size(); ++i) {
+        auto& f = data->faces[i];
+        for (int k = 0; k < 3; ++k) {
+            if (f.v[k] < 0 || f.v[k] >= nv) error(kw, "mesh2 face " + std::to_string(i) + " uses vertex " + std::to_string(f.v[k]) + " of " + std::to_string(nv));
+            if (f.tex[k] >= nt || f.tex[k] < -1) error(kw, "mesh2 face " + std::to_string(i) + " uses texture " + std::to_string(f.tex[k]) + " of " + std::to_string(nt));
+        }
+    }
+    auto apply = [&](const std::vector<std::array<int, 3>>& idx, std::size_t count, bool normals) {
+        if (idx.empty()) {
+            // without *_indices, the face's vertex indices are used (if enough values exist)
+            if (count == 0) return;
+            for (auto& f : data->faces)
+                for (int k = 0; k < 3; ++k)
+                    if (static_cast<std::size_t>(f.v[k]) < count) (normals ? f.n[k] : f.uv[k]) = f.v[k];
+            return;
+        }
+        if (idx.size() != data->faces.size()) error(kw, "mesh2 index list and face_indices have different lengths");
+        for (std::size_t i = 0; i < idx.size(); ++i)
+            for (int k = 0; k < 3; ++k) {
+                if (idx[i][static_cast<std::size_t>(k)] < 0 || static_cast<std::size_t>(idx[i][static_cast<std::size_t>(k)]) >= count)
+                    error(kw, "mesh2 index out of range");
+                (normals ? data->faces[i].n[k] : data->faces[i].uv[k]) = idx[i][static_cast<std::size_t>(k)];
+            }
+    };
+    apply(normal_idx, data->normals.size(), true);
+    apply(uv_idx, data->uvs.size(), false);
+    ov.obj.geometry = Mesh{data};
+}
+
+std::shared_ptr<const ObjectVal> Parser::parse_light(const Token& kw) {
+    ObjectVal ov;
+    ov.light_only = true;
+    Light l;
+    l.where = loc_of(kw);
+    expect('{', "after light_source");
+    {
+        const Token& p = peek();
+        if (p.kind == TokKind::Ident && p.sym && std::holds_alternative<std::shared_ptr<const ObjectVal>>(p.sym->data)) {
+            const auto base = std::get<std::shared_ptr<const ObjectVal>>(next().sym->data);
+            if (!base->light_only) error(p, "expected a light_source identifier");
+            l = base->lights.front();
+        } else {
+            l.location = parse_vector3();
+            optional_comma();
+            l.color = parse_color().rgb;
+        }
+    }
+    Transform tr;
+    for (;;) {
+        Token t = next();
+        if (t.is('}')) break;
+        if (parse_transform_item(t, tr)) continue;
+        if (t.kind != TokKind::Keyword) error(t, "unexpected token in light_source");
+        switch (t.kw) {
+            case Kw::k_color: case Kw::k_colour: unget(t); l.color = parse_color().rgb; break;
+            case Kw::k_spotlight: l.spotlight = true; break;
+            case Kw::k_parallel: l.parallel = true; break;
+            case Kw::k_point_at: l.point_at = parse_vector3(); break;
+            case Kw::k_radius: l.radius = parse_float(); break;
+            case Kw::k_falloff: l.falloff = parse_float(); break;
+            case Kw::k_tightness: l.tightness = parse_float(); break;
+            case Kw::k_shadowless: l.shadowless = true; break;
+            case Kw::k_fade_distance: l.fade_distance = parse_float(); break;
+            case Kw::k_fade_power: l.fade_power = parse_float(); break;
+            case Kw::k_area_light: {
+                l.area = true;
+                l.area_light.axis1 = parse_vector3();
+                optional_comma();
+                l.area_light.axis2 = parse_vector3();
+                optional_comma();
+                l.area_light.size1 = std::max(1, static_cast<int>(parse_float()));
+                optional_comma();
+                l.area_light.size2 = std::max(1, static_cast<int>(parse_float()));
+                break;
+            }
+            case Kw::k_adaptive: l.area_light.adaptive = static_cast<int>(parse_float()); break;
+            case Kw::k_jitter: l.area_light.jitter = optional_bool(); break;
+            case Kw::k_circular: l.area_light.circular = optional_bool(); break;
+            case Kw::k_orient: l.area_light.orient = optional_bool(); break;
+            case Kw::k_area_illumination: optional_bool(); break;
+            case Kw::k_media_interaction: case Kw::k_media_attenuation: optional_bool(); break;
+            case Kw::k_photons:
+                warning_once("photons", t, "photons are not supported; photons{} ignored");
+                skip_block(t);
+                break;
+            case Kw::k_looks_like: case Kw::k_projected_through: case Kw::k_cylinder:
+                error(t, "light_source " + t.text + " is not supported yet");
+            default: error(t, "unexpected '" + t.text + "' in light_source");
+        }
+    }
+    if (!tr.identity) {
+        l.location = tr.point(l.location);
+        l.point_at = tr.point(l.point_at);
+        l.area_light.axis1 = tr.vector(l.area_light.axis1);
+        l.area_light.axis2 = tr.vector(l.area_light.axis2);
+    }
+    ov.lights.push_back(l);
+    return std::make_shared<ObjectVal>(std::move(ov));
+}
+
+}  // namespace pov::parse

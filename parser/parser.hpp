@@ -1,0 +1,204 @@
+#pragma once
+// The scene-language interpreter. Three layers share this class:
+//  - token layer (token_stream.cpp, directives.cpp): replays tokens from a stack of
+//    sources (files, macro bodies) and executes directives and macro calls as tokens
+//    are fetched, the way POV-Ray's language is defined;
+//  - expressions (expressions.cpp, functions.cpp): recursive descent over the tokens;
+//  - scene items (textures.cpp, objects.cpp, scene_items.cpp): blocks -> pov::Scene.
+#include <deque>
+#include <map>
+#include <memory>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "parser/load_scene.hpp"
+#include "parser/token.hpp"
+#include "parser/value.hpp"
+
+namespace pov::parse {
+
+class Parser {
+public:
+    explicit Parser(const ParseOptions& options);
+    Scene run(std::shared_ptr<SourceFile> main_file);
+
+    // ---- token layer -----------------------------------------------------------
+    Token next();                 // directives done, macros expanded, identifiers resolved
+    const Token& peek();          // lookahead without side effects (directives/macros stay pending)
+    void unget(Token t);          // give back a token returned by next()
+    bool accept(char op);         // consume punctuation if it is next
+    bool accept(Kw k);            // consume a keyword if it is next
+    Token expect(char op, const char* context);
+    Token expect(Kw k, const char* context);
+    void optional_comma() { accept(','); }
+
+    [[noreturn]] void error(const Token& t, const std::string& message) const;
+    void warning(const Token& t, const std::string& message);
+    void warning_once(const std::string& key, const Token& t, const std::string& message);
+    void message(const std::string& text);
+
+    // ---- expressions -------------------------------------------------------------
+    Val parse_expression();                 // any value an expression can produce
+    double parse_float();
+    double parse_vector_component();        // a float where a bare '>' ends the value
+    VecVal parse_vector_val();              // float promoted to a 3-vector
+    Vec3 parse_vector3();
+    Vec2 parse_vector2();
+    RGBFT parse_color();                    // `color`/`rgb...`/identifier/vector/float
+    std::string parse_string();
+    bool starts_expression(const Token& t);  // could `t` begin a float/vector expression?
+    bool starts_color(const Token& t);
+    double optional_float(double fallback);  // a float if one follows, else fallback
+    bool optional_bool();                    // `hollow [on|off|expr]` style flags
+    Val parse_rvalue();                      // the right side of #declare / a macro argument
+
+private:
+    friend struct DepthGuard;
+
+    // token sources
+    struct Source {
+        const SourceFile* file = nullptr;
+        std::size_t pos = 0, end = 0;
+        bool is_macro = false;
+        std::size_t cond_depth = 0;  // conds_.size() when the source was entered
+        Token opened_by;             // #include / macro call token, for messages
+    };
+    struct Pending {
+        Token tok;
+        bool processed = false;
+    };
+    enum class CondKind { If, Switch, While, For };
+    struct Cond {
+        CondKind kind = CondKind::If;
+        std::size_t source = 0, pos = 0;  // loop restart point (While: the condition; For: the body)
+        std::string var;                   // For
+        double end = 0, step = 1;
+        Token where;
+    };
+    enum class SkipStop { End, Else, ElseIf, Case, Range, Break };
+
+    Token raw_next();  // pending tokens first, then sources; no processing
+    Token source_next();
+    void leave_source();
+    void process_directive(const Token& t);
+    void resolve(Token& t);
+    void invoke_macro(const Token& name);
+    SkipStop skip_until(bool stop_at_else, bool stop_at_case, Token* stop_token);
+    void directive_declare(const Token& t, bool local);
+    void directive_if(const Token& t, Kw kind);
+    void directive_while(const Token& t, std::size_t source, std::size_t pos);
+    void directive_for(const Token& t);
+    void directive_switch(const Token& t);
+    void directive_macro(const Token& t);
+    void directive_include(const Token& t);
+    void directive_end(const Token& t);
+    void directive_default(const Token& t);
+    bool switch_matches(const Token& t, Kw kind, double value);
+    std::string find_include(const std::string& name, const SourceFile* from) const;
+
+    // symbol tables: [0] global, then one per include file / macro call
+    std::vector<std::unordered_map<std::string, ValuePtr>> scopes_;
+    ValuePtr lookup(const std::string& name) const;
+    void assign(const std::string& name, ValuePtr v, bool local);
+
+    // expressions
+    Val parse_ternary();
+    Val parse_or();
+    Val parse_and();
+    Val parse_relation();
+    Val parse_additive();
+    Val parse_multiplicative();
+    Val parse_unary();
+    Val parse_postfix();
+    Val parse_primary();
+    Val parse_vector_literal(const Token& open);
+    Val parse_color_keyword(const Token& kw);
+    Val parse_builtin(const Token& kw);
+    Val parse_array_decl(const Token& kw);
+    void parse_array_init(ArrayVal& a, std::size_t dim, std::size_t& index, const Token& where);
+    Val member(const Val& v, const Token& name);
+    double to_float(const Val& v, const Token& where) const;
+    VecVal to_vec(const Val& v, const Token& where) const;
+    std::string to_string(const Val& v, const Token& where) const;
+    double checked(double r, const Token& where, const char* fname) const;
+
+    // textures (textures.cpp)
+public:
+    std::shared_ptr<const Pigment> parse_pigment_block(const Pigment& base);
+    std::shared_ptr<const Finish> parse_finish_block(const Finish& base);
+    std::shared_ptr<const NormalPerturbation> parse_normal_block(const NormalPerturbation* base);
+    std::shared_ptr<const Texture> parse_texture_block();
+    std::shared_ptr<const Interior> parse_interior_block();
+    std::shared_ptr<const MaterialVal> parse_material_block();
+    std::shared_ptr<const ColorMap> parse_color_map_block();
+    std::shared_ptr<const Texture> parse_layered_texture();  // texture{..} [texture{..}]...
+    Transform parse_transform_block();
+    bool parse_transform_item(const Token& t, Transform& out);  // translate/rotate/scale/matrix/transform
+    void skip_block(const Token& keyword);                     // `{ ... }`, directives still run
+    void skip_rest_of_block(int depth = 1);
+
+    const Texture& default_texture() const { return *default_texture_; }
+    TextureLayer default_layer() const { return default_texture_->layers.front(); }
+
+    // objects (objects.cpp)
+    std::shared_ptr<const ObjectVal> parse_object(const Token& kw);  // kw = the shape keyword
+    bool is_object_keyword(Kw k) const;
+    void apply_transform(ObjectVal& ov, const Transform& t);
+
+private:
+    void parse_object_modifiers(ObjectVal& ov, Kw shape);
+    bool parse_object_modifier(const Token& t, ObjectVal& ov, Kw shape);
+    void parse_mesh(ObjectVal& ov, const Token& kw);
+    void parse_mesh2(ObjectVal& ov, const Token& kw);
+    void parse_csg(ObjectVal& ov, const Token& kw, CsgOp op);
+    std::shared_ptr<const ObjectVal> parse_light(const Token& kw);
+    void set_object_pigment(Object& o, const Token& t);
+    void set_object_finish(Object& o, const Token& t);
+    void set_object_normal(Object& o, const Token& t);
+    void check_supported(const Object& o) const;
+    void check_texture(const Texture* t) const;
+
+    // scene items (scene_items.cpp)
+    void parse_camera(const Token& kw);
+    std::shared_ptr<const CameraSpec> parse_camera_block(const Token& kw);
+    void parse_background(const Token& kw);
+    void parse_global_settings(const Token& kw);
+    void add_top_level(const ObjectVal& ov);
+    void parse_top_level();
+
+    const ParseOptions& options_;
+    std::map<std::string, std::shared_ptr<SourceFile>> files_;  // every file read, kept alive
+    std::vector<std::shared_ptr<SourceFile>> strings_;
+    std::vector<Source> sources_;
+    std::deque<Pending> pending_;
+    std::vector<Cond> conds_;
+    Token last_token_;  // for End tokens after the last source closed
+    int depth_ = 0;     // nesting of expressions and blocks
+    std::vector<std::uint32_t> rand_streams_;
+    std::map<std::string, bool> warned_;
+    bool seen_version_ = false;
+
+    std::shared_ptr<const Texture> default_texture_;
+    Scene scene_;
+    bool have_camera_ = false;
+
+    friend class DirectiveAccess;
+};
+
+// Limits nesting so that pathological input ends in an error, not a stack overflow.
+struct DepthGuard {
+    static constexpr int kMaxDepth = 1000;
+    Parser& p;
+    DepthGuard(Parser& parser, const Token& where) : p(parser) {
+        if (++p.depth_ > kMaxDepth) {
+            --p.depth_;
+            p.error(where, "nesting too deep (more than " + std::to_string(kMaxDepth) + " levels)");
+        }
+    }
+    ~DepthGuard() { --p.depth_; }
+    DepthGuard(const DepthGuard&) = delete;
+    DepthGuard& operator=(const DepthGuard&) = delete;
+};
+
+}  // namespace pov::parse

@@ -1,0 +1,290 @@
+// The top level of a scene file: objects, lights, camera, background, global_settings;
+// and the checks made when an object enters the scene.
+#include <algorithm>
+
+#include "parser/parser.hpp"
+
+namespace pov::parse {
+
+std::shared_ptr<const CameraSpec> Parser::parse_camera_block(const Token& kw) {
+    const Token open = expect('{', "after camera");
+    DepthGuard guard(*this, open);
+    CameraSpec spec;
+    for (;;) {
+        Token t = next();
+        if (t.is('}')) break;
+        if (t.kind == TokKind::Ident && t.sym) {
+            if (auto* cp = std::get_if<std::shared_ptr<const CameraSpec>>(&t.sym->data)) {
+                spec = **cp;
+                continue;
+            }
+        }
+        if (parse_transform_item(t, spec.transform)) continue;
+        if (t.kind != TokKind::Keyword) error(t, "unexpected token in camera");
+        switch (t.kw) {
+            case Kw::k_perspective: spec.kind = Camera::Kind::Perspective; break;
+            case Kw::k_orthographic: spec.kind = Camera::Kind::Orthographic; break;
+            case Kw::k_fisheye: case Kw::k_ultra_wide_angle: case Kw::k_omnimax: case Kw::k_panoramic:
+            case Kw::k_spherical: case Kw::k_cylinder: case Kw::k_mesh_camera:
+                error(t, t.text + " camera is not supported yet");
+            case Kw::k_location: spec.location = parse_vector3(); break;
+            case Kw::k_look_at: spec.look_at = parse_vector3(); spec.has_look_at = true; break;
+            case Kw::k_right: spec.right = parse_vector3(); spec.has_right = true; break;
+            case Kw::k_up: spec.up = parse_vector3(); spec.has_up = true; break;
+            case Kw::k_direction: spec.direction = parse_vector3(); break;
+            case Kw::k_sky: spec.sky = parse_vector3(); break;
+            case Kw::k_angle: {
+                spec.has_angle = true;
+                if (starts_expression(peek())) {
+                    spec.angle = parse_float();
+                    if (spec.angle < 0) error(t, "negative camera angle");
+                    if (spec.angle >= 180) error(t, "camera angle must be less than 180 degrees");
+                } else if (spec.kind == Camera::Kind::Orthographic) {
+                    spec.angle = 0.0;  // `orthographic angle`: keep the perspective image area
+                } else {
+                    error(t, "expected the camera angle");
+                }
+                break;
+            }
+            case Kw::k_aperture: spec.aperture = parse_float(); break;
+            case Kw::k_blur_samples: {
+                const int a = static_cast<int>(parse_float());
+                if (a <= 0) error(t, "blur_samples must be positive");
+                optional_comma();
+                if (starts_expression(peek())) {
+                    spec.blur_samples_min = a;
+                    spec.blur_samples_max = static_cast<int>(parse_float());
+                } else {
+                    spec.blur_samples_min = 0;
+                    spec.blur_samples_max = a;
+                }
+                break;
+            }
+            case Kw::k_focal_point: spec.focal_point = parse_vector3(); spec.has_focal_point = true; break;
+            case Kw::k_confidence: {
+                const double c = parse_float();
+                if (c > 0 && c < 1) spec.confidence = c;
+                else warning(t, "confidence must be in (0, 1); default used");
+                break;
+            }
+            case Kw::k_variance: {
+                const double v = parse_float();
+                if (v >= 0 && v <= 1) spec.variance = v;
+                else warning(t, "variance must be in [0, 1]; default used");
+                break;
+            }
+            case Kw::k_bokeh:
+                warning_once("bokeh", t, "bokeh is not supported; ignored");
+                skip_block(t);
+                break;
+            case Kw::k_normal: error(t, "camera normal is not supported yet");
+            default: error(t, "unexpected '" + t.text + "' in camera");
+        }
+    }
+    (void)kw;
+    return std::make_shared<CameraSpec>(spec);
+}
+
+void Parser::parse_background(const Token& kw) {
+    expect('{', "after background");
+    const Token& p = peek();
+    if (p.is('}')) error(p, "expected a color in background");
+    scene_.background = parse_color();
+    expect('}', "after the background color");
+    (void)kw;
+}
+
+void Parser::parse_global_settings(const Token& kw) {
+    expect('{', "after global_settings");
+    for (;;) {
+        Token t = next();
+        if (t.is('}')) break;
+        if (t.kind != TokKind::Keyword) error(t, "unexpected token in global_settings");
+        switch (t.kw) {
+            case Kw::k_assumed_gamma: scene_.settings.assumed_gamma = parse_float(); break;
+            case Kw::k_max_trace_level: {
+                const int n = static_cast<int>(parse_float());
+                scene_.settings.max_trace_level = std::clamp(n, 1, 256);
+                break;
+            }
+            case Kw::k_adc_bailout: scene_.settings.adc_bailout = parse_float(); break;
+            case Kw::k_ambient_light: scene_.settings.ambient_light = parse_color().rgb; break;
+            case Kw::k_radiosity:
+                warning_once("radiosity", t, "radiosity is not supported; radiosity{} ignored");
+                skip_block(t);
+                break;
+            case Kw::k_photons:
+                warning_once("photons", t, "photons are not supported; photons{} ignored");
+                skip_block(t);
+                break;
+            case Kw::k_subsurface:
+                warning_once("gs-subsurface", t, "subsurface is not supported; ignored");
+                skip_block(t);
+                break;
+            case Kw::k_charset:
+                next();
+                break;
+            case Kw::k_hf_gray_16:
+                optional_bool();
+                break;
+            case Kw::k_irid_wavelength:
+                warning_once("gs-" + t.text, t, "global_settings " + t.text + " ignored");
+                parse_color();
+                break;
+            case Kw::k_max_intersections: case Kw::k_noise_generator: case Kw::k_number_of_waves:
+            case Kw::k_mm_per_unit:
+                warning_once("gs-" + t.text, t, "global_settings " + t.text + " ignored");
+                parse_float();
+                break;
+            default: error(t, "unexpected '" + t.text + "' in global_settings");
+        }
+    }
+    (void)kw;
+}
+
+void Parser::check_texture(const Texture* t) const {
+    if (!t) return;
+    for (const auto& l : t->layers) {
+        if (l.pigment && l.pigment->kind == PatternKind::Unsupported) {
+            const std::string& u = l.pigment->unsupported;
+            const SourceLoc& w = l.pigment->where;
+            std::string msg = u.rfind("texture ", 0) == 0 ? "texture pattern '" + u.substr(8) + "' is not supported yet"
+                                                         : "pigment pattern '" + u + "' is not supported yet";
+            throw SceneError(w, msg, [&] {
+                for (const auto& [path, f] : files_) if (f->name == w.file) return f->line_text(w.line);
+                for (const auto& f : strings_) if (f->name == w.file) return f->line_text(w.line);
+                return std::string();
+            }());
+        }
+        if (l.normal && !l.normal->unsupported.empty()) {
+            const SourceLoc& w = l.normal->where;
+            std::string line;
+            for (const auto& [path, f] : files_) if (f->name == w.file) line = f->line_text(w.line);
+            for (const auto& f : strings_) if (f->name == w.file) line = f->line_text(w.line);
+            throw SceneError(w, "normal pattern '" + l.normal->unsupported + "' is not supported yet", line);
+        }
+        if (l.finish && !l.finish->unsupported.empty()) {
+            const SourceLoc& w = l.finish->where;
+            std::string line;
+            for (const auto& [path, f] : files_) if (f->name == w.file) line = f->line_text(w.line);
+            for (const auto& f : strings_) if (f->name == w.file) line = f->line_text(w.line);
+            throw SceneError(w, "finish '" + l.finish->unsupported + "' is not supported yet", line);
+        }
+    }
+}
+
+void Parser::check_supported(const Object& o) const {
+    check_texture(o.texture.get());
+    check_texture(o.interior_texture.get());
+    if (const auto* m = std::get_if<Mesh>(&o.geometry))
+        for (const auto& t : m->data->textures) check_texture(t.get());
+    if (const auto* c = std::get_if<Csg>(&o.geometry))
+        for (const auto& child : c->children) check_supported(child);
+}
+
+void Parser::add_top_level(const ObjectVal& ov) {
+    for (const auto& l : ov.lights) scene_.lights.push_back(l);
+    if (ov.light_only) return;
+    Object o = ov.obj;
+    if (!o.texture) o.texture = default_texture_;
+    check_supported(o);
+    scene_.objects.push_back(std::move(o));
+}
+
+void Parser::parse_top_level() {
+    for (;;) {
+        Token t = next();
+        if (t.kind == TokKind::End) break;
+        if (t.kind == TokKind::Keyword) {
+            if (is_object_keyword(t.kw)) {
+                add_top_level(*parse_object(t));
+                continue;
+            }
+            switch (t.kw) {
+                case Kw::k_camera: {
+                    const auto spec = parse_camera_block(t);
+                    scene_.camera = camera_from_spec(*spec);
+                    have_camera_ = true;
+                    continue;
+                }
+                case Kw::k_background: parse_background(t); continue;
+                case Kw::k_global_settings: parse_global_settings(t); continue;
+                case Kw::k_sky_sphere: case Kw::k_fog: case Kw::k_rainbow: case Kw::k_media:
+                    error(t, t.text + " is not supported yet");
+                default: break;
+            }
+            error(t, "'" + t.text + "' cannot start a scene item (or is not supported yet)");
+        }
+        if (t.kind == TokKind::Ident && !t.sym) error(t, "undefined identifier '" + t.text + "'");
+        if (t.kind == TokKind::Ident) error(t, "an identifier cannot stand alone; use object { " + t.text + " }");
+        if (t.is('}')) error(t, "unmatched '}'");
+        error(t, "expected a scene item (object, light_source, camera, ...)");
+    }
+}
+
+Scene Parser::run(std::shared_ptr<SourceFile> main_file) {
+    for (const auto& [name, value] : options_.declares) {
+        auto v = std::make_shared<Value>();
+        char* end = nullptr;
+        const double d = std::strtod(value.c_str(), &end);
+        if (!value.empty() && end && *end == '\0') v->data = d;
+        else v->data = value;
+        scopes_.front()[name] = v;
+    }
+    files_[main_file->name] = main_file;
+    Source s;
+    s.file = main_file.get();
+    s.end = main_file->tokens.size();
+    sources_.push_back(s);
+    parse_top_level();
+    if (!conds_.empty()) error(conds_.back().where, "missing #end");
+    Token where;
+    where.file = main_file.get();
+    where.line = 1;
+    where.column = 1;
+    if (!seen_version_) warning(where, "the scene has no #version directive; assuming #version 3.7");
+    if (scene_.version >= 3.7 && !scene_.settings.assumed_gamma)
+        warning(where, "assumed_gamma not given in global_settings; assuming assumed_gamma 1.0");
+    return std::move(scene_);
+}
+
+}  // namespace pov::parse
+
+namespace pov::parse {
+
+// The right side of #declare and a macro argument: a block value or an expression.
+Val Parser::parse_rvalue() {
+    Token t = next();
+    if (t.kind == TokKind::Keyword) {
+        if (is_object_keyword(t.kw)) return parse_object(t);
+        switch (t.kw) {
+            case Kw::k_texture: return parse_layered_texture();
+            case Kw::k_pigment: return parse_pigment_block(*default_layer().pigment);
+            case Kw::k_finish: return parse_finish_block(*default_layer().finish);
+            case Kw::k_normal: {
+                auto n = parse_normal_block(nullptr);
+                return n ? n : std::make_shared<const NormalPerturbation>();
+            }
+            case Kw::k_interior: return parse_interior_block();
+            case Kw::k_material: return parse_material_block();
+            case Kw::k_color_map: case Kw::k_colour_map: return parse_color_map_block();
+            case Kw::k_transform: {
+                if (peek().is('{')) return std::make_shared<const Transform>(parse_transform_block());
+                Transform tr;
+                parse_transform_item(t, tr);
+                return std::make_shared<const Transform>(tr);
+            }
+            case Kw::k_camera: return parse_camera_block(t);
+            case Kw::k_function: error(t, "function is not supported yet");
+            case Kw::k_spline: case Kw::k_pigment_map: case Kw::k_normal_map: case Kw::k_texture_map:
+            case Kw::k_slope_map: case Kw::k_density_map: case Kw::k_density: case Kw::k_media:
+            case Kw::k_fog: case Kw::k_rainbow: case Kw::k_sky_sphere:
+                error(t, t.text + " is not supported yet");
+            default: break;
+        }
+    }
+    unget(t);
+    return parse_expression();
+}
+
+}  // namespace pov::parse

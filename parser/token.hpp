@@ -1,0 +1,60 @@
+#pragma once
+// Tokens of the scene language. Files are tokenised once (grammar/lexical.hpp) and
+// the tokens are replayed by the directive layer (includes, macros, loops).
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "grammar/keywords.hpp"
+#include "scene/diagnostic.hpp"
+
+namespace pov::parse {
+
+#define POVTRACE_KW_ENUM(name) k_##name,
+enum class Kw : std::uint16_t { none, POVTRACE_KEYWORDS(POVTRACE_KW_ENUM) count };
+#undef POVTRACE_KW_ENUM
+
+const char* keyword_name(Kw k);
+Kw keyword_from_text(const std::string& text);  // Kw::none if not reserved
+
+enum class TokKind : std::uint8_t { End, Number, String, Keyword, Ident, Directive, Punct };
+
+struct SourceFile;
+struct Value;
+
+struct Token {
+    TokKind kind = TokKind::End;
+    Kw kw = Kw::none;   // Keyword and Directive
+    char op = 0;        // Punct: the character; '<=' -> 'l', '>=' -> 'g', '!=' -> 'n'
+    double number = 0;  // Number
+    std::string text;   // Ident name, String contents (escapes decoded), keyword text
+    const SourceFile* file = nullptr;
+    int line = 0, column = 0;
+    // Filled when an identifier is fetched: the value it names at that moment
+    // (POV-Ray resolves identifiers as tokens are read, which macros rely on).
+    std::shared_ptr<Value> sym;
+
+    bool is(char c) const { return kind == TokKind::Punct && op == c; }
+    bool is(Kw k) const { return kind == TokKind::Keyword && kw == k; }
+};
+
+// One tokenised file (or string), kept alive for the whole parse so that macro
+// bodies and error messages can refer into it.
+struct SourceFile {
+    std::string name;  // as shown in messages
+    std::string dir;   // folder, for #include search ("" = current)
+    std::string text;
+    std::vector<std::size_t> line_starts;
+    std::vector<Token> tokens;  // ends with an End token
+
+    std::string line_text(int line) const;
+};
+
+// Tokenises `text`; throws SceneError with the location of a lexical error.
+std::shared_ptr<SourceFile> tokenize(std::string name, std::string dir, std::string text);
+
+SourceLoc loc_of(const Token& t);
+std::string source_line_of(const Token& t);
+
+}  // namespace pov::parse

@@ -1,0 +1,266 @@
+// The token layer: a stack of token sources (the main file, included files, macro
+// bodies) with directives and macro calls executed as tokens are fetched.
+#include <iostream>
+
+#include "parser/parser.hpp"
+
+namespace pov::parse {
+
+namespace {
+constexpr std::size_t kMaxSourceDepth = 1000;  // include/macro nesting (also bounds recursion)
+}
+
+Parser::Parser(const ParseOptions& options) : options_(options) {
+    scopes_.emplace_back();
+    auto tex = std::make_shared<Texture>();
+    TextureLayer layer;
+    auto pig = std::make_shared<Pigment>();
+    pig->color = RGBFT(RGB(0.0));
+    layer.pigment = pig;
+    layer.finish = std::make_shared<Finish>();
+    tex->layers.push_back(layer);
+    default_texture_ = tex;
+}
+
+void Parser::error(const Token& t, const std::string& msg) const {
+    throw SceneError(loc_of(t), msg, source_line_of(t));
+}
+
+void Parser::message(const std::string& text) {
+    if (options_.message_sink)
+        options_.message_sink(text);
+    else
+        std::cerr << text << (text.empty() || text.back() != '\n' ? "\n" : "") << std::flush;
+}
+
+void Parser::warning(const Token& t, const std::string& msg) {
+    message(format_diagnostic(loc_of(t), "warning", msg, source_line_of(t)));
+}
+
+void Parser::warning_once(const std::string& key, const Token& t, const std::string& msg) {
+    if (warned_[key]) return;
+    warned_[key] = true;
+    warning(t, msg);
+}
+
+// ---- symbol tables -----------------------------------------------------------------
+
+ValuePtr Parser::lookup(const std::string& name) const {
+    for (auto it = scopes_.rbegin(); it != scopes_.rend(); ++it) {
+        const auto f = it->find(name);
+        if (f != it->end()) return f->second;
+    }
+    return nullptr;
+}
+
+// #local: the innermost table. #declare: the innermost table that already holds the
+// name, else the global one.
+void Parser::assign(const std::string& name, ValuePtr v, bool local) {
+    if (local) {
+        scopes_.back()[name] = std::move(v);
+        return;
+    }
+    for (auto it = scopes_.rbegin(); it != scopes_.rend(); ++it) {
+        auto f = it->find(name);
+        if (f != it->end()) {
+            f->second = std::move(v);
+            return;
+        }
+    }
+    scopes_.front()[name] = std::move(v);
+}
+
+// ---- raw token access --------------------------------------------------------------
+
+Token Parser::source_next() {
+    for (;;) {
+        if (sources_.empty()) {
+            Token end = last_token_;
+            end.kind = TokKind::End;
+            end.sym.reset();
+            return end;
+        }
+        Source& s = sources_.back();
+        if (s.pos < s.end) {
+            const Token& t = s.file->tokens[s.pos];
+            if (t.kind != TokKind::End) {
+                ++s.pos;
+                last_token_ = t;
+                return t;
+            }
+        }
+        leave_source();
+    }
+}
+
+void Parser::leave_source() {
+    Source& s = sources_.back();
+    if (conds_.size() > s.cond_depth) {
+        const Cond& c = conds_.back();
+        error(c.where, std::string("missing #end for this #") + keyword_name(c.where.kw) +
+                           (s.is_macro ? " before the end of the macro" : " before the end of the file"));
+    }
+    const bool pop_scope = sources_.size() > 1;  // the main file shares the global table
+    sources_.pop_back();
+    if (pop_scope && scopes_.size() > 1) scopes_.pop_back();
+}
+
+Token Parser::raw_next() {
+    if (!pending_.empty()) {
+        Token t = std::move(pending_.front().tok);
+        pending_.pop_front();
+        return t;
+    }
+    return source_next();
+}
+
+void Parser::resolve(Token& t) {
+    t.sym = lookup(t.text);
+    if (t.sym && !t.sym->deprecated.empty() && !(t.sym->deprecated_once && t.sym->deprecated_warned)) {
+        t.sym->deprecated_warned = true;
+        warning(t, "identifier '" + t.text + "' is deprecated: " + t.sym->deprecated);
+    }
+}
+
+Token Parser::next() {
+    for (;;) {
+        Token t;
+        if (!pending_.empty()) {
+            Pending p = std::move(pending_.front());
+            pending_.pop_front();
+            if (p.processed) return p.tok;
+            t = std::move(p.tok);
+        } else {
+            t = source_next();
+        }
+        if (t.kind == TokKind::Directive) {
+            process_directive(t);
+            continue;
+        }
+        if (t.kind == TokKind::Ident) {
+            resolve(t);
+            if (t.sym && std::holds_alternative<std::shared_ptr<const MacroDef>>(t.sym->data)) {
+                invoke_macro(t);
+                continue;
+            }
+        }
+        return t;
+    }
+}
+
+const Token& Parser::peek() {
+    if (!pending_.empty()) return pending_.front().tok;
+    Token t = source_next();
+    bool processed = true;
+    if (t.kind == TokKind::Directive) {
+        processed = false;
+    } else if (t.kind == TokKind::Ident) {
+        resolve(t);
+        if (t.sym && std::holds_alternative<std::shared_ptr<const MacroDef>>(t.sym->data)) processed = false;
+    }
+    pending_.push_front(Pending{std::move(t), processed});
+    return pending_.front().tok;
+}
+
+void Parser::unget(Token t) { pending_.push_front(Pending{std::move(t), true}); }
+
+bool Parser::accept(char op) {
+    const Token& t = peek();
+    if (!t.is(op)) return false;
+    next();
+    return true;
+}
+
+bool Parser::accept(Kw k) {
+    const Token& t = peek();
+    if (!t.is(k)) return false;
+    next();
+    return true;
+}
+
+namespace {
+std::string describe(const Token& t) {
+    switch (t.kind) {
+        case TokKind::End: return "end of file";
+        case TokKind::Number: return "number";
+        case TokKind::String: return "string \"" + t.text + "\"";
+        case TokKind::Keyword: return "'" + t.text + "'";
+        case TokKind::Ident: return "identifier '" + t.text + "'";
+        case TokKind::Directive: return "#" + t.text;
+        case TokKind::Punct: {
+            if (t.op == 'l') return "'<='";
+            if (t.op == 'g') return "'>='";
+            if (t.op == 'n') return "'!='";
+            return std::string("'") + t.op + "'";
+        }
+    }
+    return "token";
+}
+}  // namespace
+
+Token Parser::expect(char op, const char* context) {
+    Token t = next();
+    if (!t.is(op)) {
+        std::string want(1, op);
+        error(t, "expected '" + want + "' " + context + ", found " + describe(t));
+    }
+    return t;
+}
+
+Token Parser::expect(Kw k, const char* context) {
+    Token t = next();
+    if (!t.is(k)) error(t, std::string("expected '") + keyword_name(k) + "' " + context + ", found " + describe(t));
+    return t;
+}
+
+// ---- macros ------------------------------------------------------------------------
+
+void Parser::invoke_macro(const Token& name) {
+    const auto def = std::get<std::shared_ptr<const MacroDef>>(name.sym->data);
+    Token open = next();
+    if (!open.is('(')) error(open, "expected '(' after macro name '" + name.text + "'");
+    std::vector<std::shared_ptr<Value>> args;
+    std::size_t index = 0;
+    if (!accept(')')) {
+        for (;;) {
+            DepthGuard guard(*this, name);
+            const Token& p = peek();
+            if (p.is(',') || p.is(')')) {  // an omitted optional argument
+                args.push_back(nullptr);
+            } else {
+                auto v = std::make_shared<Value>();
+                v->data = parse_rvalue();
+                args.push_back(v);
+            }
+            ++index;
+            Token sep = next();
+            if (sep.is(')')) break;
+            if (!sep.is(',')) error(sep, "expected ',' or ')' in the arguments of macro '" + name.text + "'");
+        }
+    }
+    if (args.size() > def->params.size())
+        error(name, "macro '" + name.text + "' takes " + std::to_string(def->params.size()) + " parameters, " +
+                        std::to_string(args.size()) + " given");
+    std::unordered_map<std::string, ValuePtr> scope;
+    for (std::size_t i = 0; i < def->params.size(); ++i) {
+        if (i < args.size() && args[i]) {
+            scope[def->params[i]] = args[i];
+        } else if (!def->optional[i]) {
+            error(name, "missing argument '" + def->params[i] + "' in call of macro '" + name.text + "'");
+        }
+    }
+    if (sources_.size() >= kMaxSourceDepth)
+        error(name, "macro calls and includes nested too deeply (more than " + std::to_string(kMaxSourceDepth) +
+                        " levels; endless recursion?)");
+    scopes_.push_back(std::move(scope));
+    Source s;
+    s.file = def->file;
+    s.pos = def->begin;
+    s.end = def->end;
+    s.is_macro = true;
+    s.cond_depth = conds_.size();
+    s.opened_by = name;
+    sources_.push_back(s);
+}
+
+}  // namespace pov::parse

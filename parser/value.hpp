@@ -1,0 +1,75 @@
+#pragma once
+// Values an identifier can hold, and that expressions and blocks produce.
+#include <array>
+#include <memory>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "parser/token.hpp"
+#include "scene/camera.hpp"
+#include "scene/light.hpp"
+#include "scene/object.hpp"
+
+namespace pov::parse {
+
+// Floats are promoted to vectors as POV-Ray does; a colour is a 5-component
+// vector <r, g, b, filter, transmit>.
+struct VecVal {
+    std::array<double, 5> c{0, 0, 0, 0, 0};
+    int n = 3;
+    bool color = false;  // written as a colour (rgb..., color ...): missing components are 0
+};
+
+struct ArrayVal {
+    std::vector<int> dims;
+    std::vector<std::shared_ptr<Value>> items;  // row-major; null = not initialised
+};
+
+struct MacroDef {
+    std::string name;
+    std::vector<std::string> params;
+    std::vector<bool> optional;
+    const SourceFile* file = nullptr;
+    std::size_t begin = 0, end = 0;  // body tokens [begin, end), without the closing #end
+    SourceLoc where;
+};
+
+// An object (or a light_source, which POV-Ray treats as an object). Lights inside
+// CSG travel with their parent's transforms and end up in Scene::lights.
+struct ObjectVal {
+    Object obj;
+    std::vector<Light> lights;
+    bool light_only = false;
+};
+
+struct MaterialVal {
+    std::shared_ptr<const Texture> texture;
+    std::shared_ptr<const Texture> interior_texture;
+    std::shared_ptr<const Interior> interior;
+};
+
+// What an expression or block evaluates to. Big payloads sit behind shared pointers
+// so that deeply nested expressions keep small stack frames.
+using Val = std::variant<double, VecVal, std::string, std::shared_ptr<ArrayVal>,
+                         std::shared_ptr<const Pigment>, std::shared_ptr<const Finish>,
+                         std::shared_ptr<const NormalPerturbation>, std::shared_ptr<const Texture>,
+                         std::shared_ptr<const Interior>, std::shared_ptr<const MaterialVal>,
+                         std::shared_ptr<const ObjectVal>, std::shared_ptr<const Transform>,
+                         std::shared_ptr<const CameraSpec>, std::shared_ptr<const MacroDef>,
+                         std::shared_ptr<const ColorMap>>;
+
+// A named value in a symbol table.
+struct Value {
+    Val data;
+    // `#declare deprecated [once] "message" Name = ...`
+    std::string deprecated;
+    bool deprecated_once = false;
+    bool deprecated_warned = false;
+};
+
+using ValuePtr = std::shared_ptr<Value>;
+
+const char* type_name(const Val& v);
+
+}  // namespace pov::parse
