@@ -39,9 +39,16 @@ TraceColour Integrator::sample_focal_blur(double x, double y, TraceContext& ctx)
         int batch = 4;
         if (step < steps.size() && steps[step] > 0) batch = steps[step++];
         for (int i = 0; i < batch && n < max_samples; ++i, ++n) {
+            // As POV-Ray: each sample also moves to a jittered cell of a 16 x 16 sub-pixel
+            // grid (so focal blur anti-aliases too), then jitters its aperture point.
+            constexpr int kSubGrid = 16;
+            Rng r(hash_position(x, y, kFocalSalt + uint64_t(n)));
+            const int dxi = int(r.next() * kSubGrid), dyi = int(r.next() * kSubGrid);
+            const double sx = x + (2.0 * dxi + 1.0) / (2.0 * kSubGrid) - 0.5 + (r.next() - 0.5) / kSubGrid;
+            const double sy = y + (2.0 * dyi + 1.0) / (2.0 * kSubGrid) - 0.5 + (r.next() - 0.5) / kSubGrid;
             double jx, jy;
-            jitter2d(x, y, kFocalSalt + uint64_t(n), jx, jy);
-            const Ray ray = camera_.blur_ray(x, y, n, jx, jy);
+            jitter2d(sx, sy, kFocalSalt, jx, jy);
+            const Ray ray = camera_.blur_ray(sx, sy, n, jx, jy);
             ++ctx.counts->camera;
             const TraceColour c =
                 trace(ray, ctx, 0, 1.0, media_at(ray.origin), RayKind::Camera, false);
