@@ -1,6 +1,7 @@
 #include "tracer/geometry/spans.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace pov::trace {
 
@@ -42,6 +43,15 @@ struct EndStream {
     const Boundary& b() const { return (k & 1) ? s[k >> 1].b1 : s[k >> 1].b0; }
 };
 
+// Span ends closer than this (relative to |t|, at least 1) are one surface position: faces
+// that coincide in the scene but went through different transforms differ by a few ulps.
+constexpr double kCoincide = 1e-9;
+
+bool coincident(double a, double b) {
+    if (std::isinf(a) || std::isinf(b)) return a == b;
+    return std::abs(b - a) <= kCoincide * std::max({1.0, std::abs(a), std::abs(b)});
+}
+
 // The sweep behind every binary operator; see the coincidence rule in spans.hpp.
 void sweep(const SpanList& a, const SpanList& b, bool intersect, bool hide_b, SpanList& out) {
     out.clear();
@@ -65,9 +75,14 @@ void sweep(const SpanList& a, const SpanList& b, bool intersect, bool hide_b, Sp
         if (r == in_r) continue;
         in_r = r;
         if (r) {
-            cur.t0 = t;
-            cur.b0 = bd;
-        } else if (t > cur.t0) {
+            if (!out.empty() && coincident(out.back().t1, t)) {
+                cur = out.back();  // a gap of rounding size: the surfaces touch, fuse the spans
+                out.truncate(out.size() - 1);
+            } else {
+                cur.t0 = t;
+                cur.b0 = bd;
+            }
+        } else if (!coincident(cur.t0, t)) {
             cur.t1 = t;
             cur.b1 = bd;
             out.push_back(cur);

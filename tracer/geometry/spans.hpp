@@ -12,8 +12,10 @@
 //   - intersection of solids that only touch is empty;
 //   - A - B where B shares a face with A removes that face (no zero-thickness skin);
 //   - A - A is empty and A * A is A.
-// Ties are exact floating-point equality: faces computed through different transforms may
-// still differ in the last bits, which then decides like any other ordering.
+// "Equal t" means within 1e-9 * max(1, |t|): faces that coincide in the scene but were
+// computed through different transforms differ by a few ulps, and must not leave
+// rounding-thin skins or cracks (POV-Ray's speckles on flush CSG). So a result span shorter
+// than that is dropped, and a result gap shorter than that is closed.
 #include "tracer/geometry/aabb.hpp"
 #include "tracer/geometry/small_vector.hpp"
 

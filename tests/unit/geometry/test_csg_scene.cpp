@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <random>
 
 #include "scene_helpers.hpp"
 
@@ -279,4 +280,40 @@ TEST_CASE("ray kinds: no_image, no_reflection; shadow visits stop", "[geometry][
     CHECK(seen == 1);
     // tmax limits: only the first sphere's two crossings before t = 8
     CHECK(crossings(rs, r, 1e-3, 8.0).size() == 2);
+}
+
+TEST_CASE("flush CSG faces through rounding transforms: no skins, no cracks", "[geometry][csg]") {
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    const Transform spin = Transform::axis_rotate(Vec3(0.3, 1.0, 0.2), 33.0).then(Transform::translate(Vec3(0.1, 0.7, 3.3)));
+    // a box [-1,1]^3 drilled along y by a cylinder whose caps lie exactly on the box faces,
+    // the cylinder written with its own (different) transform chain
+    Object drill = object(Cylinder{Vec3(0, -0.5, 0), Vec3(0, 0.5, 0), 0.5, false});
+    drill.transform = Transform::scale(Vec3(1, 2, 1));
+    Object d = csg(CsgOp::Difference, {box(Vec3(-1), Vec3(1)), drill});
+    d.transform = spin;
+    // two boxes touching at x = 0.3 merged, each moved by a different route
+    Object left = box(Vec3(-1), Vec3(0.3 / 0.7, 1, 1));
+    left.transform = Transform::scale(Vec3(0.7, 1, 1));
+    Object right = box(Vec3(0, -1, -1), Vec3(0.7, 1, 1));
+    right.transform = Transform::translate(Vec3(0.3, 0, 0));
+    Object m = csg(CsgOp::Merge, {left, right});
+    m.transform = spin;
+    Scene s1, s2;
+    s1.objects.push_back(d);
+    s2.objects.push_back(m);
+    RenderScene rd(s1), rm(s2);
+    int skins = 0, cracks = 0;
+    for (int k = 0; k < 500; ++k) {
+        // down the hole, in object space, at radius < 0.45
+        const Vec3 p(0.45 * u(rng) / std::sqrt(2.0), 0.0, 0.45 * u(rng) / std::sqrt(2.0));
+        const Vec3 o = spin.point(p + Vec3(0, 5, 0)), dir = glm::normalize(spin.vector(Vec3(0, -1, 0)));
+        if (!crossings(rd, Ray{o, dir}).empty()) ++skins;
+        // along x through the shared face of the merged boxes: exactly 2 crossings
+        const Vec3 q(0.0, 0.9 * u(rng), 0.9 * u(rng));
+        const Vec3 o2 = spin.point(q + Vec3(-5, 0, 0)), dir2 = glm::normalize(spin.vector(Vec3(1, 0, 0)));
+        if (crossings(rm, Ray{o2, dir2}).size() != 2) ++cracks;
+    }
+    CHECK(skins == 0);
+    CHECK(cracks == 0);
 }
