@@ -47,6 +47,10 @@ struct MeshData {
 };
 struct Mesh { std::shared_ptr<const MeshData> data; };
 
+// POV-Ray quadric { <A,B,C>, <D,E,F>, <G,H,I>, J }:
+// A x^2 + B y^2 + C z^2 + D xy + E xz + F yz + G x + H y + I z + J, negative inside.
+struct Quadric { Vec3 squares{1.0, 1.0, 1.0}; Vec3 mixed{0.0}; Vec3 linear{0.0}; double constant = -1.0; };
+
 // One or more closed planar outlines (POV-Ray polygon semantics: even-odd over all points).
 struct Polygon { std::vector<Vec3> points; };
 
@@ -57,7 +61,7 @@ struct Csg {
 };
 
 using Geometry = std::variant<Sphere, Box, Cylinder, Cone, Plane, Torus, Disc, Triangle,
-                              SmoothTriangle, Mesh, Polygon, Csg>;
+                              SmoothTriangle, Mesh, Polygon, Csg, Quadric>;
 
 struct ObjectFlags {
     bool no_shadow = false;

@@ -213,6 +213,8 @@ private:
             return idx;
         }
         if (const auto* p = std::get_if<Polygon>(&g)) return leaf_node(make_polygon(*p, o.where), world, r);
+        if (const auto* q = std::get_if<Quadric>(&g))
+            return leaf_node(make_quadric(q->squares, q->mixed, q->linear, q->constant), world, r);
         throw SceneError(o.where, "object type not supported by the tracer");
     }
 

@@ -106,6 +106,7 @@ void shape_hits(const Shape& s, const Leaf* leaf, const Vec3& o, const Vec3& d, 
                    [&](const TriangleShape& x) { triangle_hits(x, leaf, o, d, wlo, whi, out); },
                    [&](const PolygonShape& x) { polygon_hits(x, leaf, o, d, wlo, whi, out); },
                    [&](const MeshShape& x) { x.mesh->hits(leaf, o, d, wlo, whi, out); },
+                   [&](const QuadricShape& x) { quadric_hits(x, leaf, o, d, out); },
                },
                s);
 }
@@ -134,6 +135,7 @@ bool shape_inside(const Shape& s, const Vec3& p) {
                           [&](const TriangleShape&) { return false; },
                           [&](const PolygonShape&) { return false; },
                           [&](const MeshShape& x) { return x.mesh->inside(p); },
+                          [&](const QuadricShape& x) { return glm::dot(p, x.A * p) + glm::dot(x.b, p) + x.c < 0.0; },
                       },
                       s);
 }
@@ -166,6 +168,7 @@ Vec3 shape_normal(const Shape& s, const Vec3& p, int part, Vec2& uv) {
                           [&](const TriangleShape& x) { return triangle_normal(x, p); },
                           [&](const PolygonShape& x) { return x.n; },
                           [&](const MeshShape& x) { return x.mesh->normal(part, p, uv); },
+                          [&](const QuadricShape& x) { return 2.0 * (x.A * p) + x.b; },
                       },
                       s);
 }
@@ -211,6 +214,7 @@ AABB shape_bounds(const Shape& s) {
                               return b;
                           },
                           [&](const MeshShape& x) { return x.mesh->bounds(); },
+                          [&](const QuadricShape& x) { return x.box; },
                       },
                       s);
 }
@@ -226,6 +230,7 @@ bool shape_solid(const Shape& s) {
                           [](const TriangleShape&) { return false; },
                           [](const PolygonShape&) { return false; },
                           [](const MeshShape& x) { return x.mesh->solid(); },
+                          [](const QuadricShape&) { return true; },
                       },
                       s);
 }

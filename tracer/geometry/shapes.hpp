@@ -34,11 +34,19 @@ struct PolygonShape {
     int ax = 0, ay = 1;     // projection axes for the 2D even-odd test
     std::vector<Vec2> a, b; // edges, projected
 };
+// p^T A p + b.p + c < 0 inside (A symmetric). `box`: object-space bounds (infinite unless
+// the quadric is an ellipsoid).
+struct QuadricShape {
+    glm::dmat3 A{1.0};
+    Vec3 b{0.0};
+    double c = -1.0;
+    AABB box = AABB::everything();
+};
 class MeshAccel;  // mesh.hpp
 struct MeshShape { std::shared_ptr<const MeshAccel> mesh; };
 
 using Shape = std::variant<SphereShape, BoxShape, PlaneShape, ConeShape, TorusShape, DiscShape,
-                           TriangleShape, PolygonShape, MeshShape>;
+                           TriangleShape, PolygonShape, MeshShape, QuadricShape>;
 
 // Appends this shape's spans/sheets for the whole line. Sheets may be restricted to
 // [wlo, whi] (they never influence anything outside their own t).
@@ -73,6 +81,8 @@ bool triangle_intersect(const Vec3& p0, const Vec3& p1, const Vec3& p2, const Ve
 void triangle_hits(const TriangleShape& s, const Leaf* leaf, const Vec3& o, const Vec3& d, double wlo,
                    double whi, Hits& out);
 Vec3 triangle_normal(const TriangleShape& s, const Vec3& p);
+void quadric_hits(const QuadricShape& s, const Leaf* leaf, const Vec3& o, const Vec3& d, Hits& out);
+QuadricShape make_quadric(const Vec3& squares, const Vec3& mixed, const Vec3& linear, double constant);
 void polygon_hits(const PolygonShape& s, const Leaf* leaf, const Vec3& o, const Vec3& d, double wlo, double whi,
                   Hits& out);
 

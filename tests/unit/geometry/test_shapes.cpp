@@ -227,3 +227,38 @@ TEST_CASE("polygon: even-odd with a hole", "[geometry][shapes]") {
     CHECK(crossings_of(object(p), ray(Vec3(3.5, 2, -1), Vec3(0, 0, 1))).size() == 1);
     CHECK(crossings_of(object(p), ray(Vec3(4.5, 2, -1), Vec3(0, 0, 1))).empty());
 }
+
+TEST_CASE("quadric: ellipsoid (bounded), infinite cylinder, hyperboloid", "[geometry][shapes]") {
+    const Object ell = object(Quadric{Vec3(1, 4, 1), Vec3(0), Vec3(0), -1.0});  // x^2 + 4y^2 + z^2 < 1
+    auto h = crossings_of(ell, ray(Vec3(0, -5, 0), Vec3(0, 1, 0)));
+    REQUIRE(h.size() == 2);
+    CHECK(h[0].t == Approx(4.5));
+    CHECK(h[1].t == Approx(5.5));
+    check_vec(h[0].normal, Vec3(0, -1, 0));
+    CHECK(inside(ell, Vec3(0.9, 0, 0)));
+    CHECK_FALSE(inside(ell, Vec3(0, 0.6, 0)));
+    // shifted ellipsoid via linear terms: (x - 3)^2 + y^2 + z^2 < 1  ->  x^2 - 6x + 8 + ...
+    const Object sh = object(Quadric{Vec3(1, 1, 1), Vec3(0), Vec3(-6, 0, 0), 8.0});
+    h = crossings_of(sh, ray(Vec3(0, 0, 0), Vec3(1, 0, 0)), 1e-4);
+    REQUIRE(h.size() == 2);
+    CHECK(h[0].t == Approx(2.0));
+    CHECK(h[1].t == Approx(4.0));
+    // shapes.inc Cylinder_X: y^2 + z^2 < 1
+    const Object cyl = object(Quadric{Vec3(0, 1, 1), Vec3(0), Vec3(0), -1.0});
+    CHECK(crossings_of(cyl, ray(Vec3(-5, 0.5, 0), Vec3(1, 0, 0))).empty());
+    CHECK(inside(cyl, Vec3(100, 0.5, 0)));
+    h = crossings_of(cyl, ray(Vec3(0, -5, 0), Vec3(0, 1, 0)));
+    REQUIRE(h.size() == 2);
+    CHECK(h[0].t == Approx(4.0));
+    // hyperboloid x^2 - y^2 + z^2 < 1: along y at x = 2 the line is inside for |y| > sqrt 3
+    const Object hyp = object(Quadric{Vec3(1, -1, 1), Vec3(0), Vec3(0), -1.0});
+    h = crossings_of(hyp, ray(Vec3(2, -5, 0), Vec3(0, 1, 0)), 1e-4);
+    REQUIRE(h.size() == 2);
+    CHECK_FALSE(h[0].entering);
+    CHECK(h[0].t == Approx(5.0 - std::sqrt(3.0)));
+    CHECK(h[1].entering);
+    CHECK(h[1].t == Approx(5.0 + std::sqrt(3.0)));
+    h = crossings_of(hyp, ray(Vec3(-5, 2, 0), Vec3(1, 0, 0)));
+    REQUIRE(h.size() == 2);
+    CHECK(h[0].t == Approx(5.0 - std::sqrt(5.0)));
+}
