@@ -39,6 +39,19 @@ RenderScene::~RenderScene() = default;
 
 size_t RenderScene::solid_count() const { return impl_->built.solids.size(); }
 
+bool RenderScene::bounds(Vec3& lo, Vec3& hi) const {
+    AABB b;
+    bool finite = true;
+    for (const Solid& s : impl_->built.solids) {
+        if (s.empty) continue;
+        b.extend(s.box);
+        finite = finite && s.finite;
+    }
+    lo = b.lo;
+    hi = b.hi;
+    return finite && !b.empty();
+}
+
 namespace {
 
 struct Candidate {

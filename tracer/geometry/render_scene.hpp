@@ -33,6 +33,11 @@ public:
 
     const Scene& scene() const { return scene_; }
 
+    // World bounding box of every solid (as used for bounding; slightly padded). False when
+    // the scene is empty or something is unbounded (then lo/hi are +-inf as far as known).
+    // Enough for min_extent()/max_extent(): build a RenderScene of a one-object Scene.
+    bool bounds(Vec3& lo, Vec3& hi) const;
+
     // Statistics for the summary line.
     size_t solid_count() const;
 

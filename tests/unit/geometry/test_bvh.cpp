@@ -51,3 +51,26 @@ TEST_CASE("BVH closest hit equals brute force over 500 spheres plus unbounded so
         CHECK(h.t == Approx(best).epsilon(1e-9));
     }
 }
+
+TEST_CASE("scene bounds for min_extent / max_extent", "[geometry][bvh]") {
+    Scene sc;
+    sc.objects.push_back(sphere(Vec3(1, 2, 3), 0.5));
+    sc.objects.push_back(object(Box{Vec3(-1), Vec3(0)}, Transform::translate(Vec3(0, 0, -2))));
+    RenderScene rs(sc);
+    Vec3 lo, hi;
+    REQUIRE(rs.bounds(lo, hi));
+    CHECK(lo.x == Approx(-1.0));
+    CHECK(lo.z == Approx(-3.0));
+    CHECK(hi.x == Approx(1.5));
+    CHECK(hi.y == Approx(2.5));
+    CHECK(hi.z == Approx(3.5));
+    // a difference is bounded by its first operand; a plane makes the scene unbounded
+    Scene s2;
+    s2.objects.push_back(csg(CsgOp::Difference, {box(Vec3(-1), Vec3(1)), sphere(Vec3(0), 5)}));
+    RenderScene r2(s2);
+    REQUIRE(r2.bounds(lo, hi));
+    CHECK(hi.x == Approx(1.0));
+    s2.objects.push_back(object(Plane{Vec3(0, 1, 0), 0}));
+    RenderScene r3(s2);
+    CHECK_FALSE(r3.bounds(lo, hi));
+}
