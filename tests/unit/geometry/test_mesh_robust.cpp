@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include "scene_helpers.hpp"
@@ -161,4 +162,29 @@ TEST_CASE("re-intersection: rays spawned at hits far from the origin never self-
     CHECK(spawned > 1500);
     CHECK(self_hits == 0);
     CHECK(missed_exits <= spawned / 100);
+}
+
+TEST_CASE("NaN and infinite rays never crash and never report a NaN hit", "[geometry][robust]") {
+    Scene sc;
+    sc.objects.push_back(sphere(Vec3(0, 0, 5), 1));
+    sc.objects.push_back(box(Vec3(-1, -1, 8), Vec3(1, 1, 9)));
+    sc.objects.push_back(object(Plane{Vec3(0, 1, 0), -2}));
+    sc.objects.push_back(object(Torus{1.0, 0.3, false}, Transform::translate(Vec3(0, 0, 12))));
+    sc.objects.push_back(object(Cylinder{Vec3(3, 0, 0), Vec3(3, 1, 0), 0.5, false}));
+    sc.objects.push_back(object(Mesh{cube_mesh(true)}, Transform::translate(Vec3(-3, 0, 5))));
+    sc.objects.push_back(csg(CsgOp::Difference, {sphere(Vec3(5, 0, 5), 1), box(Vec3(4.5), Vec3(6))}));
+    RenderScene rs(sc);
+    const double nan = std::nan(""), inf = std::numeric_limits<double>::infinity();
+    const Ray rays[] = {{Vec3(0), Vec3(nan, 0, 1)}, {Vec3(nan), Vec3(0, 0, 1)}, {Vec3(0), Vec3(inf, 0, 0)},
+                        {Vec3(0), Vec3(0, -inf, inf)}, {Vec3(inf, 0, 0), Vec3(-1, 0, 0)}, {Vec3(0), Vec3(0)}};
+    for (const Ray& r : rays) {
+        SurfaceHit h;
+        if (rs.closest_hit(r, 1e-4, 1e7, RayKind::Camera, h)) {
+            CHECK(std::isfinite(h.t));
+        }
+        rs.for_each_shadow_hit(r, 1e-3, 1e7, [&](const SurfaceHit& s) {
+            CHECK(std::isfinite(s.t));
+            return true;
+        });
+    }
 }
