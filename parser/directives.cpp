@@ -57,6 +57,7 @@ Parser::SkipStop Parser::skip_until(bool stop_at_else, bool stop_at_case, Token*
 }
 
 void Parser::process_directive(const Token& t) {
+    BarrierScope barrier(*this, true);
     switch (t.kw) {
         case Kw::k_declare: directive_declare(t, false); break;
         case Kw::k_local: directive_declare(t, true); break;
@@ -430,6 +431,7 @@ void Parser::directive_include(const Token& t) {
 
 void Parser::directive_default(const Token& t) {
     expect('{', "after #default");
+    BarrierScope blocks(*this, false);
     auto tex = std::make_shared<Texture>(*default_texture_);
     for (;;) {
         Token k = next();

@@ -44,6 +44,7 @@ const char* type_name(const Val& v) {
         case 12: return "camera";
         case 13: return "macro";
         case 14: return "color_map";
+        case 15: return std::get<std::shared_ptr<const UnsupportedVal>>(v)->what.c_str();
     }
     return "value";
 }
@@ -207,6 +208,9 @@ Val Parser::parse_and() {
 Val Parser::parse_relation() {
     Val a = parse_additive();
     for (;;) {
+        // Relations compare floats only; after a vector, '<' starts the next vector
+        // (`<1,2,3> <4,5,6>` with the comma left out, as POV-Ray allows).
+        if (!std::holds_alternative<double>(a)) return a;
         const Token& p = peek();
         if (p.kind != TokKind::Punct) return a;
         const char op = p.op;
@@ -381,7 +385,12 @@ Val Parser::parse_vector_literal(const Token& open) {
         v.c[static_cast<std::size_t>(v.n++)] = to_float(parse_ternary(), at);
         Token sep = next();
         if (sep.is('>')) break;
-        if (!sep.is(',')) error(sep, "expected ',' or '>' in a vector");
+        if (!sep.is(',')) {
+            // POV-Ray also reads `<4 0 0>`: the comma is optional
+            if (!starts_expression(sep)) error(sep, "expected ',' or '>' in a vector");
+            unget(sep);
+            continue;
+        }
         if (peek().is('>')) {
             next();
             break;
@@ -502,6 +511,8 @@ Val Parser::parse_primary() {
             break;
         case TokKind::Ident:
             if (!t.sym) error(t, "undefined identifier '" + t.text + "'");
+            if (auto* u = std::get_if<std::shared_ptr<const UnsupportedVal>>(&t.sym->data))
+                error(t, (*u)->what + " is not supported yet ('" + t.text + "' is a " + (*u)->what + ")");
             return t.sym->data;
         case TokKind::Keyword:
             switch (t.kw) {
@@ -578,6 +589,7 @@ Val Parser::parse_array_decl(const Token& kw) {
 
 void Parser::parse_array_init(ArrayVal& a, std::size_t dim, std::size_t& index, const Token& where) {
     const Token open = expect('{', "to start an array initialiser");
+    BarrierScope blocks(*this, false);
     DepthGuard guard(*this, open);
     for (int i = 0; i < a.dims[dim]; ++i) {
         if (dim + 1 < a.dims.size()) {
@@ -588,13 +600,9 @@ void Parser::parse_array_init(ArrayVal& a, std::size_t dim, std::size_t& index, 
             v->data = parse_rvalue();
             a.items[index++] = v;
         }
-        if (i + 1 < a.dims[dim]) {
-            const Token sep = next();
-            if (sep.is('}')) error(sep, "too few elements in the array initialiser");
-            if (!sep.is(',')) error(sep, "expected ',' between array elements");
-        } else {
-            accept(',');
-        }
+        // commas between elements are optional, as in POV-Ray
+        if (peek().is('}') && i + 1 < a.dims[dim]) error(peek(), "too few elements in the array initialiser");
+        accept(',');
     }
     const Token close = next();
     if (!close.is('}')) error(close, "too many elements in the array initialiser (expected '}')");

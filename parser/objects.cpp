@@ -128,9 +128,17 @@ std::shared_ptr<const ObjectVal> Parser::parse_object(const Token& kw) {
         case Kw::k_mesh: case Kw::k_mesh2: case Kw::k_union: case Kw::k_merge: case Kw::k_intersection:
         case Kw::k_difference: case Kw::k_object:
             break;
-        default: error(kw, kw.text + " is not supported yet");
+        default: {
+            // parsed over and kept as a placeholder: an error only if it reaches the scene
+            ov.unsupported = kw.text;
+            ov.unsupported_where = loc_of(kw);
+            ov.unsupported_line = source_line_of(kw);
+            skip_block(kw);
+            return std::make_shared<ObjectVal>(std::move(ov));
+        }
     }
     expect('{', ("after " + kw.text).c_str());
+    BarrierScope blocks(*this, false);
     switch (kw.kw) {
         case Kw::k_sphere: {
             Sphere s;
@@ -339,6 +347,11 @@ bool Parser::parse_object_modifier(const Token& t, ObjectVal& ov, Kw shape) {
                 if (c.kind != TokKind::Keyword || !is_object_keyword(c.kw) || c.is(Kw::k_light_source))
                     error(c, "expected an object in " + t.text);
                 auto child = parse_object(c);
+                if (ov.unsupported.empty() && !child->unsupported.empty()) {
+                    ov.unsupported = child->unsupported;
+                    ov.unsupported_where = child->unsupported_where;
+                    ov.unsupported_line = child->unsupported_line;
+                }
                 Object co = child->obj;
                 // stored in this object's space: undo the transforms applied so far
                 co.transform = co.transform.then(o.transform.inverse());
@@ -398,6 +411,11 @@ void Parser::parse_csg(ObjectVal& ov, const Token& kw, CsgOp op) {
             if (child->light_only) {
                 for (const auto& l : child->lights) ov.lights.push_back(l);
                 continue;
+            }
+            if (ov.unsupported.empty() && !child->unsupported.empty()) {
+                ov.unsupported = child->unsupported;
+                ov.unsupported_where = child->unsupported_where;
+                ov.unsupported_line = child->unsupported_line;
             }
             auto& c = std::get<Csg>(ov.obj.geometry);
             c.children.push_back(child->obj);
@@ -593,6 +611,7 @@ std::shared_ptr<const ObjectVal> Parser::parse_light(const Token& kw) {
     Light l;
     l.where = loc_of(kw);
     expect('{', "after light_source");
+    BarrierScope blocks(*this, false);
     {
         const Token& p = peek();
         if (p.kind == TokKind::Ident && p.sym && std::holds_alternative<std::shared_ptr<const ObjectVal>>(p.sym->data)) {

@@ -83,6 +83,7 @@ private:
     void leave_source();
     void process_directive(const Token& t);
     void resolve(Token& t);
+    void index_array(Token& t);
     void invoke_macro(const Token& name);
     SkipStop skip_until(bool stop_at_else, bool stop_at_case, Token* stop_token);
     void directive_declare(const Token& t, bool local);
@@ -175,6 +176,12 @@ private:
     std::vector<Cond> conds_;
     Token last_token_;  // for End tokens after the last source closed
     int depth_ = 0;     // nesting of expressions and blocks
+    // While a directive reads its own arguments, lookahead must not run the next
+    // directive or macro (it could be in a branch not taken, or read a name the
+    // directive is about to define). Inside blocks lookahead runs them, so that
+    // `<1,2> #if (c) , #end` works as in POV-Ray.
+    bool barrier_ = false;
+    friend struct BarrierScope;
     std::vector<std::uint32_t> rand_streams_;
     std::map<std::string, bool> warned_;
     bool seen_version_ = false;
@@ -184,6 +191,15 @@ private:
     bool have_camera_ = false;
 
     friend class DirectiveAccess;
+};
+
+struct BarrierScope {
+    Parser& p;
+    bool saved;
+    BarrierScope(Parser& parser, bool on) : p(parser), saved(parser.barrier_) { p.barrier_ = on; }
+    ~BarrierScope() { p.barrier_ = saved; }
+    BarrierScope(const BarrierScope&) = delete;
+    BarrierScope& operator=(const BarrierScope&) = delete;
 };
 
 // Limits nesting so that pathological input ends in an error, not a stack overflow.

@@ -8,6 +8,7 @@ namespace pov::parse {
 
 std::shared_ptr<const CameraSpec> Parser::parse_camera_block(const Token& kw) {
     const Token open = expect('{', "after camera");
+    BarrierScope blocks(*this, false);
     DepthGuard guard(*this, open);
     CameraSpec spec;
     for (;;) {
@@ -87,6 +88,7 @@ std::shared_ptr<const CameraSpec> Parser::parse_camera_block(const Token& kw) {
 
 void Parser::parse_background(const Token& kw) {
     expect('{', "after background");
+    BarrierScope blocks(*this, false);
     const Token& p = peek();
     if (p.is('}')) error(p, "expected a color in background");
     scene_.background = parse_color();
@@ -96,6 +98,7 @@ void Parser::parse_background(const Token& kw) {
 
 void Parser::parse_global_settings(const Token& kw) {
     expect('{', "after global_settings");
+    BarrierScope blocks(*this, false);
     for (;;) {
         Token t = next();
         if (t.is('}')) break;
@@ -183,6 +186,8 @@ void Parser::check_supported(const Object& o) const {
 }
 
 void Parser::add_top_level(const ObjectVal& ov) {
+    if (!ov.unsupported.empty())
+        throw SceneError(ov.unsupported_where, ov.unsupported + " is not supported yet", ov.unsupported_line);
     for (const auto& l : ov.lights) scene_.lights.push_back(l);
     if (ov.light_only) return;
     Object o = ov.obj;
@@ -208,6 +213,7 @@ void Parser::parse_top_level() {
                     continue;
                 }
                 case Kw::k_background: parse_background(t); continue;
+                case Kw::k_default: directive_default(t); continue;  // old `default { }` without '#'
                 case Kw::k_global_settings: parse_global_settings(t); continue;
                 case Kw::k_sky_sphere: case Kw::k_fog: case Kw::k_rainbow: case Kw::k_media:
                     error(t, t.text + " is not supported yet");
@@ -275,7 +281,24 @@ Val Parser::parse_rvalue() {
                 return std::make_shared<const Transform>(tr);
             }
             case Kw::k_camera: return parse_camera_block(t);
-            case Kw::k_function: error(t, "function is not supported yet");
+            case Kw::k_function: {
+                // kept as a placeholder: using it is the error
+                if (peek().is('(')) {
+                    next();
+                    int depth = 1;
+                    while (depth > 0) {
+                        Token p = next();
+                        if (p.kind == TokKind::End) error(t, "unexpected end of file in function parameters");
+                        if (p.is('(')) ++depth;
+                        if (p.is(')')) --depth;
+                    }
+                }
+                skip_block(t);
+                auto u = std::make_shared<UnsupportedVal>();
+                u->what = "function";
+                u->where = loc_of(t);
+                return std::shared_ptr<const UnsupportedVal>(u);
+            }
             case Kw::k_spline: case Kw::k_pigment_map: case Kw::k_normal_map: case Kw::k_texture_map:
             case Kw::k_slope_map: case Kw::k_density_map: case Kw::k_density: case Kw::k_media:
             case Kw::k_fog: case Kw::k_rainbow: case Kw::k_sky_sphere:

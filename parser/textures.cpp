@@ -16,7 +16,7 @@ bool is_pattern_keyword(Kw k) {
         case Kw::k_image_pattern: case Kw::k_julia: case Kw::k_leopard: case Kw::k_magnet: case Kw::k_mandel:
         case Kw::k_marble: case Kw::k_onion: case Kw::k_pavement: case Kw::k_pigment_map: case Kw::k_planar:
         case Kw::k_quilted: case Kw::k_radial: case Kw::k_ripples: case Kw::k_slope: case Kw::k_spherical:
-        case Kw::k_spiral1: case Kw::k_spiral2: case Kw::k_spotted: case Kw::k_square:
+        case Kw::k_spiral1: case Kw::k_spiral2: case Kw::k_spotted: case Kw::k_square: case Kw::k_tiling:
         case Kw::k_toroidal: case Kw::k_triangular: case Kw::k_waves: case Kw::k_wood: case Kw::k_wrinkles:
         case Kw::k_density_file: case Kw::k_object: case Kw::k_pattern: case Kw::k_pigment_pattern:
         case Kw::k_bump_map: case Kw::k_normal_map: case Kw::k_slope_map: case Kw::k_texture_map:
@@ -93,6 +93,7 @@ bool Parser::parse_transform_item(const Token& t, Transform& out) {
 
 Transform Parser::parse_transform_block() {
     const Token open = expect('{', "after transform");
+    BarrierScope blocks(*this, false);
     DepthGuard guard(*this, open);
     Transform tr;
     for (;;) {
@@ -128,6 +129,7 @@ void Parser::skip_block(const Token& keyword) {
 
 std::shared_ptr<const ColorMap> Parser::parse_color_map_block() {
     const Token open = expect('{', "after color_map");
+    BarrierScope blocks(*this, false);
     DepthGuard guard(*this, open);
     ColorMap map;
     for (;;) {
@@ -165,6 +167,7 @@ std::shared_ptr<const ColorMap> Parser::parse_color_map_block() {
 
 std::shared_ptr<const Pigment> Parser::parse_pigment_block(const Pigment& base) {
     const Token open = expect('{', "after pigment");
+    BarrierScope blocks(*this, false);
     DepthGuard guard(*this, open);
     Pigment p = base;
     if (p.where.line == 0) p.where = loc_of(open);
@@ -242,6 +245,7 @@ std::shared_ptr<const Pigment> Parser::parse_pigment_block(const Pigment& base) 
 
 std::shared_ptr<const Finish> Parser::parse_finish_block(const Finish& base) {
     const Token open = expect('{', "after finish");
+    BarrierScope blocks(*this, false);
     DepthGuard guard(*this, open);
     Finish f = base;
     f.where = loc_of(open);
@@ -324,6 +328,7 @@ std::shared_ptr<const Finish> Parser::parse_finish_block(const Finish& base) {
 
 std::shared_ptr<const NormalPerturbation> Parser::parse_normal_block(const NormalPerturbation* base) {
     const Token open = expect('{', "after normal");
+    BarrierScope blocks(*this, false);
     DepthGuard guard(*this, open);
     NormalPerturbation n = base ? *base : NormalPerturbation{};
     for (;;) {
@@ -387,6 +392,7 @@ void transform_layers(Texture& tex, const Transform& t) {
 
 std::shared_ptr<const Texture> Parser::parse_texture_block() {
     const Token open = expect('{', "after texture");
+    BarrierScope blocks(*this, false);
     DepthGuard guard(*this, open);
     Texture tex;
     tex.layers.push_back(default_layer());
@@ -443,6 +449,7 @@ std::shared_ptr<const Texture> Parser::parse_layered_texture() {
 
 std::shared_ptr<const Interior> Parser::parse_interior_block() {
     const Token open = expect('{', "after interior");
+    BarrierScope blocks(*this, false);
     DepthGuard guard(*this, open);
     Interior in;
     for (;;) {
@@ -472,6 +479,7 @@ std::shared_ptr<const Interior> Parser::parse_interior_block() {
 
 std::shared_ptr<const MaterialVal> Parser::parse_material_block() {
     const Token open = expect('{', "after material");
+    BarrierScope blocks(*this, false);
     DepthGuard guard(*this, open);
     MaterialVal m;
     for (;;) {

@@ -1,5 +1,6 @@
 // The token layer: a stack of token sources (the main file, included files, macro
 // bodies) with directives and macro calls executed as tokens are fetched.
+#include <cmath>
 #include <iostream>
 
 #include "parser/parser.hpp"
@@ -128,7 +129,10 @@ Token Parser::next() {
         if (!pending_.empty()) {
             Pending p = std::move(pending_.front());
             pending_.pop_front();
-            if (p.processed) return p.tok;
+            if (p.processed) {
+                if (p.tok.kind == TokKind::Ident) index_array(p.tok);
+                return p.tok;
+            }
             t = std::move(p.tok);
         } else {
             t = source_next();
@@ -143,13 +147,41 @@ Token Parser::next() {
                 invoke_macro(t);
                 continue;
             }
+            index_array(t);
         }
         return t;
     }
 }
 
+// `A[i][j]` anywhere an identifier may stand: the token then names the element.
+void Parser::index_array(Token& t) {
+    if (!t.sym || !std::holds_alternative<std::shared_ptr<ArrayVal>>(t.sym->data) || !peek().is('[')) return;
+    const auto arr = std::get<std::shared_ptr<ArrayVal>>(t.sym->data);
+    std::size_t flat = 0;
+    for (std::size_t d = 0; d < arr->dims.size(); ++d) {
+        const Token open = expect('[', "for the next array index");
+        const int i = static_cast<int>(parse_float());
+        expect(']', "after an array index");
+        if (i < 0 || i >= arr->dims[d])
+            error(open, "array index " + std::to_string(i) + " out of range (size " + std::to_string(arr->dims[d]) + ")");
+        flat = flat * static_cast<std::size_t>(arr->dims[d]) + static_cast<std::size_t>(i);
+    }
+    if (!arr->items[flat]) error(t, "array element " + t.text + "[...] is not initialised");
+    t.sym = arr->items[flat];
+}
+
 const Token& Parser::peek() {
-    if (!pending_.empty()) return pending_.front().tok;
+    if (!pending_.empty()) {
+        if (barrier_ || pending_.front().processed) return pending_.front().tok;
+        Token t = next();
+        unget(std::move(t));
+        return pending_.front().tok;
+    }
+    if (!barrier_) {
+        Token t = next();
+        unget(std::move(t));
+        return pending_.front().tok;
+    }
     Token t = source_next();
     bool processed = true;
     if (t.kind == TokKind::Directive) {

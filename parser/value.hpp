@@ -41,6 +41,17 @@ struct ObjectVal {
     Object obj;
     std::vector<Light> lights;
     bool light_only = false;
+    // A shape the renderer cannot draw yet (e.g. a quadric from shapes.inc): declaring
+    // it is fine, putting it (or a CSG containing it) into the scene is an error.
+    std::string unsupported;
+    SourceLoc unsupported_where;
+    std::string unsupported_line;
+};
+
+// A value of a kind not supported yet (function{}): an error when it is used.
+struct UnsupportedVal {
+    std::string what;
+    SourceLoc where;
 };
 
 struct MaterialVal {
@@ -57,7 +68,7 @@ using Val = std::variant<double, VecVal, std::string, std::shared_ptr<ArrayVal>,
                          std::shared_ptr<const Interior>, std::shared_ptr<const MaterialVal>,
                          std::shared_ptr<const ObjectVal>, std::shared_ptr<const Transform>,
                          std::shared_ptr<const CameraSpec>, std::shared_ptr<const MacroDef>,
-                         std::shared_ptr<const ColorMap>>;
+                         std::shared_ptr<const ColorMap>, std::shared_ptr<const UnsupportedVal>>;
 
 // A named value in a symbol table.
 struct Value {
