@@ -57,10 +57,11 @@ done
 # README: merge the commands of this run with the ones already recorded
 touch "$here/.commands"
 if [ -f "$here/.commands.new" ]; then
-  cut -d'|' -f1 "$here/.commands.new" | sort > "$here/.names.new"
-  grep -v -F -f <(sed 's/$/|/' "$here/.names.new") "$here/.commands" > "$here/.commands.keep" || true
+  # keep the recorded rows whose image name (first field, exact) was not re-rendered
+  awk -F'|' 'NR == FNR { redone[$1] = 1; next } !($1 in redone)' \
+    "$here/.commands.new" "$here/.commands" > "$here/.commands.keep"
   sort "$here/.commands.keep" "$here/.commands.new" > "$here/.commands"
-  rm -f "$here/.commands.new" "$here/.commands.keep" "$here/.names.new"
+  rm -f "$here/.commands.new" "$here/.commands.keep"
 fi
 {
   echo "# POV-Ray reference images"
