@@ -18,14 +18,15 @@ plane { y, 0 pigment { checker rgb 0.95, rgb <0.6, 0.2, 0.2> } }
   finish { ambient 0 diffuse 0.03 phong 0.6 phong_size 100 reflection { 0, 1 fresnel on } conserve_energy }
 }
 
-// glass cube with a spherical cavity
+// glass cube with a spherical cavity, 0.01 above the floor (a face flush with the floor
+// would be a coincident surface, decided by rounding noise)
 difference {
   box { <-1, -1, -1>, <1, 1, 1> }
   sphere { 0, 0.85 }
   texture { ClearGlass }
   interior { ior 1.5 }
   rotate y*30
-  translate <-1.3, 1.0, 0>
+  translate <-1.3, 1.01, 0>
 }
 // inside the cavity: a green glass jack
 merge {
@@ -36,7 +37,7 @@ merge {
   finish { ambient 0.05 diffuse 0.1 phong 0.5 }
   interior { ior 1.3 }
   rotate <30, 40, 0>
-  translate <-1.3, 1.0, 0>
+  translate <-1.3, 1.01, 0>
 }
 // a lens
 intersection {

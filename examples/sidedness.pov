@@ -26,19 +26,24 @@ sphere { <-1.45, 1.2, -0.2>, 0.5
   pigment { rgbf <1, 1, 1, 1> } finish { GlassFinish } interior { ior 1.0 }
 }
 
-// a tumbler: glass wall and base
-difference {
-  cylinder { <1.5, 0, 0>, <1.5, 2.0, 0>, 0.85 }
-  cylinder { <1.5, 0.15, 0>, <1.5, 2.1, 0>, 0.75 }
-  pigment { rgbf <1, 1, 1, 1> } finish { GlassFinish } interior { ior 1.5 }
+// a tumbler: glass wall and base. The tumbler, its water and the straw float 0.01 above
+// the floor: a glass base flush with the floor would be a coincident surface, decided
+// by rounding noise.
+union {
+  difference {
+    cylinder { <1.5, 0, 0>, <1.5, 2.0, 0>, 0.85 }
+    cylinder { <1.5, 0.15, 0>, <1.5, 2.1, 0>, 0.75 }
+    pigment { rgbf <1, 1, 1, 1> } finish { GlassFinish } interior { ior 1.5 }
+  }
+  // the water fills the tumbler up to y = 1.4. It is made slightly larger than the
+  // cavity so that it overlaps the glass wall instead of sharing a surface with it:
+  // coincident surfaces would be decided by rounding noise. In the overlap the ray's
+  // interior list handles the glass -> water step (eta = 1.5/1.33), and leaving the
+  // glass's inner wall while inside the water changes nothing (eta = 1).
+  cylinder { <1.5, 0.14, 0>, <1.5, 1.4, 0>, 0.76
+    pigment { rgbf <0.9, 0.95, 1, 1> } finish { GlassFinish } interior { ior 1.33 }
+  }
+  // the straw, leaning in the water
+  cylinder { <1.2, 0.2, 0.3>, <2.1, 2.6, -0.3>, 0.06 pigment { rgb <0.9, 0.1, 0.1> } }
+  translate y*0.01
 }
-// the water fills the tumbler up to y = 1.4. It is made slightly larger than the
-// cavity so that it overlaps the glass wall instead of sharing a surface with it:
-// coincident surfaces would be decided by rounding noise. In the overlap the ray's
-// interior list handles the glass -> water step (eta = 1.5/1.33), and leaving the
-// glass's inner wall while inside the water changes nothing (eta = 1).
-cylinder { <1.5, 0.14, 0>, <1.5, 1.4, 0>, 0.76
-  pigment { rgbf <0.9, 0.95, 1, 1> } finish { GlassFinish } interior { ior 1.33 }
-}
-// the straw, leaning in the water
-cylinder { <1.2, 0.2, 0.3>, <2.1, 2.6, -0.3>, 0.06 pigment { rgb <0.9, 0.1, 0.1> } }
