@@ -65,8 +65,6 @@ private:
     InteriorStack media_at(const Vec3& p) const;
 
     TraceColour sky(bool alpha_background) const;
-    double fresnel_ior_ratio(const SurfaceHit& hit, const SurfaceInfo& info,
-                             const InteriorStack& media) const;
     TraceColour shade(const Ray& ray, const SurfaceHit& hit, TraceContext& ctx, int level,
                       double weight, const InteriorStack& media) const;
     TraceColour refract(const Ray& ray, const SurfaceHit& hit, const Vec3& normal,

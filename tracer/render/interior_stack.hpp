@@ -1,8 +1,12 @@
 #pragma once
-// The media a ray is inside, innermost last. Driven by the geometry's exact crossing facts
-// (SurfaceHit::solid_id / entering) instead of POV-Ray's pointer guessing; eta follows
-// facts section 2: medium before the surface over medium after it.
+// The media a ray is inside, innermost last, with POV-Ray 3.7's bookkeeping (facts
+// sections 1 and 2): a medium is identified by its Interior object, which CSG children
+// without their own interior share with their parent. Crossing a surface toggles that
+// medium on the list; eta is the ior before the surface over the ior after it.
+// Matching POV-Ray here matters: a union of overlapping glass spheres shows its inner
+// surfaces (each one reads as leaving the shared medium), unlike a merge.
 #include <cstddef>
+#include <cstdint>
 
 #include "scene/texture.hpp"
 
@@ -13,10 +17,23 @@ inline double ior_of(const Interior* in) {
     return (in == nullptr || in->ior == 0.0) ? 1.0 : in->ior;
 }
 
+// The identity of the medium behind a crossing. Solids without an interior of their own
+// share one default Interior in the render scene, but in POV-Ray each such object has its
+// own: an interior equal to the defaults is therefore identified by its solid instead.
+inline uint64_t medium_key(int solid_id, const Interior* in) {
+    const Interior d;
+    const bool is_default = in == nullptr ||
+        (in->ior == d.ior && in->fade_distance == d.fade_distance &&
+         in->fade_power == d.fade_power && in->fade_color == d.fade_color &&
+         in->caustics == d.caustics && in->dispersion == d.dispersion);
+    if (is_default) return (uint64_t(uint32_t(solid_id)) << 1) | 1u;  // pointers are even
+    return uint64_t(reinterpret_cast<uintptr_t>(in));
+}
+
 class InteriorStack {
 public:
     struct Entry {
-        int solid_id = -1;
+        uint64_t key = 0;
         const Interior* interior = nullptr;
     };
     static constexpr std::size_t kCapacity = 24;
@@ -25,39 +42,52 @@ public:
     bool empty() const { return n_ == 0; }
     const Entry& operator[](std::size_t i) const { return e_[i]; }
 
-    bool contains(int solid_id) const { return find(solid_id) < n_; }
+    bool contains(uint64_t key) const { return find(key) < n_; }
     // ior of the innermost medium (1 = atmosphere).
     double current_ior() const { return n_ == 0 ? 1.0 : ior_of(e_[n_ - 1].interior); }
 
-    void push(int solid_id, const Interior* in) {
-        if (n_ < kCapacity) e_[n_++] = {solid_id, in};  // deeper nesting than 24 is ignored
+    void push(uint64_t key, const Interior* in) {
+        if (n_ < kCapacity) e_[n_++] = {key, in};  // deeper nesting than 24 is ignored
     }
-    bool remove(int solid_id) {
-        const std::size_t i = find(solid_id);
+    bool remove(uint64_t key) {
+        const std::size_t i = find(key);
         if (i >= n_) return false;
         for (std::size_t j = i + 1; j < n_; ++j) e_[j - 1] = e_[j];
         --n_;
         return true;
     }
 
-    // Crosses the surface of `solid_id`: entering pushes it, leaving removes it wherever it
-    // is. Returns eta = n_before / n_after. Leaving a solid the stack does not know (a ray
-    // that started inside something `containing` missed) is treated as leaving it into the
-    // current medium.
-    double cross(int solid_id, const Interior* in, bool entering) {
-        const double before = current_ior();
-        if (entering) {
-            push(solid_id, in);
-            return before / ior_of(in);
+    // Crosses a surface of the medium `key`; returns eta = n_before / n_after.
+    //  - innermost: leaving it, into the next medium out (or the atmosphere);
+    //  - elsewhere on the list: leaving an overlap, the medium does not change (eta 1);
+    //  - not on the list: entering it from the current medium.
+    double cross(uint64_t key, const Interior* in) {
+        const double n = ior_of(in);
+        if (n_ > 0 && e_[n_ - 1].key == key) {
+            --n_;
+            return n / current_ior();
         }
-        if (!remove(solid_id)) return ior_of(in) / before;
-        return before / current_ior();
+        if (remove(key)) return 1.0;
+        const double before = current_ior();
+        push(key, in);
+        return before / n;
+    }
+
+    // POV-Ray's ComputeRelativeIOR for Fresnel reflection: ior beyond / ior here, except
+    // that leaving a medium with others on the list gives ior(innermost) / ior(medium),
+    // which is exactly 1 when it is the innermost (no Fresnel reflection from glass into
+    // the water around it). Kept for pixel compatibility.
+    double fresnel_ratio(uint64_t key, const Interior* in) const {
+        const double n = ior_of(in);
+        if (n_ == 0) return n;
+        if (contains(key)) return n_ == 1 ? 1.0 / n : current_ior() / n;
+        return n / current_ior();
     }
 
 private:
-    std::size_t find(int solid_id) const {
+    std::size_t find(uint64_t key) const {
         for (std::size_t i = n_; i-- > 0;)
-            if (e_[i].solid_id == solid_id) return i;
+            if (e_[i].key == key) return i;
         return n_;
     }
     Entry e_[kCapacity];

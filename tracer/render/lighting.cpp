@@ -138,7 +138,7 @@ RGB Integrator::point_shadow(const Vec3& point, const Vec3& dir, double depth,
     struct Blocker {
         double t;
         RGB filter;
-        int solid_id;
+        uint64_t key;
         const Interior* interior;
     };
     std::array<Blocker, 16> small;
@@ -166,7 +166,7 @@ RGB Integrator::point_shadow(const Vec3& point, const Vec3& dir, double depth,
             blocked = true;  // opaque blocker: the light is gone whatever else is in the way
             return false;
         }
-        const Blocker b{h.t, f, h.solid_id, info.interior};
+        const Blocker b{h.t, f, medium_key(h.solid_id, info.interior), info.interior};
         if (count < small.size()) small[count] = b;
         else {
             if (big.empty()) big.assign(small.begin(), small.end());
@@ -179,7 +179,7 @@ RGB Integrator::point_shadow(const Vec3& point, const Vec3& dir, double depth,
     if (count == 0) return colour;
     Blocker* bs = big.empty() ? small.data() : big.data();
     // Fade needs the blockers in ray order, with the medium bookkeeping of POV-Ray's
-    // shadow rays (start with the lit ray's media; toggle each blocker's solid).
+    // shadow rays (start with the lit ray's media; toggle each blocker's medium).
     std::sort(bs, bs + count, [](const Blocker& a, const Blocker& b) { return a.t < b.t; });
     InteriorStack inside = media;
     RGB c = colour;
@@ -187,12 +187,12 @@ RGB Integrator::point_shadow(const Vec3& point, const Vec3& dir, double depth,
     for (size_t i = 0; i < count; ++i) {
         const Blocker& b = bs[i];
         c *= b.filter;
-        if (inside.contains(b.solid_id)) {
+        if (inside.contains(b.key)) {
             const Interior& in = *b.interior;
             if (in.fade_power > 0.0) c *= interior_fade(in, b.t - prev_t);
-            inside.remove(b.solid_id);
+            inside.remove(b.key);
         } else {
-            inside.push(b.solid_id, b.interior);
+            inside.push(b.key, b.interior);
         }
         prev_t = b.t;
     }

@@ -32,7 +32,11 @@ Integrator::Integrator(const RenderScene& scene, const RenderSettings& settings)
 
 InteriorStack Integrator::media_at(const Vec3& p) const {
     InteriorStack s;
-    for (const auto& c : scene_.containing(p)) s.push(c.solid_id, c.info->interior);
+    // One entry per medium, as POV-Ray enters each containing object's interior once.
+    for (const auto& c : scene_.containing(p)) {
+        const uint64_t key = medium_key(c.solid_id, c.info->interior);
+        if (!s.contains(key)) s.push(key, c.info->interior);
+    }
     return s;
 }
 
@@ -46,30 +50,6 @@ TraceColour Integrator::sky(bool alpha_background) const {
     c.transmit = glm::min(1.0, std::abs(grey(filtered)));
     c.rgb = alpha_background ? bg.rgb * bg.opacity() : bg.rgb;
     return c;
-}
-
-namespace {
-
-// Whether a crossing enters its solid. A surface-only crossing (triangle, disc, open mesh)
-// bounds no volume; POV-Ray still toggles such an object's interior on the ray's list, so
-// its first crossing enters and the next one leaves.
-bool enters(const SurfaceHit& hit, const InteriorStack& media) {
-    return hit.surface_only ? !media.contains(hit.solid_id) : hit.entering;
-}
-
-}  // namespace
-
-double Integrator::fresnel_ior_ratio(const SurfaceHit& hit, const SurfaceInfo& info,
-                                     const InteriorStack& media) const {
-    // POV-Ray's ComputeRelativeIOR, kept for pixel compatibility: leaving a solid while
-    // other media are on the list gives ior(innermost) / ior(this solid), i.e. exactly 1
-    // when this solid is the innermost (no Fresnel reflection from glass into the water
-    // around it). Everywhere else it is ior beyond / ior here.
-    const bool entering = enters(hit, media);
-    if (!entering && media.contains(hit.solid_id) && media.size() > 1)
-        return media.current_ior() / ior_of(info.interior);
-    InteriorStack beyond = media;
-    return 1.0 / beyond.cross(hit.solid_id, info.interior, entering);
 }
 
 TraceColour Integrator::trace(const Ray& ray, TraceContext& ctx, int level, double weight,
@@ -114,6 +94,7 @@ TraceColour Integrator::shade(const Ray& ray, const SurfaceHit& hit, TraceContex
     for (size_t i = 0; i < lights_.size(); ++i) shadow_cache[i] = RGB(-1.0);
 
     const double cos_incidence = -glm::dot(d, normal);
+    const uint64_t key = medium_key(hit.solid_id, info.interior);
     size_t layer_count = 0;
     for (const TextureLayer& layer : texture->layers) {
         if (!(trans > adc_bailout_)) break;
@@ -126,7 +107,7 @@ TraceColour Integrator::shade(const Ray& ray, const SurfaceHit& hit, TraceContex
         lr.finish = &fin;
         lr.exponent_inv = fin.reflection.exponent != 0.0 ? 1.0 / fin.reflection.exponent : 1.0;
         double ior_ratio = 1.0;
-        if (fin.reflection.fresnel) ior_ratio = fresnel_ior_ratio(hit, info, media);
+        if (fin.reflection.fresnel) ior_ratio = media.fresnel_ratio(key, info.interior);
         lr.reflectivity = reflectivity(fin.reflection, cos_incidence, ior_ratio, lr.weight);
         if (fin.reflection.metallic != 0.0)
             lr.reflectivity *= metallic_tint(fin.reflection.metallic, cos_incidence, c.rgb);
@@ -156,7 +137,7 @@ TraceColour Integrator::shade(const Ray& ray, const SurfaceHit& hit, TraceContex
             refract(ray, hit, normal, ctx, level, weight * w1, media, tir);
         RGB att(1.0);
         // Fade only on exit surfaces: the incoming ray travelled inside this interior.
-        if (media.contains(hit.solid_id)) att = interior_fade(*info.interior, hit.t);
+        if (media.contains(key)) att = interior_fade(*info.interior, hit.t);
         if (tir) {
             result.rgb += att * t.rgb;  // total internal reflection is not filtered
         } else {
@@ -200,7 +181,7 @@ TraceColour Integrator::refract(const Ray& ray, const SurfaceHit& hit, const Vec
                                 TraceContext& ctx, int level, double weight,
                                 const InteriorStack& media, bool& tir) const {
     InteriorStack beyond = media;
-    const double eta = beyond.cross(hit.solid_id, hit.info->interior, enters(hit, media));
+    const double eta = beyond.cross(medium_key(hit.solid_id, hit.info->interior), hit.info->interior);
     Ray r;
     r.origin = hit.point;
     if (std::abs(eta - 1.0) < kEpsilon) {

@@ -108,20 +108,50 @@ TEST_CASE("interior stack: eta from the media before and after each crossing") {
     Interior glass, water;
     glass.ior = 1.5;
     water.ior = 1.33;
+    const uint64_t w = medium_key(1, &water), g = medium_key(2, &glass);
     InteriorStack s;
-    CHECK(s.cross(1, &water, true) == Approx(1.0 / 1.33));  // air -> water
-    CHECK(s.cross(2, &glass, true) == Approx(1.33 / 1.5));  // water -> nested glass
-    CHECK(s.cross(2, &glass, false) == Approx(1.5 / 1.33)); // glass -> water
-    CHECK(s.cross(1, &water, false) == Approx(1.33));       // water -> air
+    CHECK(s.cross(w, &water) == Approx(1.0 / 1.33));  // air -> water
+    CHECK(s.cross(g, &glass) == Approx(1.33 / 1.5));  // water -> nested glass
+    CHECK(s.cross(g, &glass) == Approx(1.5 / 1.33));  // glass -> water
+    CHECK(s.cross(w, &water) == Approx(1.33));        // water -> air
     CHECK(s.empty());
     // Overlap (A (B A) B): leaving A while B is innermost changes nothing.
-    s.cross(1, &water, true);
-    s.cross(2, &glass, true);
-    CHECK(s.cross(1, &water, false) == 1.0);
+    s.cross(w, &water);
+    s.cross(g, &glass);
+    CHECK(s.cross(w, &water) == 1.0);
     CHECK(s.size() == 1);
-    CHECK(s.cross(2, &glass, false) == Approx(1.5));
+    CHECK(s.cross(g, &glass) == Approx(1.5));
+}
+
+TEST_CASE("interior stack: media are identified by interior, defaults by solid") {
+    Interior glass;
+    glass.ior = 1.5;
+    // Two union children sharing the parent's interior are one medium (POV-Ray): meeting
+    // the second child's surface inside the first reads as leaving the glass.
+    CHECK(medium_key(3, &glass) == medium_key(4, &glass));
+    InteriorStack s;
+    s.cross(medium_key(3, &glass), &glass);
+    CHECK(s.cross(medium_key(4, &glass), &glass) == Approx(1.5));
+    CHECK(s.empty());
+    // Default interiors (shared by the render scene) still belong to their own solids.
+    const Interior def;
+    CHECK(medium_key(3, &def) != medium_key(4, &def));
     // ior 0 means the atmosphere's.
     Interior zero;
     zero.ior = 0.0;
-    CHECK(s.cross(3, &zero, true) == 1.0);
+    CHECK(s.cross(medium_key(5, &zero), &zero) == 1.0);
+}
+
+TEST_CASE("interior stack: POV-Ray's Fresnel ratio") {
+    Interior glass, water;
+    glass.ior = 1.5;
+    water.ior = 1.33;
+    const uint64_t w = medium_key(1, &water), g = medium_key(2, &glass);
+    InteriorStack s;
+    CHECK(s.fresnel_ratio(g, &glass) == Approx(1.5));  // air -> glass
+    s.cross(w, &water);
+    CHECK(s.fresnel_ratio(g, &glass) == Approx(1.5 / 1.33));
+    CHECK(s.fresnel_ratio(w, &water) == Approx(1.0 / 1.33));  // water -> air
+    s.cross(g, &glass);
+    CHECK(s.fresnel_ratio(g, &glass) == 1.0);  // glass -> water: POV-Ray's ratio is 1
 }
