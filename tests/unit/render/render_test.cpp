@@ -231,3 +231,38 @@ TEST_CASE("area light: soft shadow brightness rises monotonically across the pen
     CHECK(prev == Approx(1.0));
     CHECK(rising > 5);  // a real penumbra, not a hard edge
 }
+
+namespace {
+
+// Camera inside a wide glass slab (ior 1.5, fully transmitting, no reflection finish),
+// looking up at the top face at `degrees` from the normal, white background.
+double slab_view(double degrees) {
+    Scene s;
+    const double a = glm::radians(degrees);
+    Camera c;
+    c.location = {0, 0, 0};
+    c.direction = {std::sin(a), std::cos(a), 0};
+    c.up = {-std::cos(a), std::sin(a), 0};
+    c.right = {0, 0, 1.33};
+    s.camera = c;
+    s.background = RGBFT(RGB(1.0));
+    auto glass = std::make_shared<Interior>();
+    glass->ior = 1.5;
+    Object b = box({-100, -1, -100}, {100, 1, 100}, texture(RGBFT(RGB(1), 0, 1), ambient_only(0.0)));
+    b.interior = glass;
+    s.objects.push_back(b);
+    RenderScene rs(s);
+    return render(rs, tiny()).image.color[0].g;
+}
+
+}  // namespace
+
+TEST_CASE("total internal reflection: beyond asin(1/1.5) the ray stays in the slab") {
+    // 30 degrees: 1 + 1.5^2 (cos^2 - 1) > 0, the ray leaves and sees the background.
+    CHECK(slab_view(30.0) == Approx(1.0));
+    // 60 degrees: TIR at every face; after max_trace_level bounces the ray returns black.
+    CHECK(slab_view(60.0) == 0.0);
+    // Just either side of the critical angle (41.81 degrees).
+    CHECK(slab_view(41.0) == Approx(1.0));
+    CHECK(slab_view(42.5) == 0.0);
+}
