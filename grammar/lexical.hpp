@@ -16,8 +16,10 @@ using namespace pegtl;
 struct line_comment : seq<two<'/'>, until<eolf>> {};
 struct block_comment;
 struct block_comment_body : until<string<'*', '/'>, sor<block_comment, any>> {};
-// Block comments nest, as in POV-Ray.
-struct block_comment : if_must<string<'/', '*'>, block_comment_body> {};
+struct block_comment_closed : seq<string<'/', '*'>, block_comment_body> {};
+struct unterminated_comment : string<'/', '*'> {};
+// Block comments nest, as in POV-Ray. An unclosed one is reported where it starts.
+struct block_comment : sor<block_comment_closed, seq<at<string<'/', '*'>>, raise<unterminated_comment>>> {};
 struct skip : sor<plus<space>, line_comment, block_comment> {};
 struct skips : star<skip> {};
 
@@ -31,7 +33,10 @@ struct number : sor<number_int_first, number_dot_first> {};
 struct string_escape : seq<one<'\\'>, any> {};
 struct string_char : sor<string_escape, not_one<'"', '\\'>> {};
 struct string_body : until<one<'"'>, string_char> {};
-struct string_literal : if_must<one<'"'>, string_body> {};
+struct string_literal : seq<one<'"'>, string_body> {};
+struct unterminated_string : one<'"'> {};
+// An unclosed string is reported at its opening quote.
+struct string_token : sor<string_literal, seq<at<one<'"'>>, raise<unterminated_string>>> {};
 
 // ---- words -------------------------------------------------------------------
 #define POVTRACE_KEYWORD_RULE(name) TAO_PEGTL_KEYWORD(#name),
@@ -50,7 +55,7 @@ struct punct_one : one<'{', '}', '(', ')', '[', ']', '<', '>', '=', '!', ',', ';
                        '*', '/', '&', '|', '.'> {};
 struct punctuation : sor<punct_two, punct_one> {};
 
-struct token : sor<directive, number, string_literal, keyword, identifier, punctuation> {};
+struct token : sor<directive, number, string_token, keyword, identifier, punctuation> {};
 struct end_of_file : eof {};
 // A whole source file. Anything that is not a token is reported where it starts.
 struct file : seq<skips, star<token, skips>, must<end_of_file>> {};
@@ -58,8 +63,8 @@ struct file : seq<skips, star<token, skips>, must<end_of_file>> {};
 // ---- error messages (raised by must<> / if_must<>) ---------------------------
 template <typename Rule>
 inline constexpr const char* error_message = nullptr;
-template <> inline constexpr auto error_message<block_comment_body> = "unterminated block comment (missing */)";
-template <> inline constexpr auto error_message<string_body> = "unterminated string (missing closing \")";
+template <> inline constexpr auto error_message<unterminated_comment> = "unterminated block comment (missing */)";
+template <> inline constexpr auto error_message<unterminated_string> = "unterminated string (missing closing \")";
 template <> inline constexpr auto error_message<directive_word> = "expected a directive name after '#'";
 template <> inline constexpr auto error_message<end_of_file> = "unexpected character";
 template <> inline constexpr auto error_message<star<blank>> = "expected a directive name after '#'";

@@ -39,3 +39,25 @@ inline std::string joined(const std::vector<std::string>& v) {
 }
 
 }  // namespace test_parser
+
+namespace test_parser {
+
+// Evaluates a float expression through a sphere radius.
+inline double eval_float(const std::string& expr, const std::string& prelude = "") {
+    auto p = parse(prelude + "\nsphere { 0, " + expr + " }\n");
+    return std::get<pov::Sphere>(p.scene.objects.back().geometry).radius;
+}
+
+// Evaluates a vector expression through a sphere centre.
+inline pov::Vec3 eval_vec(const std::string& expr, const std::string& prelude = "") {
+    auto p = parse(prelude + "\nsphere { " + expr + ", 1 }\n");
+    return std::get<pov::Sphere>(p.scene.objects.back().geometry).center;
+}
+
+// Evaluates a colour through a solid pigment.
+inline pov::RGBFT eval_color(const std::string& expr, const std::string& prelude = "") {
+    auto p = parse(prelude + "\nsphere { 0, 1 pigment { " + expr + " } }\n");
+    return p.scene.objects.back().texture->layers.front().pigment->color;
+}
+
+}  // namespace test_parser
