@@ -22,6 +22,7 @@ import statistics
 import subprocess
 import sys
 import time
+import zlib
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
@@ -34,6 +35,14 @@ AA_FULL = [("noaa", "-A", {}), ("a0.3r2", "+AM1 +A0.3 +R2", {}), ("a0.3r3", "+AM
            ("a0.1r3", "+AM1 +A0.1 +R3", {}), ("a0.03r4", "+AM1 +A0.03 +R4", {}),
            ("am2a0.1r2", "+AM2 +A0.1 +R2", {})]
 AA_QUICK = [("noaa", "-A", {}), ("a0.3r3", "+AM1 +A0.3 +R3", {}), ("a0.1r3", "+AM1 +A0.1 +R3", {})]
+# examples/ and sample scenes get three settings (cheap, standard, fine) to keep the full run
+# near an hour on 2 cores; the bench/ scenes get the whole sweep
+AA_SHORT = [("noaa", "-A", {}), ("a0.3r3", "+AM1 +A0.3 +R3", {}), ("a0.03r4", "+AM1 +A0.03 +R4", {})]
+# sample scenes used in the full run (when bench/sample_scenes.txt lists them): many objects,
+# CSG and mirrors, glass, area lights
+PREFERRED_SAMPLES = ("advanced/infinitybox.pov", "advanced/sombrero.pov", "interior/iortest.pov",
+                     "interior/atten1.pov", "lights/arealit1.pov", "lights/arealit2.pov", "lights/soft.pov",
+                     "objects/polygon.pov")
 STD = "a0.3r3"
 REF_AA = "+AM1 +A0.0 +R5"
 
@@ -45,6 +54,8 @@ def area_sweep(quick):
     sweep += [("noaa_al5", "-A", {"AL": 5, "ALAD": 1})]
     if not quick:
         sweep += [("a0.1r3_al9", "+AM1 +A0.1 +R3", {"AL": 9, "ALAD": 2})]
+    # reference: the full 17x17 grid (adaptive 4 = 17x17 from the start); it costs POV-Ray
+    # ~9 minutes at 320x240 on 2 busy cores, once (references are kept in bench/work/)
     return sweep, "al5", (REF_AA, {"AL": 17, "ALAD": 4})
 
 
@@ -61,6 +72,7 @@ class Scene:
 
 def scene_list(args):
     aa = AA_QUICK if args.quick else AA_FULL
+    short = AA_QUICK if args.quick else AA_SHORT
     scenes = []
     ex = sorted(f[:-4] for f in os.listdir(os.path.join(ROOT, "examples")) if f.endswith(".pov"))
     if args.quick:
@@ -68,7 +80,7 @@ def scene_list(args):
     for e in ex:
         if e == "depth_of_field":  # focal blur does its own sampling: sweep is the blur scene's
             continue
-        scenes.append(Scene(e, os.path.join(ROOT, "examples", e + ".pov"), "examples", aa, STD))
+        scenes.append(Scene(e, os.path.join(ROOT, "examples", e + ".pov"), "examples", short, STD))
     b = os.path.join(HERE, "scenes")
     g = os.path.join(b, "generated")
     scenes.append(Scene("glass", os.path.join(b, "glass.pov"), "bench", aa, STD))
@@ -83,13 +95,15 @@ def scene_list(args):
     listed = os.path.join(HERE, "sample_scenes.txt")
     if os.path.exists(listed):
         names = [l.split()[0] for l in open(listed) if l.strip() and not l.startswith("#")]
+        pref = [n for n in PREFERRED_SAMPLES if n in names]
+        names = pref or names[:8]
         if args.quick:
             names = names[:2]
         for rel in names:
             p = os.path.join(SAMPLES, rel)
             if os.path.exists(p):
                 nm = "sample:" + os.path.splitext(os.path.basename(rel))[0]
-                scenes.append(Scene(nm, p, "samples", aa, STD))
+                scenes.append(Scene(nm, p, "samples", short, STD))
     if args.only:
         scenes = [s for s in scenes if re.search(args.only, s.name)]
     return scenes
@@ -261,7 +275,8 @@ def main():
     t_start = time.time()
     for si, sc in enumerate(scenes):
         safe = sc.name.replace(":", "_")
-        ref = os.path.join(refdir, safe + ".png")
+        key = zlib.crc32(repr((sc.ref[0], sorted(sc.ref[1].items()))).encode()) & 0xffff
+        ref = os.path.join(refdir, "%s_%04x.png" % (safe, key))
         print("[%d/%d] %s (%.0f s so far)" % (si + 1, len(scenes), sc.name, time.time() - t_start), flush=True)
         if not os.path.exists(ref):
             r = timed("povray", bins, sc, ref + ".tmp.png", w, h, sc.ref[0], sc.ref[1], 1, args.timeout * 4)
