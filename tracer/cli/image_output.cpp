@@ -26,11 +26,14 @@ double decode_working(double v, std::optional<double> working_gamma) {
 }
 }  // namespace
 
-uint16_t encode_channel(double v, std::optional<double> working_gamma, int max_code) {
+double encode_value(double v, std::optional<double> working_gamma) {
     if (!std::isfinite(v)) v = 0.0;  // the renderer must not produce these; never write garbage
-    double e = working_gamma ? srgb_encode(std::max(0.0, decode_working(v, working_gamma))) : v;
-    e = std::clamp(e, 0.0, 1.0);
-    return static_cast<uint16_t>(std::floor(e * max_code + 0.5));
+    const double e = working_gamma ? srgb_encode(std::max(0.0, decode_working(v, working_gamma))) : v;
+    return std::clamp(e, 0.0, 1.0);
+}
+
+uint16_t encode_channel(double v, std::optional<double> working_gamma, int max_code) {
+    return static_cast<uint16_t>(std::floor(encode_value(v, working_gamma) * max_code + 0.5));
 }
 
 float linear_channel(double v, std::optional<double> working_gamma) {
@@ -73,6 +76,8 @@ void write_image(const trace::Image& image, std::optional<double> working_gamma,
     OIIO::ImageSpec ispec(w, h, out_channels, pixel_type);
     if (spec.type == FileType::EXR) ispec.set_format(OIIO::TypeDesc::HALF);
     if (!is_float) ispec.attribute("oiio:ColorSpace", "sRGB");
+    // Our integer pixels are already unassociated: stop OpenImageIO from dividing by alpha again.
+    if (out_channels == 4 && !is_float) ispec.attribute("oiio:UnassociatedAlpha", 1);
 
     std::vector<float> fpix;
     std::vector<uint16_t> ipix;
@@ -80,14 +85,24 @@ void write_image(const trace::Image& image, std::optional<double> working_gamma,
     if (is_float) fpix.resize(n * static_cast<size_t>(out_channels));
     else ipix.resize(n * static_cast<size_t>(out_channels));
     for (size_t i = 0; i < n; ++i) {
+        // With alpha the renderer's colours are associated (premultiplied). POV-Ray 3.7 stores
+        // integer files unassociated, encode(colour / alpha) (measured in its PNG bytes:
+        // rgbt <0.5,0,0,0.5> at ambient 1 over the default background -> 188, 0, 0, 128);
+        // float files (EXR) stay associated, as that format expects.
+        const double a = out_channels == 4 && i < image.alpha.size() ? std::clamp(image.alpha[i], 0.0, 1.0) : 1.0;
         for (int c = 0; c < 3; ++c) {
-            const double v = image.color[i][c];
+            double v = image.color[i][c];
             const size_t k = i * static_cast<size_t>(out_channels) + static_cast<size_t>(c);
-            if (is_float) fpix[k] = linear_channel(v, working_gamma);
-            else ipix[k] = encode_channel(v, working_gamma, max_code);
+            if (is_float) {
+                fpix[k] = linear_channel(v, working_gamma);
+            } else if (out_channels == 4) {
+                const double e = a > 0.0 ? encode_value(v / a, working_gamma) : 0.0;
+                ipix[k] = static_cast<uint16_t>(std::floor(e * max_code + 0.5));
+            } else {
+                ipix[k] = encode_channel(v, working_gamma, max_code);
+            }
         }
         if (out_channels == 4) {
-            const double a = i < image.alpha.size() ? std::clamp(image.alpha[i], 0.0, 1.0) : 1.0;
             const size_t k = i * 4 + 3;
             if (is_float) fpix[k] = static_cast<float>(a);
             else ipix[k] = static_cast<uint16_t>(std::floor(a * max_code + 0.5));

@@ -14,6 +14,10 @@ namespace pov::cli {
 // sRGB transfer curve (IEC 61966-2-1), linear -> encoded.
 double srgb_encode(double linear);
 
+// The encoded value in [0,1] of one working-space value: decode with the working gamma
+// (none: taken as is), encode with sRGB, clip.
+double encode_value(double working_value, std::optional<double> working_gamma);
+
 // Encodes one working-space value for an integer file: decode with the working gamma
 // (none: value taken as is), encode with sRGB, clip to [0,1], round to `max_code`.
 uint16_t encode_channel(double working_value, std::optional<double> working_gamma, int max_code);

@@ -91,7 +91,7 @@ bool apply_switch(Options& o, bool plus, const std::string& body, const std::str
     if (starts("wt")) { r.threads = parse_int(value_after(2), arg, 1, 512); return true; }
     if (starts("am")) { r.aa_method = parse_int(value_after(2), arg, 1, 2); return true; }
     if (starts("ag")) { r.aa_gamma = parse_number(value_after(2), arg); return true; }
-    if (starts("ua")) { o.output_alpha = plus; return true; }
+    if (starts("ua")) { o.output_alpha = o.render.alpha = plus; return true; }
     if (starts("bs") || starts("b")) return true;                       // render block size / buffer: no effect
     if (starts("ga") || starts("gd") || starts("gf") || starts("gr") || starts("gs") || starts("gw") ||
         starts("gp") || starts("g"))
@@ -167,7 +167,7 @@ void apply_ini_setting(Options& o, const std::string& raw_key, const std::string
         const int bits = parse_int(value, what, 5, 16);
         o.bits_per_color = bits > 8 ? 16 : 8;
     } else if (key == "output_to_file") o.output_to_file = parse_bool(value, what);
-    else if (key == "output_alpha") o.output_alpha = parse_bool(value, what);
+    else if (key == "output_alpha") o.output_alpha = o.render.alpha = parse_bool(value, what);
     else if (key == "clock") o.clock = parse_number(value, what);
     else if (key == "work_threads") r.threads = parse_int(value, what, 1, 512);
     else if (key == "declare") {

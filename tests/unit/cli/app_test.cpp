@@ -109,3 +109,28 @@ TEST_CASE("an INI file drives a render", "[cli][e2e]") {
     CHECK(in->spec().width == 5);
     CHECK(in->spec().height == 3);
 }
+
+TEST_CASE("+UA writes alpha as POV-Ray 3.7 does", "[cli][e2e]") {
+    // Measured with POV-Ray 3.7: a half-transmitting red plane filling the view at ambient 1,
+    // over the default (fully transmitting) background, written with +UA: the PNG holds
+    // unassociated (188, 0, 0, 128) (read from POV-Ray's file bytes).
+    const fs::path dir = scratch();
+    write_file(dir / "alpha.pov",
+               "#version 3.7; global_settings { assumed_gamma 1.0 }\n"
+               "camera { location <0,0,-1> look_at 0 }\n"
+               "plane { z, 0 pigment { rgbt <0.5,0,0,0.5> } finish { ambient 1 diffuse 0 } }\n");
+    fs::remove(dir / "alpha.png");
+    const RunResult r = povtrace("+I" + (dir / "alpha.pov").string() + " +O" + (dir / "alpha.png").string() + " +W4 +H4 +UA -D");
+    REQUIRE(r.exit_code == 0);
+    OIIO::ImageSpec config;
+    config.attribute("oiio:UnassociatedAlpha", 1);  // read the stored values, not premultiplied
+    auto in = OIIO::ImageInput::open((dir / "alpha.png").string(), &config);
+    REQUIRE(in);
+    REQUIRE(in->spec().nchannels == 4);
+    std::vector<unsigned char> px(4 * 4 * 4);
+    REQUIRE(in->read_image(0, 0, 0, 4, OIIO::TypeDesc::UINT8, px.data()));
+    CHECK(int(px[0]) == 188);
+    CHECK(int(px[1]) == 0);
+    CHECK(int(px[2]) == 0);
+    CHECK(int(px[3]) == 128);
+}
