@@ -15,7 +15,10 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <mutex>
 #include <stdexcept>
+
+#include <unistd.h>
 
 #include "tracer/render/aa_metric.hpp"
 #include "tracer/render/constants.hpp"
@@ -27,30 +30,34 @@ namespace {
 
 constexpr uint64_t kAaJitterSalt = 0x6a6974746572ull;  // "jitter"
 
-// Prints "Rendering: NN%" on stderr whenever the finished share of the image grows by 1%.
+// Prints "Rendering: NN%" on stderr as the finished share of the image grows: every 1% on a
+// terminal (rewriting one line), every 10% on its own line otherwise (logs stay short).
+// Printing happens under a mutex so the percentages never appear out of order.
 class Progress {
 public:
-    Progress(bool on, uint64_t total) : on_(on), total_(std::max<uint64_t>(total, 1)) {}
+    Progress(bool on, uint64_t total)
+        : on_(on), total_(std::max<uint64_t>(total, 1)), tty_(::isatty(2) != 0), step_(tty_ ? 1 : 10) {}
     void add(uint64_t units) {
         if (!on_) return;
         const uint64_t done = done_.fetch_add(units) + units;
-        const int pct = int(done * 100 / total_);
-        int shown = shown_.load();
-        while (pct > shown) {
-            if (shown_.compare_exchange_weak(shown, pct)) {
-                std::fprintf(stderr, "\rRendering: %3d%%", pct);
-                if (pct >= 100) std::fprintf(stderr, "\n");
-                std::fflush(stderr);
-                break;
-            }
-        }
+        const int pct = int(done * 100 / total_) / step_ * step_;
+        if (pct <= shown_.load(std::memory_order_relaxed)) return;
+        std::lock_guard<std::mutex> lock(print_);
+        if (pct <= shown_.load(std::memory_order_relaxed)) return;
+        shown_.store(pct, std::memory_order_relaxed);
+        if (tty_) std::fprintf(stderr, "\rRendering: %3d%%%s", pct, pct >= 100 ? "\n" : "");
+        else std::fprintf(stderr, "Rendering: %3d%%\n", pct);
+        std::fflush(stderr);
     }
 
 private:
     bool on_;
     uint64_t total_;
+    bool tty_;
+    int step_;
     std::atomic<uint64_t> done_{0};
     std::atomic<int> shown_{-1};
+    std::mutex print_;
 };
 
 struct Tile {
