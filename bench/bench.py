@@ -17,6 +17,7 @@ import csv
 import math
 import os
 import re
+import resource
 import shutil
 import statistics
 import subprocess
@@ -156,33 +157,38 @@ def command(renderer, bins, scene_path, out, w, h, opts, declares):
 
 
 def run_once(cmd, cwd, timeout):
+    """Returns (wall s, status, output, CPU s = user + system of the child)."""
+    r0 = resource.getrusage(resource.RUSAGE_CHILDREN)
     t0 = time.perf_counter()
     try:
         p = subprocess.run(cmd, cwd=cwd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                            timeout=timeout)
     except subprocess.TimeoutExpired:
-        return None, "timeout", ""
+        return None, "timeout", "", None
     wall = time.perf_counter() - t0
+    r1 = resource.getrusage(resource.RUSAGE_CHILDREN)
+    cpu = (r1.ru_utime - r0.ru_utime) + (r1.ru_stime - r0.ru_stime)
     text = p.stdout.decode("utf-8", "replace")
-    return wall, ("ok" if p.returncode == 0 else "exit%d" % p.returncode), text
+    return wall, ("ok" if p.returncode == 0 else "exit%d" % p.returncode), text, cpu
 
 
 def timed(renderer, bins, scene, out, w, h, opts, declares, runs, timeout):
     """Runs a render `runs` times; returns dict with medians and the stats of the runs."""
     cmd = command(renderer, bins, scene.path, out, w, h, opts, declares)
-    walls, renders, st = [], [], {}
+    walls, renders, cpus, st = [], [], [], {}
     status = "ok"
     for i in range(runs):
         o = out if i == 0 else out + ".again.png"
         c = list(cmd)
         c[2] = "+O" + o
-        wall, status, text = run_once(c, os.path.dirname(scene.path), timeout)
+        wall, status, text, cpu = run_once(c, os.path.dirname(scene.path), timeout)
         if status != "ok":
             tail = text.strip().splitlines()[-3:]
             sys.stderr.write("  %s %s: %s %s\n" % (renderer, scene.name, status, " | ".join(tail)))
             break
         s = parse_stats(renderer, text)
         walls.append(wall)
+        cpus.append(cpu)
         renders.append(s["render_s"])
         st = s
     if os.path.exists(out + ".again.png"):
@@ -190,7 +196,8 @@ def timed(renderer, bins, scene, out, w, h, opts, declares, runs, timeout):
     res = dict(status=status, runs=len(walls), cmd=" ".join(os.path.basename(x) if j == 0 else x
                                                              for j, x in enumerate(cmd)))
     if walls:
-        res.update(wall_s=statistics.median(walls), wall_min=min(walls), render_s=statistics.median(renders))
+        res.update(wall_s=statistics.median(walls), wall_min=min(walls), render_s=statistics.median(renders),
+                   cpu_s=statistics.median(cpus))
         res.update({k: v for k, v in st.items() if k != "render_s"})
     return res
 
@@ -245,9 +252,9 @@ def fmt(x, d=3):
 
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument("--povtrace", required=True)
+    ap.add_argument("--povtrace", default="")
     ap.add_argument("--povray", default=shutil.which("povray") or "povray")
-    ap.add_argument("--image-error", required=True)
+    ap.add_argument("--image-error", default="")
     ap.add_argument("--quick", action="store_true")
     ap.add_argument("--runs", type=int, default=0)
     ap.add_argument("--size", default="")
@@ -256,7 +263,14 @@ def main():
     ap.add_argument("--timeout", type=float, default=600)
     ap.add_argument("--out", default=os.path.join(HERE, "results"))
     ap.add_argument("--work", default=os.path.join(HERE, "work"))
+    ap.add_argument("--report-only", action="store_true",
+                    help="rewrite results.md and the plots from an existing results.csv")
     args = ap.parse_args()
+    if args.report_only:
+        report_only(args)
+        return
+    if not args.povtrace or not args.image_error:
+        ap.error("--povtrace and --image-error are required")
     runs = args.runs or (2 if args.quick else 5)
     w, h = (int(x) for x in (args.size or "320x240").split("x"))
     bins = {"povray": args.povray, "povtrace": os.path.abspath(args.povtrace)}
@@ -269,7 +283,7 @@ def main():
     scenes = scene_list(args)
     rows = []
     fields = ["scene", "group", "renderer", "setting", "options", "declares", "width", "height", "runs",
-              "wall_s", "wall_min", "render_s", "parse_s", "prepare_s", "threads", "camera_rays",
+              "wall_s", "wall_min", "cpu_s", "render_s", "parse_s", "prepare_s", "threads", "camera_rays",
               "shadow_rays", "rays", "rmse", "psnr", "flip", "status"]
     csv_path = os.path.join(args.out, "results.csv")
     t_start = time.time()
@@ -306,6 +320,29 @@ def main():
     plot(args.out, rows, scenes)
     plot_growth(args.out, rows)
     print("done in %.0f s: %s" % (time.time() - t_start, args.out))
+
+
+def report_only(args):
+    rows = []
+    with open(os.path.join(args.out, "results.csv")) as f:
+        for r in csv.DictReader(f):
+            for k, v in list(r.items()):
+                if k in ("width", "height", "runs", "threads", "camera_rays", "shadow_rays", "rays"):
+                    r[k] = int(v) if v not in ("", None, "-") else -1
+                elif k in ("wall_s", "wall_min", "cpu_s", "render_s", "parse_s", "prepare_s", "rmse", "psnr",
+                           "flip"):
+                    r[k] = float(v) if v not in ("", None, "-") else float("nan")
+            r = {k: v for k, v in r.items() if not (isinstance(v, float) and v != v and k in ("cpu_s",))}
+            rows.append(r)
+    w, h = rows[0]["width"], rows[0]["height"]
+    runs = max(r["runs"] for r in rows)
+    # every scene that has rows, in file order, with its standard setting
+    scenes = scene_list(args)
+    known = {(s.name, s.group) for s in scenes}
+    write_md(args, rows, [s for s in scenes if any(r["scene"] == s.name and r["group"] == s.group for r in rows)]
+             + [], {}, runs, w, h)
+    plot(args.out, rows, [s for s in scenes if (s.name, s.group) in known])
+    plot_growth(args.out, rows)
 
 
 def write_csv(path, fields, rows):
@@ -377,13 +414,15 @@ def equal_error_table(rows, scenes):
         same = [r for r in pt if r["setting"] == sc.std]
         t_eq, how = time_at_error([(r["wall_s"], r["rmse"]) for r in pt], s["rmse"])
         tr_eq, _ = time_at_error([(r["render_s"], r["rmse"]) for r in pt], s["rmse"])
+        tc_eq, _ = time_at_error([(r.get("cpu_s", float("nan")), r["rmse"]) for r in pt], s["rmse"])
+        pv_cpu = s.get("cpu_s", float("nan"))
         # is povtrace's curve at or below POV-Ray's everywhere? check every POV-Ray point
         below = all(time_at_error([(r["wall_s"], r["rmse"]) for r in pt], p["rmse"])[0] <= p["wall_s"]
                     and time_at_error([(r["wall_s"], r["rmse"]) for r in pt], p["rmse"])[1] != "not reached"
                     for p in pv)
         table.append(dict(scene=sc.name, group=sc.group, pv_wall=s["wall_s"], pv_render=s["render_s"],
                           pv_rmse=s["rmse"], pv_flip=s["flip"], pt_wall=t_eq, pt_render=tr_eq, how=how,
-                          ratio=t_eq / s["wall_s"], render_ratio=tr_eq / s["render_s"] if s["render_s"] else float("nan"),
+                          ratio=t_eq / s["wall_s"], cpu_ratio=tc_eq / pv_cpu if pv_cpu == pv_cpu and pv_cpu > 0 else float("nan"), render_ratio=tr_eq / s["render_s"] if s["render_s"] else float("nan"),
                           same_wall=same[0]["wall_s"] if same else float("nan"),
                           same_rmse=same[0]["rmse"] if same else float("nan"),
                           same_flip=same[0]["flip"] if same else float("nan"),
@@ -392,7 +431,27 @@ def equal_error_table(rows, scenes):
     return table
 
 
+def extra_from_rows(rows):
+    """The growth and throughput runs, regrouped from the result rows."""
+    ok = [r for r in rows if r.get("group") in ("growth-count", "growth-size", "throughput")]
+    if not ok:
+        return {}
+    out = {"count": [], "size": [], "throughput": []}
+    for r in ok:
+        if r["group"] == "growth-count":
+            out["count"].append((int(r["scene"].split("_")[1]), r["renderer"], r))
+        elif r["group"] == "growth-size":
+            out["size"].append(((int(r["width"]), int(r["height"])), r["renderer"], r))
+    tp = {}
+    for r in ok:
+        if r["group"] == "throughput":
+            tp.setdefault((r["scene"], r["renderer"]), {})[int(r["setting"][-1])] = r
+    out["throughput"] = [(k[0], k[1], v) for k, v in tp.items()]
+    return out
+
+
 def write_md(args, rows, scenes, extra, runs, w, h):
+    extra = extra_from_rows(rows)
     L = []
     L.append("# Benchmark results: povtrace vs POV-Ray 3.7\n")
     L.append("Made by `bash bench/run.sh%s` on %s; %d x %d, -J, 16-bit PNG, both renderers on all cores "
@@ -407,14 +466,15 @@ def write_md(args, rows, scenes, extra, runs, w, h):
              "`how`: interp = between two povtrace settings; cheapest = povtrace's cheapest setting already "
              "has lower error (an upper bound on its time); not reached = povtrace never gets that low "
              "(time of its most accurate setting). `same opts` = povtrace at POV-Ray's exact options. "
-             "`below` = povtrace's front is at or below every POV-Ray point.\n")
-    L.append("| scene | POV-Ray s | POV-Ray RMSE | povtrace s at equal RMSE | ratio | render-time ratio | how | "
-             "same opts: povtrace s / RMSE / ratio | FLIP POV-Ray / povtrace | below |")
-    L.append("|---|---|---|---|---|---|---|---|---|---|")
+             "`below` = povtrace's front is at or below every POV-Ray point. CPU time = user + system of the "
+             "process (less sensitive than wall time to a loaded machine).\n")
+    L.append("| scene | POV-Ray s | POV-Ray RMSE | povtrace s at equal RMSE | ratio | render-time ratio | "
+             "CPU-time ratio | how | same opts: povtrace s / RMSE / ratio | FLIP POV-Ray / povtrace | below |")
+    L.append("|---|---|---|---|---|---|---|---|---|---|---|")
     for t in tab:
-        L.append("| %s | %s | %s | %s | **%s** | %s | %s | %s / %s / %s | %s / %s | %s |" % (
+        L.append("| %s | %s | %s | %s | **%s** | %s | %s | %s | %s / %s / %s | %s / %s | %s |" % (
             t["scene"], fmt(t["pv_wall"], 2), fmt(t["pv_rmse"], 5), fmt(t["pt_wall"], 2), fmt(t["ratio"], 2),
-            fmt(t["render_ratio"], 2), t["how"], fmt(t["same_wall"], 2), fmt(t["same_rmse"], 5),
+            fmt(t["render_ratio"], 2), fmt(t["cpu_ratio"], 2), t["how"], fmt(t["same_wall"], 2), fmt(t["same_rmse"], 5),
             fmt(t["same_ratio"], 2), fmt(t["pv_flip"], 4), fmt(t["same_flip"], 4), "yes" if t["below"] else "no"))
     ratios = [t["ratio"] for t in tab if t["ratio"] == t["ratio"] and t["how"] != "not reached"]
     if ratios:
@@ -501,6 +561,9 @@ def plot(outdir, rows, scenes):
             with open(os.path.join(dat, "%s_%s.dat" % (sc.name.replace(":", "_"), rn)), "w") as f:
                 for t, e, lab in pts:
                     f.write("%g %g %s\n" % (t, e, lab))
+            with open(os.path.join(dat, "%s_%s.front" % (sc.name.replace(":", "_"), rn)), "w") as f:
+                for t, e in pareto([(t, e) for t, e, _ in pts]):
+                    f.write("%g %g\n" % (t, e))
             any_ok = any_ok or bool(pts)
         if any_ok:
             names.append(sc.name)
@@ -510,14 +573,17 @@ def plot(outdir, rows, scenes):
     nrow = (len(names) + cols - 1) // cols
     g = ["set terminal pngcairo size %d,%d font ',9'" % (cols * 420, nrow * 320),
          "set output '%s'" % os.path.join(outdir, "error_vs_time.png"),
-         "set multiplot layout %d,%d title 'RMSE vs whole-process wall time (log-log): POV-Ray 3.7 (red) vs povtrace (blue)'" % (nrow, cols),
+         "set multiplot layout %d,%d title 'RMSE vs whole-process wall time (log-log): POV-Ray 3.7 (red) vs "
+         "povtrace (blue); points = settings, lines = Pareto fronts'" % (nrow, cols),
          "set logscale xy", "set format x '%g'", "set format y '%.0e'", "set key off", "set grid",
          "set xlabel 'wall s'", "set ylabel 'RMSE'"]
     for n in names:
         b = os.path.join(dat, n.replace(":", "_"))
         g.append("set title '%s' noenhanced" % n)
-        g.append("plot '%s_povray.dat' u 1:2 w lp lc rgb '#d62728' pt 7 ps 0.6, "
-                 "'%s_povtrace.dat' u 1:2 w lp lc rgb '#1f77b4' pt 5 ps 0.6" % (b, b))
+        g.append("plot '%s_povray.dat' u 1:2 w p lc rgb '#d62728' pt 7 ps 0.7, "
+                 "'%s_povray.front' u 1:2 w l lc rgb '#d62728' lw 1.5, "
+                 "'%s_povtrace.dat' u 1:2 w p lc rgb '#1f77b4' pt 5 ps 0.7, "
+                 "'%s_povtrace.front' u 1:2 w l lc rgb '#1f77b4' lw 1.5" % (b, b, b, b))
     g.append("unset multiplot")
     subprocess.run([gp], input="\n".join(g).encode(), stderr=subprocess.DEVNULL)
 
