@@ -41,7 +41,8 @@ struct string_token : sor<string_literal, seq<at<one<'"'>>, raise<unterminated_s
 // ---- words -------------------------------------------------------------------
 #define POVTRACE_KEYWORD_RULE(name) TAO_PEGTL_KEYWORD(#name),
 // `keyword<...>` only matches whole words, so `spheres` is an identifier.
-struct keyword : sor<POVTRACE_KEYWORDS(POVTRACE_KEYWORD_RULE) failure> {};
+// The leading at<> keeps punctuation and digits from trying every keyword.
+struct keyword : seq<at<ranges<'a', 'z', 'A', 'Z', '_'>>, sor<POVTRACE_KEYWORDS(POVTRACE_KEYWORD_RULE) failure>> {};
 #undef POVTRACE_KEYWORD_RULE
 struct identifier : pegtl::identifier {};
 
@@ -55,7 +56,7 @@ struct punct_one : one<'{', '}', '(', ')', '[', ']', '<', '>', '=', '!', ',', ';
                        '*', '/', '&', '|', '.'> {};
 struct punctuation : sor<punct_two, punct_one> {};
 
-struct token : sor<directive, number, string_token, keyword, identifier, punctuation> {};
+struct token : sor<directive, number, string_token, punctuation, keyword, identifier> {};
 struct end_of_file : eof {};
 // A whole source file. Anything that is not a token is reported where it starts.
 struct file : seq<skips, star<token, skips>, must<end_of_file>> {};

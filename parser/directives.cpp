@@ -30,7 +30,11 @@ Parser::SkipStop Parser::skip_until(bool stop_at_else, bool stop_at_case, Token*
                                  sources_.back().pos >= sources_.back().end ||
                                  sources_.back().file->tokens[sources_.back().pos].kind == TokKind::End)) {
             const Cond* c = conds_.empty() ? nullptr : &conds_.back();
-            error(c ? c->where : last_token_, "missing #end");
+            Token here;
+            here.file = last_file_;
+            here.line = last_line_;
+            here.column = last_column_;
+            error(c ? c->where : here, "missing #end");
         }
         Token t = raw_next();
         if (t.kind != TokKind::Directive) continue;

@@ -1,4 +1,5 @@
 // Runs the PEGTL lexical grammar over a file and collects tokens.
+#include <charconv>
 #include <cstdlib>
 #include <unordered_map>
 
@@ -40,13 +41,14 @@ struct LexState {
 };
 
 template <typename Input>
-Token make_token(const Input& in, LexState& st, TokKind kind) {
-    Token t;
+RawToken make_token(const Input& in, LexState& st, TokKind kind) {
+    (void)st;
+    RawToken t;
     t.kind = kind;
-    t.file = st.file;
-    const auto pos = in.position();
-    t.line = static_cast<int>(pos.line);
-    t.column = static_cast<int>(pos.column);
+    // the iterator, not position(): position() copies the source name every time
+    const auto& it = in.iterator();
+    t.line = static_cast<int>(it.line);
+    t.column = static_cast<int>(it.column);
     return t;
 }
 
@@ -81,8 +83,8 @@ template <>
 struct action<grammar::number> {
     template <typename Input>
     static void apply(const Input& in, LexState& st) {
-        Token t = make_token(in, st, TokKind::Number);
-        t.number = std::strtod(in.string().c_str(), nullptr);
+        RawToken t = make_token(in, st, TokKind::Number);
+        std::from_chars(in.begin(), in.end(), t.number);  // exactly the matched text
         st.file->tokens.push_back(std::move(t));
     }
 };
@@ -91,9 +93,10 @@ template <>
 struct action<grammar::string_literal> {
     template <typename Input>
     static void apply(const Input& in, LexState& st) {
-        Token t = make_token(in, st, TokKind::String);
+        RawToken t = make_token(in, st, TokKind::String);
         const std::string s = in.string();
-        t.text = decode_escapes(s.substr(1, s.size() - 2));
+        t.text = static_cast<std::uint32_t>(st.file->strings.size());
+        st.file->strings.push_back(decode_escapes(s.substr(1, s.size() - 2)));
         st.file->tokens.push_back(std::move(t));
     }
 };
@@ -102,9 +105,8 @@ template <>
 struct action<grammar::keyword> {
     template <typename Input>
     static void apply(const Input& in, LexState& st) {
-        Token t = make_token(in, st, TokKind::Keyword);
-        t.text = in.string();
-        t.kw = keyword_from_text(t.text);
+        RawToken t = make_token(in, st, TokKind::Keyword);
+        t.kw = keyword_from_text(in.string());
         st.file->tokens.push_back(std::move(t));
     }
 };
@@ -113,8 +115,9 @@ template <>
 struct action<grammar::identifier> {
     template <typename Input>
     static void apply(const Input& in, LexState& st) {
-        Token t = make_token(in, st, TokKind::Ident);
-        t.text = in.string();
+        RawToken t = make_token(in, st, TokKind::Ident);
+        t.text = static_cast<std::uint32_t>(st.file->strings.size());
+        st.file->strings.push_back(in.string());
         st.file->tokens.push_back(std::move(t));
     }
 };
@@ -123,14 +126,19 @@ template <>
 struct action<grammar::directive> {
     template <typename Input>
     static void apply(const Input& in, LexState& st) {
-        Token t = make_token(in, st, TokKind::Directive);
+        RawToken t = make_token(in, st, TokKind::Directive);
         std::string s = in.string();
         std::size_t p = 1;
         while (p < s.size() && (s[p] == ' ' || s[p] == '\t')) ++p;
-        t.text = s.substr(p);
-        t.kw = keyword_from_text(t.text);
-        if (!is_directive_word(t.kw))
-            throw SceneError(loc_of(t), "unknown directive '#" + t.text + "'", source_line_of(t));
+        const std::string word = s.substr(p);
+        t.kw = keyword_from_text(word);
+        if (!is_directive_word(t.kw)) {
+            Token e;
+            e.file = st.file;
+            e.line = t.line;
+            e.column = t.column;
+            throw SceneError(loc_of(e), "unknown directive '#" + word + "'", source_line_of(e));
+        }
         st.file->tokens.push_back(std::move(t));
     }
 };
@@ -139,7 +147,7 @@ template <>
 struct action<grammar::punctuation> {
     template <typename Input>
     static void apply(const Input& in, LexState& st) {
-        Token t = make_token(in, st, TokKind::Punct);
+        RawToken t = make_token(in, st, TokKind::Punct);
         const std::string s = in.string();
         t.op = s[0];
         if (s.size() == 2) t.op = s[0] == '<' ? 'l' : s[0] == '>' ? 'g' : 'n';
@@ -169,6 +177,21 @@ std::string SourceFile::line_text(int line) const {
     return text.substr(b, e - b);
 }
 
+Token SourceFile::token(std::size_t index) const {
+    const RawToken& r = tokens[index];
+    Token t;
+    t.kind = r.kind;
+    t.kw = r.kw;
+    t.op = r.op;
+    t.number = r.number;
+    t.file = this;
+    t.line = r.line;
+    t.column = r.column;
+    if (r.kind == TokKind::Ident || r.kind == TokKind::String) t.text = strings[r.text];
+    else if (r.kind == TokKind::Keyword || r.kind == TokKind::Directive) t.text = keyword_name(r.kw);
+    return t;
+}
+
 SourceLoc loc_of(const Token& t) {
     return SourceLoc{t.file ? t.file->name : std::string(), t.line, t.column};
 }
@@ -180,6 +203,8 @@ std::shared_ptr<SourceFile> tokenize(std::string name, std::string dir, std::str
     file->name = std::move(name);
     file->dir = std::move(dir);
     file->text = std::move(text);
+    file->tokens.reserve(file->text.size() / 3 + 16);
+    file->strings.emplace_back();
     file->line_starts.push_back(0);
     for (std::size_t i = 0; i < file->text.size(); ++i)
         if (file->text[i] == '\n') file->line_starts.push_back(i + 1);
@@ -200,9 +225,8 @@ std::shared_ptr<SourceFile> tokenize(std::string name, std::string dir, std::str
         }
         throw SceneError(loc_of(t), msg, source_line_of(t));
     }
-    Token end;
+    RawToken end;
     end.kind = TokKind::End;
-    end.file = file.get();
     end.line = static_cast<int>(file->line_starts.size());
     end.column = static_cast<int>(file->text.size() - file->line_starts.back()) + 1;
     file->tokens.push_back(std::move(end));

@@ -174,7 +174,9 @@ private:
     std::vector<Source> sources_;
     std::deque<Pending> pending_;
     std::vector<Cond> conds_;
-    Token last_token_;  // for End tokens after the last source closed
+    // where the last token came from, for End tokens after the last source closed
+    const SourceFile* last_file_ = nullptr;
+    int last_line_ = 0, last_column_ = 0;
     int depth_ = 0;     // nesting of expressions and blocks
     // While a directive reads its own arguments, lookahead must not run the next
     // directive or macro (it could be in a branch not taken, or read a name the

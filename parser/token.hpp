@@ -39,6 +39,16 @@ struct Token {
     bool is(Kw k) const { return kind == TokKind::Keyword && kw == k; }
 };
 
+// The compact stored form of a token (24 bytes: big Blender meshes have millions).
+struct RawToken {
+    double number = 0;
+    std::uint32_t text = 0;  // index into SourceFile::strings (identifiers, strings)
+    int line = 0, column = 0;
+    Kw kw = Kw::none;
+    TokKind kind = TokKind::End;
+    char op = 0;
+};
+
 // One tokenised file (or string), kept alive for the whole parse so that macro
 // bodies and error messages can refer into it.
 struct SourceFile {
@@ -46,9 +56,11 @@ struct SourceFile {
     std::string dir;   // folder, for #include search ("" = current)
     std::string text;
     std::vector<std::size_t> line_starts;
-    std::vector<Token> tokens;  // ends with an End token
+    std::vector<RawToken> tokens;      // ends with an End token
+    std::vector<std::string> strings;  // [0] = ""
 
     std::string line_text(int line) const;
+    Token token(std::size_t index) const;  // the full token at `index`
 };
 
 // Tokenises `text`; throws SceneError with the location of a lexical error.

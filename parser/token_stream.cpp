@@ -76,18 +76,20 @@ void Parser::assign(const std::string& name, ValuePtr v, bool local) {
 Token Parser::source_next() {
     for (;;) {
         if (sources_.empty()) {
-            Token end = last_token_;
-            end.kind = TokKind::End;
-            end.sym.reset();
+            Token end;
+            end.file = last_file_;
+            end.line = last_line_;
+            end.column = last_column_;
             return end;
         }
         Source& s = sources_.back();
         if (s.pos < s.end) {
-            const Token& t = s.file->tokens[s.pos];
-            if (t.kind != TokKind::End) {
-                ++s.pos;
-                last_token_ = t;
-                return t;
+            const RawToken& r = s.file->tokens[s.pos];
+            if (r.kind != TokKind::End) {
+                last_file_ = s.file;
+                last_line_ = r.line;
+                last_column_ = r.column;
+                return s.file->token(s.pos++);
             }
         }
         leave_source();

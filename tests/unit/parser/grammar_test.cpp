@@ -14,8 +14,9 @@ TEST_CASE("lexical grammar has no rule that can loop without progress", "[gramma
 }
 
 TEST_CASE("tokens: numbers, strings, keywords, identifiers, directives", "[grammar]") {
-    auto f = pov::parse::tokenize("t", "", "1 .5 1e-3 2.5E+2 7. \"a\\\"b\\n\" spheres sphere _x1 #   debug <= >= != /* a /* nested */ comment */ x");
-    const auto& t = f->tokens;
+    auto file = pov::parse::tokenize("t", "", "1 .5 1e-3 2.5E+2 7. \"a\\\"b\\n\" spheres sphere _x1 #   debug <= >= != /* a /* nested */ comment */ x");
+    std::vector<pov::parse::Token> t;
+    for (std::size_t i = 0; i < file->tokens.size(); ++i) t.push_back(file->token(i));
     REQUIRE(t.size() == 15);
     CHECK(t[0].number == 1.0);
     CHECK(t[1].number == 0.5);
