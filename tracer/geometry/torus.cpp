@@ -10,41 +10,53 @@ namespace pov::trace {
 // line's closest approach to the centre (inside the bounding sphere of radius R + r), so
 // the quartic's coefficients stay of the order of the torus size whatever the distance.
 // The roots are then searched only inside the bounding sphere's chord.
+// Precision (see tests/unit/stress): d is not normalised (that would turn the line by an
+// ulp, i.e. move it by 1e-16 * distance), the re-centred point is formed with fma so it lies
+// on the line to within an ulp of its own size, and the chord is padded by the rounding of
+// bound^2 - |p|^2, which matters for rays grazing the outer equator (there the torus
+// touches its bounding sphere).
 void torus_hits(const TorusShape& s, const Leaf* leaf, const Vec3& o, const Vec3& d, Hits& out) {
-    const double len = glm::length(d);
-    if (!(len > 0.0)) return;
-    const Vec3 u = d / len;
-    double tc = -glm::dot(o, u);
-    Vec3 p = o + tc * u;
-    tc -= glm::dot(p, u);
-    p = o + tc * u;
+    const double a = glm::dot(d, d);
+    if (!(a > 0.0)) return;
+    auto along = [&](double t) {
+        return Vec3(std::fma(t, d.x, o.x), std::fma(t, d.y, o.y), std::fma(t, d.z, o.z));
+    };
+    double tc = -glm::dot(o, d) / a;
+    Vec3 p = along(tc);
+    tc -= glm::dot(p, d) / a;
+    p = along(tc);
     const double bound = s.R + s.r;
-    const double h2 = bound * bound - glm::dot(p, p);
+    const double pp = glm::dot(p, p);
+    constexpr double eps = 2.220446049250313e-16;
+    const double pad = 16.0 * eps * (bound * bound + pp);
+    const double h2 = (bound * bound - pp + pad) / a;
     if (!(h2 > 0.0)) return;
-    const double h = std::sqrt(h2) * (1.0 + 1e-9) + 1e-12 * bound;
+    const double h = std::sqrt(h2) * (1.0 + 1e-9) + 1e-12 * bound / std::sqrt(a);
     double lo = -h, hi = h;
     // the torus also lies in the slab |y| <= r: most rays near a torus miss it there
-    const double ymargin = s.r * (1.0 + 1e-9);
-    if (u.y == 0.0) {
+    const double ymargin = s.r * (1.0 + 1e-9) + 4.0 * eps * std::sqrt(pp);
+    if (d.y == 0.0) {
         if (std::abs(p.y) > ymargin) return;
     } else {
-        double s0 = (-ymargin - p.y) / u.y, s1 = (ymargin - p.y) / u.y;
+        double s0 = (-ymargin - p.y) / d.y, s1 = (ymargin - p.y) / d.y;
         if (s0 > s1) std::swap(s0, s1);
-        const double m = 1e-9 * bound;
+        const double m = 1e-9 * bound / std::sqrt(a);
         lo = std::max(lo, s0 - m);
         hi = std::min(hi, s1 + m);
         if (!(lo < hi)) return;
     }
 
+    // |p + s d|^2 = a s^2 + beta s + |p|^2, all divided by a^2 to make the quartic monic
     const double R2 = s.R * s.R;
-    const double beta = 2.0 * glm::dot(p, u);
-    const double gamma = glm::dot(p, p) + R2 - s.r * s.r;
-    const double dxz = u.x * u.x + u.z * u.z;
+    const double beta = 2.0 * glm::dot(p, d);
+    const double gamma = pp + R2 - s.r * s.r;
+    const double dxz = d.x * d.x + d.z * d.z;
+    const double ia = 1.0 / a, ia2 = ia * ia;
     const double c[5] = {
-        gamma * gamma - 4.0 * R2 * (p.x * p.x + p.z * p.z),
-        2.0 * beta * gamma - 8.0 * R2 * (p.x * u.x + p.z * u.z),
-        beta * beta + 2.0 * gamma - 4.0 * R2 * dxz,
-        2.0 * beta,
+        (gamma * gamma - 4.0 * R2 * (p.x * p.x + p.z * p.z)) * ia2,
+        (2.0 * beta * gamma - 8.0 * R2 * (p.x * d.x + p.z * d.z)) * ia2,
+        (beta * beta + 2.0 * a * gamma - 4.0 * R2 * dxz) * ia2,
+        2.0 * beta * ia,
         1.0,
     };
     double roots[4];
@@ -52,7 +64,7 @@ void torus_hits(const TorusShape& s, const Leaf* leaf, const Vec3& o, const Vec3
     for (int i = 0; i + 1 < n; ++i) {
         const double mid = 0.5 * (roots[i] + roots[i + 1]);
         if (!(poly_eval(c, 4, mid) < 0.0)) continue;
-        const double t0 = (tc + roots[i]) / len, t1 = (tc + roots[i + 1]) / len;
+        const double t0 = tc + roots[i], t1 = tc + roots[i + 1];
         if (!(t0 < t1)) continue;
         out.spans.push_back(Span{t0, t1, Boundary{leaf, 0, false}, Boundary{leaf, 0, false}});
         ++i;
