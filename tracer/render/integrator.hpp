@@ -98,6 +98,9 @@ private:
     CameraRays camera_;
     std::vector<PreparedLight> lights_;
     InteriorStack camera_media_;  // media containing the camera location
+    // Solids reaching infinity (planes, unbounded CSG): POV-Ray lists their interiors
+    // before every finite one when it finds the media around a ray origin.
+    std::vector<char> unbounded_;
     int max_trace_level_ = 5;
     double adc_bailout_ = 1.0 / 255.0;
     bool legacy_opacity_ = false;  // #version < 3.7 opacity formula

@@ -27,16 +27,37 @@ Integrator::Integrator(const RenderScene& scene, const RenderSettings& settings)
         pl.cos_falloff = std::cos(glm::radians(l.falloff));
         lights_.push_back(pl);
     }
+    // A solid that contains a point this far out along an axis is unbounded (a plane, an
+    // inverse or a difference from a plane): no finite scene object reaches 1e12.
+    constexpr double kFar = 1e12;
+    for (int axis = 0; axis < 3; ++axis)
+        for (double sign : {-1.0, 1.0}) {
+            Vec3 far(0.0);
+            far[axis] = sign * kFar;
+            for (const auto& c : scene_.containing(far)) {
+                if (c.solid_id < 0) continue;
+                if (size_t(c.solid_id) >= unbounded_.size()) unbounded_.resize(size_t(c.solid_id) + 1, 0);
+                unbounded_[size_t(c.solid_id)] = 1;
+            }
+        }
     camera_media_ = media_at(pov_.camera.location);
 }
 
 InteriorStack Integrator::media_at(const Vec3& p) const {
     InteriorStack s;
     // One entry per medium, as POV-Ray enters each containing object's interior once.
-    for (const auto& c : scene_.containing(p)) {
-        const uint64_t key = medium_key(c.solid_id, c.info->interior);
-        if (!s.contains(key)) s.push(key, c.info->interior);
-    }
+    // POV-Ray walks its bounding tree, whose root lists the infinite objects first: their
+    // media are outermost, so a camera under water (a finite box) with a wall plane behind
+    // it still leaves the water at the water's surface (and may reflect totally there).
+    const auto found = scene_.containing(p);
+    for (int pass = 0; pass < 2; ++pass)
+        for (const auto& c : found) {
+            const bool unbounded = c.solid_id >= 0 && size_t(c.solid_id) < unbounded_.size() &&
+                                   unbounded_[size_t(c.solid_id)] != 0;
+            if (unbounded != (pass == 0)) continue;
+            const uint64_t key = medium_key(c.solid_id, c.info->interior);
+            if (!s.contains(key)) s.push(key, c.info->interior);
+        }
     return s;
 }
 
