@@ -1,6 +1,7 @@
 // RenderScene: flattening, push-down of textures/interiors/flags, and the ray queries.
 #include "tracer/geometry/render_scene.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -130,22 +131,33 @@ void fill_hit(const BuiltScene& bs, const Ray& ray, const Candidate& c, SurfaceH
 bool RenderScene::closest_hit(const Ray& ray, double tmin, double tmax, RayKind kind, SurfaceHit& hit) const {
     const BuiltScene& bs = impl_->built;
     const RaySlab slab(ray.origin, ray.dir);
+    // Coincident surfaces of different solids (the same t within the CSG coincidence
+    // tolerance, see spans.hpp): the first-written solid wins, whatever the rounding and
+    // the BVH order, so a face shared by two objects shows one of them, not noise.
     Candidate best;
     best.t = tmax;
+    auto tol = [](double t) { return 1e-9 * std::max(1.0, std::abs(t)); };
+    auto limit = [&] { return best.solid < 0 ? tmax : std::min(tmax, best.t + tol(best.t)); };
     auto test = [&](int si) {
         const Solid& s = bs.solids[std::size_t(si)];
         if (!visible_to(s.info->flags, kind)) return true;
-        solid_crossings(bs, si, ray, slab, tmin, best.t, [&](const Candidate& c) {
-            if (c.t < best.t) best = c;
+        solid_crossings(bs, si, ray, slab, tmin, limit(), [&](const Candidate& c) {
+            if (best.solid < 0) {
+                if (c.t < best.t) best = c;
+            } else if (c.t < best.t - tol(best.t)) {
+                best = c;
+            } else if (c.t <= best.t + tol(best.t) && c.solid < best.solid) {
+                best = c;
+            }
             return true;
         });
         return true;
     };
     for (int si : impl_->unbounded) test(si);
-    double thi = best.t;
+    double thi = limit();
     impl_->bvh.traverse(slab, tmin, thi, [&](int prim) {
         test(impl_->bvh_solid[std::size_t(prim)]);
-        thi = best.t;
+        thi = limit();
         return true;
     });
     if (best.solid < 0) return false;

@@ -18,7 +18,9 @@ public:
     RenderScene(const RenderScene&) = delete;
     RenderScene& operator=(const RenderScene&) = delete;
 
-    // Nearest crossing with tmin < t < tmax, skipping solids invisible to `kind`.
+    // Nearest crossing with tmin < t < tmax, skipping solids invisible to `kind`. Crossings of
+    // different solids within 1e-9 * max(1, |t|) of each other are coincident: the solid
+    // written first in the scene wins (the same rule as inside CSG, see spans.hpp).
     bool closest_hit(const Ray& ray, double tmin, double tmax, RayKind kind, SurfaceHit& hit) const;
 
     // Every crossing with tmin < t < tmax of solids that cast shadows, in no particular

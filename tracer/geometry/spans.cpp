@@ -62,7 +62,7 @@ void sweep(const SpanList& a, const SpanList& b, bool intersect, bool hide_b, Sp
         bool take_a;
         if (ea.done()) take_a = false;
         else if (eb.done()) take_a = true;
-        else if (ea.t() != eb.t()) take_a = ea.t() < eb.t();
+        else if (!coincident(ea.t(), eb.t())) take_a = ea.t() < eb.t();
         else if (ea.exit() != eb.exit()) take_a = !ea.exit();  // entries first
         else take_a = true;
         EndStream& e = take_a ? ea : eb;

@@ -6,7 +6,9 @@
 // crossings that CSG keeps or drops with POV-Ray's inside rules.
 //
 // Coincident surfaces (one deterministic rule): all span ends are swept in order of t; at
-// equal t, entries are processed before exits (and the left operand before the right);
+// equal t (within the tolerance below), entries are processed before exits (and the left,
+// i.e. first-written, operand before the right), so the first-written operand's surface
+// bounds the result where two surfaces coincide;
 // a result span of zero length is dropped. Consequences:
 //   - union/merge of touching solids has no internal surface at the shared face;
 //   - intersection of solids that only touch is empty;
