@@ -166,7 +166,7 @@ int main(int argc, char** argv) {
         std::printf("\n## 5/7. Speckle pixels, 320x240, no AA (rule: tests/unit/stress/speckle.hpp; bound 0 for povtrace)\n");
         std::printf("| scene | povtrace (in-process) | povtrace exe | POV-Ray 3.7 |\n|---|---|---|---|\n");
         for (const char* name : {"coincident_difference.pov", "coincident_union.pov", "coincident_merge.pov",
-                                 "thin_torus_far.pov", "far_objects.pov"}) {
+                                 "thin_torus_far.pov", "thin_torus_far_lit.pov", "far_objects.pov", "far_torus_edge.pov"}) {
             const std::string scene = stress_scene(name);
             const int ours = count_speckles(to_rgb(render_file(scene, 320, 240)));
             const std::string base = out + "/" + std::filesystem::path(name).stem().string();

@@ -10,7 +10,7 @@ using namespace stress;
 
 TEST_CASE("coincident surfaces and far/thin objects: 0 speckle pixels", "[stress][speckle]") {
     for (const char* name : {"coincident_difference.pov", "coincident_union.pov", "coincident_merge.pov",
-                             "thin_torus_far.pov", "far_objects.pov"}) {
+                             "thin_torus_far.pov", "thin_torus_far_lit.pov", "far_objects.pov", "far_torus_edge.pov"}) {
         const RgbImage im = to_rgb(render_file(stress_scene(name), 320, 240));
         const int n = count_speckles(im);
         std::printf("FIGURE speckles %-26s povtrace %d  (bound 0)\n", name, n);
