@@ -260,6 +260,8 @@ def main():
     ap.add_argument("--size", default="")
     ap.add_argument("--only", default="")
     ap.add_argument("--skip-growth", action="store_true")
+    ap.add_argument("--growth-only", action="store_true",
+                    help="only the growth and throughput runs, added to an existing results.csv")
     ap.add_argument("--timeout", type=float, default=600)
     ap.add_argument("--out", default=os.path.join(HERE, "results"))
     ap.add_argument("--work", default=os.path.join(HERE, "work"))
@@ -280,7 +282,7 @@ def main():
     imgdir = os.path.join(args.work, "img_%dx%d" % (w, h))
     os.makedirs(refdir, exist_ok=True)
     os.makedirs(imgdir, exist_ok=True)
-    scenes = scene_list(args)
+    scenes = [] if args.growth_only else scene_list(args)
     rows = []
     fields = ["scene", "group", "renderer", "setting", "options", "declares", "width", "height", "runs",
               "wall_s", "wall_min", "cpu_s", "render_s", "parse_s", "prepare_s", "threads", "camera_rays",
@@ -312,6 +314,10 @@ def main():
                       (rn, label, row.get("wall_s", float("nan")), row.get("render_s", float("nan")),
                        e[0], e[2], r["status"]), flush=True)
         write_csv(csv_path, fields, rows)
+    if args.growth_only and os.path.exists(csv_path):
+        report_rows = read_rows(csv_path)
+        rows[:0] = [r for r in report_rows if r.get("group") not in ("growth-count", "growth-size", "throughput")]
+        scenes = scene_list(args)
     extra = {}
     if not args.skip_growth:
         extra = growth(args, bins, runs, rows, fields, csv_path)
@@ -322,9 +328,9 @@ def main():
     print("done in %.0f s: %s" % (time.time() - t_start, args.out))
 
 
-def report_only(args):
+def read_rows(path):
     rows = []
-    with open(os.path.join(args.out, "results.csv")) as f:
+    with open(path) as f:
         for r in csv.DictReader(f):
             for k, v in list(r.items()):
                 if k in ("width", "height", "runs", "threads", "camera_rays", "shadow_rays", "rays"):
@@ -334,6 +340,11 @@ def report_only(args):
                     r[k] = float(v) if v not in ("", None, "-") else float("nan")
             r = {k: v for k, v in r.items() if not (isinstance(v, float) and v != v and k in ("cpu_s",))}
             rows.append(r)
+    return rows
+
+
+def report_only(args):
+    rows = read_rows(os.path.join(args.out, "results.csv"))
     w, h = rows[0]["width"], rows[0]["height"]
     runs = max(r["runs"] for r in rows)
     # every scene that has rows, in file order, with its standard setting
