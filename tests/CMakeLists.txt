@@ -21,7 +21,7 @@ endfunction()
 povtrace_unit_tests(parser povtrace_parser)
 povtrace_unit_tests(geometry povtrace_geometry)
 povtrace_unit_tests(render povtrace_render)
-povtrace_unit_tests(cli povtrace_cli)
+povtrace_unit_tests(cli "povtrace_cli;PkgConfig::OIIO")
 # Numerical stress tests (issue: numerical stability): ground truth from CGAL's exact number types.
 find_package(CGAL QUIET)
 if(CGAL_FOUND)

@@ -2,10 +2,14 @@
 
 #include <unistd.h>
 
-#include <OpenImageIO/imageio.h>
+#include <dlfcn.h>
+#include <png.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <memory>
 #include <filesystem>
 #include <stdexcept>
 #include <system_error>
@@ -53,94 +57,219 @@ void check_output_writable(const std::string& path) {
     if (fs::is_directory(p, ec)) throw std::runtime_error("output '" + path + "' is a folder");
 }
 
-void write_image(const trace::Image& image, std::optional<double> working_gamma, const OutputSpec& spec) {
-    const int channels = spec.alpha ? 4 : 3;
-    const int w = image.width, h = image.height;
-    const size_t n = static_cast<size_t>(w) * static_cast<size_t>(h);
-    if (image.color.size() != n) throw std::runtime_error("internal error: image size mismatch");
+namespace {
 
-    const char* format = "png";
-    switch (spec.type) {
-        case FileType::PNG: format = "png"; break;
-        case FileType::EXR: format = "openexr"; break;
-        case FileType::TGA: format = "targa"; break;
-        case FileType::PPM: format = "pnm"; break;
-        case FileType::HDR: format = "hdr"; break;
+// Pixels ready for a file: interleaved, `channels` per pixel, row 0 at the top.
+struct EncodedPixels {
+    int width = 0, height = 0, channels = 3;
+    std::vector<uint16_t> ints;  // integer formats (8- or 16-bit codes)
+    std::vector<float> floats;   // float formats (linear)
+};
+
+using FilePtr = std::unique_ptr<FILE, int (*)(FILE*)>;
+
+void write_all(FILE* f, const void* data, size_t n) {
+    if (n && std::fwrite(data, 1, n, f) != n) throw std::runtime_error(std::strerror(errno));
+}
+
+// PNG through libpng, as POV-Ray itself writes it.
+void write_png(const std::string& path, const EncodedPixels& px, int bits) {
+    FilePtr f(std::fopen(path.c_str(), "wb"), &std::fclose);
+    if (!f) throw std::runtime_error(std::strerror(errno));
+    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+    if (!png) throw std::runtime_error("libpng: out of memory");
+    png_infop info = png_create_info_struct(png);
+    if (!info) {
+        png_destroy_write_struct(&png, nullptr);
+        throw std::runtime_error("libpng: out of memory");
     }
+    const size_t row_bytes = size_t(px.width) * size_t(px.channels) * (bits == 16 ? 2 : 1);
+    std::vector<unsigned char> row(row_bytes);
+    if (setjmp(png_jmpbuf(png))) {
+        png_destroy_write_struct(&png, &info);
+        throw std::runtime_error("libpng failed to write the image");
+    }
+    png_init_io(png, f.get());
+    png_set_IHDR(png, info, png_uint_32(px.width), png_uint_32(px.height), bits,
+                 px.channels == 4 ? PNG_COLOR_TYPE_RGB_ALPHA : PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
+                 PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+    png_set_sRGB(png, info, PNG_sRGB_INTENT_PERCEPTUAL);
+    png_write_info(png, info);
+    for (int y = 0; y < px.height; ++y) {
+        const uint16_t* src = px.ints.data() + size_t(y) * size_t(px.width) * size_t(px.channels);
+        const size_t n = size_t(px.width) * size_t(px.channels);
+        for (size_t i = 0; i < n; ++i) {
+            if (bits == 16) {  // PNG is big-endian
+                row[2 * i] = static_cast<unsigned char>(src[i] >> 8);
+                row[2 * i + 1] = static_cast<unsigned char>(src[i] & 0xff);
+            } else {
+                row[i] = static_cast<unsigned char>(src[i]);
+            }
+        }
+        png_write_row(png, row.data());
+    }
+    png_write_end(png, nullptr);
+    png_destroy_write_struct(&png, &info);
+    if (std::fflush(f.get()) != 0) throw std::runtime_error(std::strerror(errno));
+}
+
+// Binary PPM (P6), 8 or 16 bits (big-endian), as the Netpbm format defines it.
+void write_ppm(const std::string& path, const EncodedPixels& px, int bits) {
+    FilePtr f(std::fopen(path.c_str(), "wb"), &std::fclose);
+    if (!f) throw std::runtime_error(std::strerror(errno));
+    const std::string header = "P6\n" + std::to_string(px.width) + " " + std::to_string(px.height) + "\n" +
+                               (bits == 16 ? "65535" : "255") + "\n";
+    write_all(f.get(), header.data(), header.size());
+    std::vector<unsigned char> bytes;
+    bytes.reserve(px.ints.size() * (bits == 16 ? 2 : 1));
+    for (uint16_t v : px.ints) {
+        if (bits == 16) bytes.push_back(static_cast<unsigned char>(v >> 8));
+        bytes.push_back(static_cast<unsigned char>(v & 0xff));
+    }
+    write_all(f.get(), bytes.data(), bytes.size());
+    if (std::fflush(f.get()) != 0) throw std::runtime_error(std::strerror(errno));
+}
+
+// Uncompressed true-colour Targa (type 2), 24 or 32 bits, top-left origin, BGR(A) order.
+void write_tga(const std::string& path, const EncodedPixels& px) {
+    FilePtr f(std::fopen(path.c_str(), "wb"), &std::fclose);
+    if (!f) throw std::runtime_error(std::strerror(errno));
+    unsigned char h[18] = {};
+    h[2] = 2;
+    h[12] = static_cast<unsigned char>(px.width & 0xff);
+    h[13] = static_cast<unsigned char>(px.width >> 8);
+    h[14] = static_cast<unsigned char>(px.height & 0xff);
+    h[15] = static_cast<unsigned char>(px.height >> 8);
+    h[16] = static_cast<unsigned char>(px.channels * 8);
+    h[17] = static_cast<unsigned char>(0x20 | (px.channels == 4 ? 8 : 0));  // top-left, alpha bits
+    write_all(f.get(), h, sizeof h);
+    std::vector<unsigned char> bytes(px.ints.size());
+    for (size_t i = 0; i < px.ints.size(); i += size_t(px.channels)) {
+        bytes[i] = static_cast<unsigned char>(px.ints[i + 2]);
+        bytes[i + 1] = static_cast<unsigned char>(px.ints[i + 1]);
+        bytes[i + 2] = static_cast<unsigned char>(px.ints[i]);
+        if (px.channels == 4) bytes[i + 3] = static_cast<unsigned char>(px.ints[i + 3]);
+    }
+    write_all(f.get(), bytes.data(), bytes.size());
+    if (std::fflush(f.get()) != 0) throw std::runtime_error(std::strerror(errno));
+}
+
+// Radiance RGBE (Ward, Graphics Gems II), flat scanlines.
+void write_hdr(const std::string& path, const EncodedPixels& px) {
+    FilePtr f(std::fopen(path.c_str(), "wb"), &std::fclose);
+    if (!f) throw std::runtime_error(std::strerror(errno));
+    const std::string header = "#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y " + std::to_string(px.height) + " +X " +
+                               std::to_string(px.width) + "\n";
+    write_all(f.get(), header.data(), header.size());
+    std::vector<unsigned char> bytes(size_t(px.width) * size_t(px.height) * 4);
+    for (size_t i = 0, n = size_t(px.width) * size_t(px.height); i < n; ++i) {
+        const float* c = px.floats.data() + i * size_t(px.channels);
+        const float m = std::max({c[0], c[1], c[2]});
+        unsigned char* o = bytes.data() + 4 * i;
+        if (!(m > 1e-32f)) {
+            o[0] = o[1] = o[2] = o[3] = 0;
+            continue;
+        }
+        int e = 0;
+        const float scale = std::frexp(m, &e) * 256.0f / m;
+        for (int k = 0; k < 3; ++k) o[k] = static_cast<unsigned char>(std::max(0.0f, c[k]) * scale);
+        o[3] = static_cast<unsigned char>(e + 128);
+    }
+    write_all(f.get(), bytes.data(), bytes.size());
+    if (std::fflush(f.get()) != 0) throw std::runtime_error(std::strerror(errno));
+}
+
+// OpenEXR through OpenImageIO, loaded only when an EXR is written: linking OpenImageIO into
+// the executable costs about a second of dynamic loading on every run (260 shared libraries).
+void write_exr(const std::string& path, const EncodedPixels& px) {
+    // Next to the executable first, then the build folder it was built in.
+    std::vector<std::string> candidates;
+    char exe[4096];
+    const ssize_t len = ::readlink("/proc/self/exe", exe, sizeof exe - 1);
+    if (len > 0)
+        candidates.push_back((fs::path(std::string(exe, size_t(len))).parent_path() / "libpovtrace_oiio.so").string());
+#ifdef POVTRACE_PLUGIN_DIR
+    candidates.push_back(std::string(POVTRACE_PLUGIN_DIR) + "/libpovtrace_oiio.so");
+#endif
+    void* lib = nullptr;
+    std::string why;
+    for (const std::string& c : candidates) {
+        if ((lib = ::dlopen(c.c_str(), RTLD_NOW | RTLD_LOCAL))) break;
+        why = ::dlerror();
+    }
+    if (!lib) throw std::runtime_error("EXR output needs the OpenImageIO module libpovtrace_oiio.so: " + why);
+    const std::string plugin = "libpovtrace_oiio.so";
+    using WriteFn = int (*)(const char*, int, int, int, const float*, char*, int);
+    auto fn = reinterpret_cast<WriteFn>(::dlsym(lib, "povtrace_oiio_write_exr"));
+    if (!fn) throw std::runtime_error("EXR plugin " + plugin + " lacks povtrace_oiio_write_exr");
+    char err[512] = {};
+    const int ok = fn(path.c_str(), px.width, px.height, px.channels, px.floats.data(), err, int(sizeof err));
+    if (!ok) throw std::runtime_error(err[0] ? err : "OpenImageIO failed to write EXR");
+}
+
+EncodedPixels encode(const trace::Image& image, std::optional<double> working_gamma, const OutputSpec& spec) {
     const bool is_float = spec.type == FileType::EXR || spec.type == FileType::HDR;
-    const int out_channels = spec.type == FileType::PPM || spec.type == FileType::HDR ? 3 : channels;
-
-    OIIO::TypeDesc pixel_type = is_float ? OIIO::TypeDesc::FLOAT
-                                : spec.bits == 16 ? OIIO::TypeDesc::UINT16
-                                                  : OIIO::TypeDesc::UINT8;
-    OIIO::ImageSpec ispec(w, h, out_channels, pixel_type);
-    if (spec.type == FileType::EXR) ispec.set_format(OIIO::TypeDesc::HALF);
-    if (!is_float) ispec.attribute("oiio:ColorSpace", "sRGB");
-    // Our integer pixels are already unassociated: stop OpenImageIO from dividing by alpha again.
-    if (out_channels == 4 && !is_float) ispec.attribute("oiio:UnassociatedAlpha", 1);
-
-    std::vector<float> fpix;
-    std::vector<uint16_t> ipix;
-    const int max_code = spec.bits == 16 ? 65535 : 255;
-    if (is_float) fpix.resize(n * static_cast<size_t>(out_channels));
-    else ipix.resize(n * static_cast<size_t>(out_channels));
+    const bool alpha = spec.alpha && (spec.type == FileType::PNG || spec.type == FileType::TGA ||
+                                      spec.type == FileType::EXR);
+    EncodedPixels px;
+    px.width = image.width;
+    px.height = image.height;
+    px.channels = alpha ? 4 : 3;
+    const size_t n = size_t(image.width) * size_t(image.height);
+    const int max_code = spec.bits == 16 && spec.type != FileType::TGA ? 65535 : 255;
+    if (is_float) px.floats.resize(n * size_t(px.channels));
+    else px.ints.resize(n * size_t(px.channels));
     for (size_t i = 0; i < n; ++i) {
         // With alpha the renderer's colours are associated (premultiplied). POV-Ray 3.7 stores
         // integer files unassociated, encode(colour / alpha) (measured in its PNG bytes:
         // rgbt <0.5,0,0,0.5> at ambient 1 over the default background -> 188, 0, 0, 128);
         // float files (EXR) stay associated, as that format expects.
-        const double a = out_channels == 4 && i < image.alpha.size() ? std::clamp(image.alpha[i], 0.0, 1.0) : 1.0;
+        const double a = alpha && i < image.alpha.size() ? std::clamp(image.alpha[i], 0.0, 1.0) : 1.0;
+        const size_t base = i * size_t(px.channels);
         for (int c = 0; c < 3; ++c) {
-            double v = image.color[i][c];
-            const size_t k = i * static_cast<size_t>(out_channels) + static_cast<size_t>(c);
-            if (is_float) {
-                fpix[k] = linear_channel(v, working_gamma);
-            } else if (out_channels == 4) {
+            const double v = image.color[i][c];
+            if (is_float) px.floats[base + size_t(c)] = linear_channel(v, working_gamma);
+            else if (alpha) {
                 const double e = a > 0.0 ? encode_value(v / a, working_gamma) : 0.0;
-                ipix[k] = static_cast<uint16_t>(std::floor(e * max_code + 0.5));
+                px.ints[base + size_t(c)] = static_cast<uint16_t>(std::floor(e * max_code + 0.5));
             } else {
-                ipix[k] = encode_channel(v, working_gamma, max_code);
+                px.ints[base + size_t(c)] = encode_channel(v, working_gamma, max_code);
             }
         }
-        if (out_channels == 4) {
-            const size_t k = i * 4 + 3;
-            if (is_float) fpix[k] = static_cast<float>(a);
-            else ipix[k] = static_cast<uint16_t>(std::floor(a * max_code + 0.5));
+        if (alpha) {
+            if (is_float) px.floats[base + 3] = static_cast<float>(a);
+            else px.ints[base + 3] = static_cast<uint16_t>(std::floor(a * max_code + 0.5));
         }
     }
+    return px;
+}
+
+}  // namespace
+
+void write_image(const trace::Image& image, std::optional<double> working_gamma, const OutputSpec& spec) {
+    const size_t n = static_cast<size_t>(image.width) * static_cast<size_t>(image.height);
+    if (image.color.size() != n) throw std::runtime_error("internal error: image size mismatch");
+    const EncodedPixels px = encode(image, working_gamma, spec);
 
     // Temporary file in the same folder (same file system, so rename is atomic).
     const fs::path final_path(spec.path);
     const fs::path dir = final_path.parent_path().empty() ? fs::path(".") : final_path.parent_path();
     const fs::path tmp = dir / ("." + final_path.filename().string() + ".povtrace-" +
                                 std::to_string(::getpid()) + ".tmp");
-    auto fail = [&](const std::string& why) {
+    try {
+        switch (spec.type) {
+            case FileType::PNG: write_png(tmp.string(), px, spec.bits == 16 ? 16 : 8); break;
+            case FileType::PPM: write_ppm(tmp.string(), px, spec.bits == 16 ? 16 : 8); break;
+            case FileType::TGA: write_tga(tmp.string(), px); break;
+            case FileType::HDR: write_hdr(tmp.string(), px); break;
+            case FileType::EXR: write_exr(tmp.string(), px); break;
+        }
+        fs::rename(tmp, final_path);
+    } catch (const std::exception& e) {
         std::error_code ec;
         fs::remove(tmp, ec);
-        throw std::runtime_error("cannot write '" + spec.path + "': " + why);
-    };
-
-    auto out = OIIO::ImageOutput::create(format);
-    if (!out) fail("no OpenImageIO writer for " + std::string(format));
-    if (!out->open(tmp.string(), ispec)) fail(out->geterror());
-    bool ok = false;
-    if (is_float) {
-        ok = out->write_image(OIIO::TypeDesc::FLOAT, fpix.data());
-    } else if (spec.bits == 16) {
-        ok = out->write_image(OIIO::TypeDesc::UINT16, ipix.data());
-    } else {
-        std::vector<uint8_t> bytes(ipix.begin(), ipix.end());
-        ok = out->write_image(OIIO::TypeDesc::UINT8, bytes.data());
+        throw std::runtime_error("cannot write '" + spec.path + "': " + e.what());
     }
-    if (!ok) {
-        const std::string why = out->geterror();
-        out->close();
-        fail(why);
-    }
-    if (!out->close()) fail(out->geterror());
-    std::error_code ec;
-    fs::rename(tmp, final_path, ec);
-    if (ec) fail(ec.message());
 }
 
 }  // namespace pov::cli
