@@ -1,7 +1,10 @@
 // load_scene / load_scene_from_string and the search for POV-Ray's include folder.
 #include "parser/load_scene.hpp"
 
+#include <pthread.h>
+
 #include <cstdlib>
+#include <exception>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -43,9 +46,46 @@ void read_ini(const std::string& path, std::vector<std::string>& out) {
     }
 }
 
+struct Job {
+    std::shared_ptr<SourceFile> file;
+    const ParseOptions* options = nullptr;
+    Scene scene;
+    std::exception_ptr error;
+};
+
+void* run_job(void* arg) {
+    Job& job = *static_cast<Job*>(arg);
+    try {
+        Parser p(*job.options);
+        job.scene = p.run(std::move(job.file));
+    } catch (...) {
+        job.error = std::current_exception();
+    }
+    return nullptr;
+}
+
+// The interpreter recurses once per nesting level (bounded by DepthGuard). It runs on
+// a thread with a large stack so that the bound holds with sanitizer-sized frames too;
+// the stack is only reserved address space until used.
 Scene run_parser(std::shared_ptr<SourceFile> file, const ParseOptions& options) {
-    Parser p(options);
-    return p.run(std::move(file));
+    Job job;
+    job.file = std::move(file);
+    job.options = &options;
+    pthread_attr_t attr;
+    pthread_t thread;
+    bool started = false;
+    if (pthread_attr_init(&attr) == 0) {
+        if (pthread_attr_setstacksize(&attr, std::size_t(512) << 20) == 0 &&
+            pthread_create(&thread, &attr, run_job, &job) == 0)
+            started = true;
+        pthread_attr_destroy(&attr);
+    }
+    if (started)
+        pthread_join(thread, nullptr);
+    else
+        run_job(&job);
+    if (job.error) std::rethrow_exception(job.error);
+    return std::move(job.scene);
 }
 }  // namespace
 

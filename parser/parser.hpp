@@ -159,6 +159,7 @@ private:
     void set_object_normal(Object& o, const Token& t);
     void check_supported(const Object& o) const;
     void check_texture(const Texture* t) const;
+    std::string line_at(const SourceLoc& where) const;
 
     // scene items (scene_items.cpp)
     void parse_camera(const Token& kw);
@@ -170,7 +171,6 @@ private:
 
     const ParseOptions& options_;
     std::map<std::string, std::shared_ptr<SourceFile>> files_;  // every file read, kept alive
-    std::vector<std::shared_ptr<SourceFile>> strings_;
     std::vector<Source> sources_;
     std::deque<Pending> pending_;
     std::vector<Cond> conds_;
@@ -192,7 +192,6 @@ private:
     Scene scene_;
     bool have_camera_ = false;
 
-    friend class DirectiveAccess;
 };
 
 struct BarrierScope {

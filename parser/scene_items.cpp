@@ -145,6 +145,12 @@ void Parser::parse_global_settings(const Token& kw) {
     (void)kw;
 }
 
+std::string Parser::line_at(const SourceLoc& w) const {
+    for (const auto& [path, f] : files_)
+        if (f->name == w.file) return f->line_text(w.line);
+    return {};
+}
+
 void Parser::check_texture(const Texture* t) const {
     if (!t) return;
     for (const auto& l : t->layers) {
@@ -153,25 +159,15 @@ void Parser::check_texture(const Texture* t) const {
             const SourceLoc& w = l.pigment->where;
             std::string msg = u.rfind("texture ", 0) == 0 ? "texture pattern '" + u.substr(8) + "' is not supported yet"
                                                          : "pigment pattern '" + u + "' is not supported yet";
-            throw SceneError(w, msg, [&] {
-                for (const auto& [path, f] : files_) if (f->name == w.file) return f->line_text(w.line);
-                for (const auto& f : strings_) if (f->name == w.file) return f->line_text(w.line);
-                return std::string();
-            }());
+            throw SceneError(w, msg, line_at(w));
         }
         if (l.normal && !l.normal->unsupported.empty()) {
             const SourceLoc& w = l.normal->where;
-            std::string line;
-            for (const auto& [path, f] : files_) if (f->name == w.file) line = f->line_text(w.line);
-            for (const auto& f : strings_) if (f->name == w.file) line = f->line_text(w.line);
-            throw SceneError(w, "normal pattern '" + l.normal->unsupported + "' is not supported yet", line);
+            throw SceneError(w, "normal pattern '" + l.normal->unsupported + "' is not supported yet", line_at(w));
         }
         if (l.finish && !l.finish->unsupported.empty()) {
             const SourceLoc& w = l.finish->where;
-            std::string line;
-            for (const auto& [path, f] : files_) if (f->name == w.file) line = f->line_text(w.line);
-            for (const auto& f : strings_) if (f->name == w.file) line = f->line_text(w.line);
-            throw SceneError(w, "finish '" + l.finish->unsupported + "' is not supported yet", line);
+            throw SceneError(w, "finish '" + l.finish->unsupported + "' is not supported yet", line_at(w));
         }
     }
 }
