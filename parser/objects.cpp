@@ -309,7 +309,9 @@ bool Parser::parse_object_modifier(const Token& t, ObjectVal& ov, Kw shape) {
             const auto m = parse_material_block();
             if (m->texture) o.texture = layer_on_top(o.texture, m->texture);
             if (m->interior_texture) o.interior_texture = m->interior_texture;
-            if (m->interior) o.interior = m->interior;
+            // A fresh interior per use, as `interior { Ident }` makes: media are told apart by
+            // Interior, and two objects sharing one declared material are two media.
+            if (m->interior) o.interior = std::make_shared<Interior>(*m->interior);
             return true;
         }
         case Kw::k_no_shadow: o.flags.no_shadow = true; return true;
@@ -358,8 +360,9 @@ bool Parser::parse_object_modifier(const Token& t, ObjectVal& ov, Kw shape) {
                 list.push_back(std::move(co));
             }
             (void)open;
-            if (t.is(Kw::k_clipped_by)) o.clipped_by = std::move(list);
-            else o.bounded_by = std::move(list);
+            // Several clipped_by / bounded_by blocks add up, as in POV-Ray.
+            auto& target = t.is(Kw::k_clipped_by) ? o.clipped_by : o.bounded_by;
+            target.insert(target.end(), std::make_move_iterator(list.begin()), std::make_move_iterator(list.end()));
             return true;
         }
         case Kw::k_inside_vector: {

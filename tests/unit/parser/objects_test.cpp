@@ -158,6 +158,20 @@ TEST_CASE("CSG, inverse, clipped_by and flags", "[objects][csg]") {
     CHECK(only(q).transform.then(clip.transform).point(Vec3(0)) == Vec3(0));
 }
 
+TEST_CASE("several clipped_by and bounded_by blocks add up; materials give each object its own interior", "[objects][csg]") {
+    // POV-Ray keeps every clipped_by block (the object is cut by all of them).
+    auto p = parse("sphere { 0, 1 clipped_by { plane { y, 0 } } clipped_by { plane { x, 0 } } "
+                   "bounded_by { box { -1, 1 } } bounded_by { sphere { 0, 2 } } }");
+    CHECK(only(p).clipped_by.size() == 2);
+    CHECK(only(p).bounded_by.size() == 2);
+    auto m = parse("#declare M = material { interior { ior 1.5 } }\n"
+                   "sphere { 0, 1 material { M } } sphere { 0, 0.5 material { M } }");
+    REQUIRE(m.scene.objects.size() == 2);
+    REQUIRE(m.scene.objects[0].interior);
+    CHECK(m.scene.objects[0].interior->ior == Approx(1.5));
+    CHECK(m.scene.objects[0].interior != m.scene.objects[1].interior);
+}
+
 TEST_CASE("textures: layering, object pigment/finish, transforms, #default", "[objects][textures]") {
     // layers are stored top first: the texture written last
     auto p = parse("sphere { 0, 1 texture { pigment { rgb <1, 0, 0> } } texture { pigment { rgbt <0, 0, 1, 0.5> } } }");
