@@ -27,6 +27,12 @@ double srgb_decode(double c) {
 }
 }  // namespace
 
+std::string with_article(const char* noun) {
+    const char c = noun[0];
+    const bool vowel = c == 'a' || c == 'e' || c == 'i' || c == 'o' || c == 'u';
+    return std::string(vowel ? "an " : "a ") + noun;
+}
+
 const char* type_name(const Val& v) {
     switch (v.index()) {
         case 0: return "float";
@@ -51,18 +57,18 @@ const char* type_name(const Val& v) {
 
 double Parser::to_float(const Val& v, const Token& where) const {
     if (const double* d = std::get_if<double>(&v)) return *d;
-    error(where, std::string("expected a float, found a ") + type_name(v));
+    error(where, std::string("expected a float, found ") + with_article(type_name(v)));
 }
 
 VecVal Parser::to_vec(const Val& v, const Token& where) const {
     if (const double* d = std::get_if<double>(&v)) return promote(*d);
     if (const VecVal* vv = std::get_if<VecVal>(&v)) return *vv;
-    error(where, std::string("expected a float or vector, found a ") + type_name(v));
+    error(where, std::string("expected a float or vector, found ") + with_article(type_name(v)));
 }
 
 std::string Parser::to_string(const Val& v, const Token& where) const {
     if (const std::string* s = std::get_if<std::string>(&v)) return *s;
-    error(where, std::string("expected a string, found a ") + type_name(v));
+    error(where, std::string("expected a string, found ") + with_article(type_name(v)));
 }
 
 Val Parser::parse_expression() {

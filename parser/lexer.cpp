@@ -84,7 +84,15 @@ struct action<grammar::number> {
     template <typename Input>
     static void apply(const Input& in, LexState& st) {
         RawToken t = make_token(in, st, TokKind::Number);
-        std::from_chars(in.begin(), in.end(), t.number);  // exactly the matched text
+        const auto r = std::from_chars(in.begin(), in.end(), t.number);  // exactly the matched text
+        if (r.ec == std::errc::result_out_of_range) {
+            // 1e400 does not fit a double; 1e-400 underflows. POV-Ray would silently use inf/0.
+            Token e;
+            e.file = st.file;
+            e.line = t.line;
+            e.column = t.column;
+            throw SceneError(loc_of(e), "number " + in.string() + " is out of range", source_line_of(e));
+        }
         st.file->tokens.push_back(std::move(t));
     }
 };

@@ -106,8 +106,11 @@ void Parser::parse_global_settings(const Token& kw) {
         switch (t.kw) {
             case Kw::k_assumed_gamma: scene_.settings.assumed_gamma = parse_float(); break;
             case Kw::k_max_trace_level: {
-                const int n = static_cast<int>(parse_float());
-                scene_.settings.max_trace_level = std::clamp(n, 1, 256);
+                const Token at = peek();
+                const double v = parse_float();
+                if (!(v >= 1.0 && v <= 256.0))
+                    error(at, "max_trace_level must be from 1 to 256, not " + std::to_string(static_cast<long long>(v)));
+                scene_.settings.max_trace_level = static_cast<int>(v);
                 break;
             }
             case Kw::k_adc_bailout: scene_.settings.adc_bailout = parse_float(); break;

@@ -1,0 +1,2 @@
+#version 3.7;
+global_settings { max_trace_level 100000 }

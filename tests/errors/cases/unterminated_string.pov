@@ -1,0 +1,3 @@
+#version 3.7;
+#declare S = "abc;
+sphere { 0, 1 }
