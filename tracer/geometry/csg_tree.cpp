@@ -1,5 +1,7 @@
 #include "tracer/geometry/csg_tree.hpp"
 
+#include <algorithm>
+
 #include "tracer/geometry/mesh.hpp"
 
 namespace pov::trace {
@@ -12,6 +14,24 @@ const SurfaceInfo* Leaf::info_for(int part) const {
         }
     }
     return info;
+}
+
+void Leaf::corner_infos(int part, const Vec3& op, SurfaceHit& hit) const {
+    hit.corner_count = 0;
+    if (face_info.empty()) return;
+    const auto* m = std::get_if<MeshShape>(&shape);
+    int tex[3];
+    if (m == nullptr || !m->mesh->corner_textures(part, tex)) return;
+    const Vec3 w = m->mesh->barycentric(part, op);
+    for (int k = 0; k < 3; ++k) {
+        const int t = tex[k];
+        hit.corner_info[k] = (t >= 0 && std::size_t(t) < face_info.size()) ? face_info[std::size_t(t)] : info;
+        // Clamped: a hit on an edge may round to a slightly negative weight.
+        hit.corner_weight[k] = std::max(0.0, w[k]);
+    }
+    const double sum = hit.corner_weight[0] + hit.corner_weight[1] + hit.corner_weight[2];
+    for (double& x : hit.corner_weight) x = sum > 0.0 ? x / sum : 1.0 / 3.0;
+    hit.corner_count = 3;
 }
 
 void CsgTree::evaluate(int index, const Ray& ray, const RaySlab& slab, double wlo, double whi, Hits& out) const {

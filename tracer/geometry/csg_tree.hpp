@@ -29,6 +29,9 @@ struct Leaf {
     Vec3 obj_point(const Vec3& p) const { return identity ? p : inv3 * p + inv_t; }
     Vec3 obj_vector(const Vec3& v) const { return identity ? v : inv3 * v; }
     const SurfaceInfo* info_for(int part) const;
+    // Meshes with three textures on face `part`: fills the hit's corner surfaces and weights
+    // at object-space point op (see SurfaceHit::corner_count); otherwise sets corner_count 0.
+    void corner_infos(int part, const Vec3& op, SurfaceHit& hit) const;
 };
 
 // Operators. Semantics that differ from POV-Ray on purpose (documented simplifications):

@@ -90,6 +90,22 @@ Vec3 MeshAccel::geometric_normal(int tri) const {
     return glm::cross(p[1] - p[0], p[2] - p[0]);
 }
 
+bool MeshAccel::corner_textures(int tri, int tex[3]) const {
+    const MeshData::Face& f = data_->faces[std::size_t(tri)];
+    for (int k = 0; k < 3; ++k) tex[k] = f.tex[k];
+    return !(f.tex[0] == f.tex[1] && f.tex[1] == f.tex[2]);
+}
+
+Vec3 MeshAccel::barycentric(int tri, const Vec3& q) const {
+    const Vec3* p = &tri_[3 * std::size_t(tri)];
+    const Vec3 g = glm::cross(p[1] - p[0], p[2] - p[0]);
+    const double gg = glm::dot(g, g);
+    if (gg == 0.0) return Vec3(1.0, 0.0, 0.0);
+    const double wb = glm::dot(glm::cross(q - p[0], p[2] - p[0]), g) / gg;
+    const double wc = glm::dot(glm::cross(p[1] - p[0], q - p[0]), g) / gg;
+    return Vec3(1.0 - wb - wc, wb, wc);
+}
+
 Vec3 MeshAccel::normal(int tri, const Vec3& q, Vec2& uv) const {
     const Vec3* p = &tri_[3 * std::size_t(tri)];
     const Vec3 g = glm::cross(p[1] - p[0], p[2] - p[0]);

@@ -23,6 +23,11 @@ public:
     bool solid() const { return data_->has_inside_vector; }
     // Index into MeshData::textures for this triangle, or -1 for the object's texture.
     int face_texture(int tri) const { return data_->faces[std::size_t(tri)].tex[0]; }
+    // True when the triangle's three corners name three textures that are not all the same
+    // (vertex colours); `tex` gets the indices (each -1 or an index into MeshData::textures).
+    bool corner_textures(int tri, int tex[3]) const;
+    // Barycentric weights of object-space point q (on the triangle's plane) for its corners.
+    Vec3 barycentric(int tri, const Vec3& q) const;
     const MeshData& data() const { return *data_; }
 
 private:

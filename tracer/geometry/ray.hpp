@@ -38,6 +38,14 @@ struct SurfaceHit {
     // mesh without inside_vector): it bounds no volume, and `entering` then only tells whether
     // the ray meets the side the normal points to (d . geometric_normal < 0).
     bool surface_only = false;
+    // Mesh faces with three different textures (mesh2 face_indices with three texture indices,
+    // Blender's vertex colours): the surfaces of the three corners and the barycentric
+    // weights of the hit point (sum 1). POV-Ray 3.7 shades the point with each corner's
+    // texture and averages the results with these weights. corner_count is 0 otherwise and
+    // `info` (corner 0's surface) alone applies.
+    int corner_count = 0;
+    const SurfaceInfo* corner_info[3] = {nullptr, nullptr, nullptr};
+    double corner_weight[3] = {0.0, 0.0, 0.0};
 };
 
 }  // namespace pov::trace

@@ -120,6 +120,7 @@ void fill_hit(const BuiltScene& bs, const Ray& ray, const Candidate& c, SurfaceH
     hit.geometric_normal = g;
     hit.uv = uv;
     hit.info = l.info_for(c.b.part);
+    l.corner_infos(c.b.part, op, hit);
     hit.solid_id = bs.solids[std::size_t(c.solid)].id;
     // A sheet has no inside; call it "entering" when the ray meets its front (normal) side.
     hit.entering = c.sheet ? glm::dot(ray.dir, g) < 0.0 : c.entering;

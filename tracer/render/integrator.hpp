@@ -67,6 +67,11 @@ private:
     TraceColour sky(bool alpha_background) const;
     TraceColour shade(const Ray& ray, const SurfaceHit& hit, TraceContext& ctx, int level,
                       double weight, const InteriorStack& media) const;
+    // One texture's full result at the hit (lights, refraction, reflection), with `info`'s
+    // texture: the hit's own, or one corner's of a vertex-coloured mesh face.
+    TraceColour shade_surface(const Ray& ray, const SurfaceHit& hit, const SurfaceInfo& info,
+                              TraceContext& ctx, int level, double weight,
+                              const InteriorStack& media) const;
     TraceColour refract(const Ray& ray, const SurfaceHit& hit, const Vec3& normal,
                         TraceContext& ctx, int level, double weight, const InteriorStack& media,
                         bool& total_internal_reflection) const;

@@ -86,7 +86,31 @@ TraceColour Integrator::trace(const Ray& ray, TraceContext& ctx, int level, doub
 
 TraceColour Integrator::shade(const Ray& ray, const SurfaceHit& hit, TraceContext& ctx,
                               int level, double weight, const InteriorStack& media) const {
-    const SurfaceInfo& info = *hit.info;
+    if (hit.corner_count == 0) return shade_surface(ray, hit, *hit.info, ctx, level, weight, media);
+    // A face with three textures: POV-Ray 3.7 computes each corner texture's whole colour
+    // (lights, reflection, refraction) and blends the results with the barycentric weights
+    // (checked against POV-Ray: corners differing only in finish blend the finishes' results,
+    // so it is not just the pigments that are interpolated). Corners sharing a texture are
+    // shaded once.
+    TraceColour result;
+    for (int k = 0; k < 3; ++k) {
+        double w = hit.corner_weight[k];
+        bool seen = false;
+        for (int j = 0; j < k; ++j) seen = seen || hit.corner_info[j] == hit.corner_info[k];
+        if (seen) continue;
+        for (int j = k + 1; j < 3; ++j)
+            if (hit.corner_info[j] == hit.corner_info[k]) w += hit.corner_weight[j];
+        if (w <= 0.0) continue;
+        const TraceColour c = shade_surface(ray, hit, *hit.corner_info[k], ctx, level, weight, media);
+        result.rgb += w * c.rgb;
+        result.transmit += w * c.transmit;
+    }
+    return result;
+}
+
+TraceColour Integrator::shade_surface(const Ray& ray, const SurfaceHit& hit, const SurfaceInfo& info,
+                                      TraceContext& ctx, int level, double weight,
+                                      const InteriorStack& media) const {
     const Vec3& d = ray.dir;
     const Vec3& p = hit.point;
     // Geometry gives normals pointing out of the solid; shading wants them facing the ray.
