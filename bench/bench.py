@@ -465,7 +465,8 @@ def write_md(args, rows, scenes, extra, runs, w, h):
     extra = extra_from_rows(rows)
     L = []
     L.append("# Benchmark results: povtrace vs POV-Ray 3.7\n")
-    L.append("Made by `bash bench/run.sh%s` on %s; %d x %d, -J, 16-bit PNG, both renderers on all cores "
+    L.append(("Report rewritten from results.csv by `bench.py --report-only`. " if args.report_only else "") +
+             "Made by `bash bench/run.sh%s` on %s; %d x %d, -J, 16-bit PNG, both renderers on all cores "
              "(%s); times are medians of %d runs. Reference: POV-Ray `%s` (area lights 17x17 "
              "adaptive 4, focal blur 400 samples). Error: RMSE on [0,1] display values; FLIP = mean "
              "LDR-FLIP (67 px/degree).\n" % (" --quick" if args.quick else "", time.strftime("%Y-%m-%d %H:%M"),
