@@ -163,7 +163,7 @@ void Parser::directive_declare(const Token& t, bool local) {
     std::vector<int> index;
     while (peek().is('[')) {
         next();
-        index.push_back(static_cast<int>(parse_float()));
+        index.push_back(parse_int("an array index", 0, 2147483647));
         expect(']', "after an array index");
     }
     expect('=', ("after '#" + t.text + " " + name.text + "'").c_str());
@@ -210,7 +210,7 @@ void Parser::directive_if(const Token& t, Kw kind) {
             cond = v != nullptr;
             while (peek().is('[')) {
                 next();
-                const int i = static_cast<int>(parse_float());
+                const int i = parse_int("an array index", 0, 2147483647);
                 expect(']', "after an array index");
                 if (v) {
                     auto* a = std::get_if<std::shared_ptr<ArrayVal>>(&v->data);

@@ -1,3 +1,4 @@
+#include <cstdio>
 // Expressions: floats, vectors, colours, strings and identifiers, with POV-Ray's
 // operator precedence (lowest first): ?:  |  &  relations  + -  * /  unary  postfix.
 #include <cmath>
@@ -74,6 +75,19 @@ std::string Parser::to_string(const Val& v, const Token& where) const {
 Val Parser::parse_expression() {
     DepthGuard guard(*this, peek());
     return parse_ternary();
+}
+
+int Parser::parse_int(const char* what, long long lo, long long hi) {
+    const Token at = peek();
+    const double v = parse_float();
+    if (!(v >= double(lo) && v <= double(hi))) {
+        char shown[32];
+        std::snprintf(shown, sizeof shown, "%.6g", v);
+        error(at, std::string(what) + " must be from " + std::to_string(lo) + " to " + std::to_string(hi) +
+                      ", not " + shown);
+    }
+    // POV-Ray truncates fractional counts and indices.
+    return static_cast<int>(v);
 }
 
 double Parser::parse_float() {

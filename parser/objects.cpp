@@ -231,7 +231,7 @@ std::shared_ptr<const ObjectVal> Parser::parse_object(const Token& kw) {
         }
         case Kw::k_polygon: {
             Polygon poly;
-            const int n = static_cast<int>(parse_float());
+            const int n = parse_int("the number of polygon points", 0, 100000000);
             if (n < 3) error(kw, "a polygon needs at least 3 points");
             for (int i = 0; i < n; ++i) {
                 optional_comma();
@@ -547,11 +547,11 @@ void Parser::parse_mesh2(ObjectVal& ov, const Token& kw) {
                     return p.kind == TokKind::Number;
                 };
                 if (index_follows()) {
-                    f.tex[0] = f.tex[1] = f.tex[2] = static_cast<int>(parse_float());
+                    f.tex[0] = f.tex[1] = f.tex[2] = parse_int("a texture index", 0, 2147483647);
                     if (index_follows()) {
-                        f.tex[1] = static_cast<int>(parse_float());
+                        f.tex[1] = parse_int("a texture index", 0, 2147483647);
                         optional_comma();
-                        f.tex[2] = static_cast<int>(parse_float());
+                        f.tex[2] = parse_int("a texture index", 0, 2147483647);
                     }
                 }
                 data->faces.push_back(f);
@@ -650,12 +650,12 @@ std::shared_ptr<const ObjectVal> Parser::parse_light(const Token& kw) {
                 optional_comma();
                 l.area_light.axis2 = parse_vector3();
                 optional_comma();
-                l.area_light.size1 = std::max(1, static_cast<int>(parse_float()));
+                l.area_light.size1 = std::max(1, parse_int("an area_light size", -2147483647, 65536));
                 optional_comma();
-                l.area_light.size2 = std::max(1, static_cast<int>(parse_float()));
+                l.area_light.size2 = std::max(1, parse_int("an area_light size", -2147483647, 65536));
                 break;
             }
-            case Kw::k_adaptive: l.area_light.adaptive = static_cast<int>(parse_float()); break;
+            case Kw::k_adaptive: l.area_light.adaptive = parse_int("adaptive", 0, 30); break;
             case Kw::k_jitter: l.area_light.jitter = optional_bool(); break;
             case Kw::k_circular: l.area_light.circular = optional_bool(); break;
             case Kw::k_orient: l.area_light.orient = optional_bool(); break;

@@ -41,6 +41,9 @@ public:
     // ---- expressions -------------------------------------------------------------
     Val parse_expression();                 // any value an expression can produce
     double parse_float();
+    // A float that must be a whole number in [lo, hi] (counts, sizes, indices): anything else,
+    // including inf/NaN and values beyond int, is an error at the expression's location.
+    int parse_int(const char* what, long long lo, long long hi);
     double parse_vector_component();        // a float where a bare '>' ends the value
     VecVal parse_vector_val();              // float promoted to a 3-vector
     Vec3 parse_vector3();

@@ -49,12 +49,12 @@ std::shared_ptr<const CameraSpec> Parser::parse_camera_block(const Token& kw) {
             }
             case Kw::k_aperture: spec.aperture = parse_float(); break;
             case Kw::k_blur_samples: {
-                const int a = static_cast<int>(parse_float());
+                const int a = parse_int("blur_samples", 0, 1000000);
                 if (a <= 0) error(t, "blur_samples must be positive");
                 optional_comma();
                 if (starts_expression(peek())) {
                     spec.blur_samples_min = a;
-                    spec.blur_samples_max = static_cast<int>(parse_float());
+                    spec.blur_samples_max = parse_int("blur_samples", 0, 1000000);
                 } else {
                     spec.blur_samples_min = 0;
                     spec.blur_samples_max = a;

@@ -469,7 +469,7 @@ std::shared_ptr<const Interior> Parser::parse_interior_block() {
             case Kw::k_fade_color: case Kw::k_fade_colour: in.fade_color = parse_color().rgb; break;
             case Kw::k_caustics: in.caustics = parse_float(); break;
             case Kw::k_dispersion: in.dispersion = parse_float(); break;
-            case Kw::k_dispersion_samples: in.dispersion_samples = std::max(2, static_cast<int>(parse_float())); break;
+            case Kw::k_dispersion_samples: in.dispersion_samples = std::max(2, parse_int("dispersion_samples", -2147483647, 1000000)); break;
             case Kw::k_media: error(t, "media is not supported yet");
             default: error(t, "unexpected '" + t.text + "' in interior");
         }

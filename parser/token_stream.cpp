@@ -162,7 +162,7 @@ void Parser::index_array(Token& t) {
     std::size_t flat = 0;
     for (std::size_t d = 0; d < arr->dims.size(); ++d) {
         const Token open = expect('[', "for the next array index");
-        const int i = static_cast<int>(parse_float());
+        const int i = parse_int("an array index", 0, 2147483647);
         expect(']', "after an array index");
         if (i < 0 || i >= arr->dims[d])
             error(open, "array index " + std::to_string(i) + " out of range (size " + std::to_string(arr->dims[d]) + ")");
