@@ -23,18 +23,7 @@ void transform_texture(std::shared_ptr<const Texture>& tex, const Transform& t, 
         return;
     }
     auto copy = std::make_shared<Texture>(*tex);
-    for (auto& l : copy->layers) {
-        if (l.pigment && l.pigment->kind != PatternKind::Solid) {
-            auto p = std::make_shared<Pigment>(*l.pigment);
-            p->transform = p->transform.then(t);
-            l.pigment = p;
-        }
-        if (l.normal) {
-            auto n = std::make_shared<NormalPerturbation>(*l.normal);
-            n->transform = n->transform.then(t);
-            l.normal = n;
-        }
-    }
+    transform_layers(*copy, t);
     cache[tex.get()] = copy;
     tex = copy;
 }

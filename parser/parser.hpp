@@ -18,6 +18,10 @@
 
 namespace pov::parse {
 
+// Moves the patterned pigments and normals of every layer of `tex` by `t` (textures are kept in
+// world space and follow the object they are on). Solid colours are left shared.
+void transform_layers(Texture& tex, const Transform& t);
+
 class Parser {
 public:
     explicit Parser(const ParseOptions& options);

@@ -372,7 +372,6 @@ std::shared_ptr<const NormalPerturbation> Parser::parse_normal_block(const Norma
     return std::make_shared<NormalPerturbation>(n);
 }
 
-namespace {
 // Transforms a texture written in world space along with the object it is on.
 void transform_layers(Texture& tex, const Transform& t) {
     for (auto& l : tex.layers) {
@@ -388,7 +387,6 @@ void transform_layers(Texture& tex, const Transform& t) {
         }
     }
 }
-}  // namespace
 
 std::shared_ptr<const Texture> Parser::parse_texture_block() {
     const Token open = expect('{', "after texture");
