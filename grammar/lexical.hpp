@@ -5,8 +5,6 @@
 // tokens (POV-Ray's language is token based: macros replay tokens).
 #include <tao/pegtl.hpp>
 
-#include "grammar/keywords.hpp"
-
 namespace pov::grammar {
 
 namespace pegtl = tao::pegtl;
@@ -39,13 +37,11 @@ struct unterminated_string : one<'"'> {};
 struct string_token : sor<string_literal, seq<at<one<'"'>>, raise<unterminated_string>>> {};
 
 // ---- words -------------------------------------------------------------------
-#define POVTRACE_KEYWORD_RULE(name) TAO_PEGTL_KEYWORD(#name),
-// `keyword<...>` only matches whole words, so `spheres` is an identifier.
-// The leading at<> keeps punctuation and digits from trying every keyword.
-struct keyword : seq<at<ranges<'a', 'z', 'A', 'Z', '_'>>, sor<POVTRACE_KEYWORDS(POVTRACE_KEYWORD_RULE) failure>> {};
-#undef POVTRACE_KEYWORD_RULE
-struct identifier : pegtl::identifier {};
-
+// One rule for every word. Whether a word is reserved is decided afterwards by a
+// table lookup (parser/keyword_table.cpp), not by trying ~490 keyword rules in turn:
+// a sor<> of keywords cost 60% of the lexer's time. Matching the whole word first
+// also means `spheres` can never be read as the keyword `sphere` plus `s`.
+struct word : pegtl::identifier {};
 // `#declare`, `#   debug`: the word after '#' (blanks allowed) names the directive.
 struct directive_word : pegtl::identifier {};
 struct directive : if_must<one<'#'>, star<blank>, directive_word> {};
@@ -56,7 +52,7 @@ struct punct_one : one<'{', '}', '(', ')', '[', ']', '<', '>', '=', '!', ',', ';
                        '*', '/', '&', '|', '.'> {};
 struct punctuation : sor<punct_two, punct_one> {};
 
-struct token : sor<directive, number, string_token, punctuation, keyword, identifier> {};
+struct token : sor<directive, number, string_token, punctuation, word> {};
 struct end_of_file : eof {};
 // A whole source file. Anything that is not a token is reported where it starts.
 struct file : seq<skips, star<token, skips>, must<end_of_file>> {};

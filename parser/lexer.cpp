@@ -1,7 +1,6 @@
 // Runs the PEGTL lexical grammar over a file and collects tokens.
 #include <charconv>
 #include <cstdlib>
-#include <unordered_map>
 
 #include "grammar/lexical.hpp"
 #include "parser/token.hpp"
@@ -9,19 +8,6 @@
 namespace pov::parse {
 
 namespace {
-#define POVTRACE_KW_NAME(name) #name,
-const char* const kKeywordNames[] = {"", POVTRACE_KEYWORDS(POVTRACE_KW_NAME) ""};
-#undef POVTRACE_KW_NAME
-
-const std::unordered_map<std::string, Kw>& keyword_table() {
-    static const std::unordered_map<std::string, Kw> table = [] {
-        std::unordered_map<std::string, Kw> t;
-        for (int i = 1; i < static_cast<int>(Kw::count); ++i) t.emplace(kKeywordNames[i], static_cast<Kw>(i));
-        return t;
-    }();
-    return table;
-}
-
 bool is_directive_word(Kw k) {
     switch (k) {
         case Kw::k_declare: case Kw::k_local: case Kw::k_undef: case Kw::k_if: case Kw::k_ifdef:
@@ -109,24 +95,21 @@ struct action<grammar::string_literal> {
     }
 };
 
+// A word is a keyword if the table says so, else an identifier.
 template <>
-struct action<grammar::keyword> {
+struct action<grammar::word> {
     template <typename Input>
     static void apply(const Input& in, LexState& st) {
-        RawToken t = make_token(in, st, TokKind::Keyword);
-        t.kw = keyword_from_text(in.string());
-        st.file->tokens.push_back(std::move(t));
-    }
-};
-
-template <>
-struct action<grammar::identifier> {
-    template <typename Input>
-    static void apply(const Input& in, LexState& st) {
-        RawToken t = make_token(in, st, TokKind::Ident);
-        t.text = static_cast<std::uint32_t>(st.file->strings.size());
-        st.file->strings.push_back(in.string());
-        st.file->tokens.push_back(std::move(t));
+        const std::string_view w(in.begin(), in.size());
+        const Kw kw = keyword_from_text(w);
+        RawToken t = make_token(in, st, kw == Kw::none ? TokKind::Ident : TokKind::Keyword);
+        if (kw != Kw::none) {
+            t.kw = kw;
+        } else {
+            t.text = static_cast<std::uint32_t>(st.file->strings.size());
+            st.file->strings.emplace_back(w);
+        }
+        st.file->tokens.push_back(t);
     }
 };
 
@@ -164,17 +147,6 @@ struct action<grammar::punctuation> {
 };
 
 }  // namespace
-
-const char* keyword_name(Kw k) {
-    const auto i = static_cast<std::size_t>(k);
-    return i < static_cast<std::size_t>(Kw::count) ? kKeywordNames[i] : "";
-}
-
-Kw keyword_from_text(const std::string& text) {
-    const auto& t = keyword_table();
-    const auto it = t.find(text);
-    return it == t.end() ? Kw::none : it->second;
-}
 
 std::string SourceFile::line_text(int line) const {
     if (line < 1 || static_cast<std::size_t>(line) > line_starts.size()) return {};

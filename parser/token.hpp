@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "grammar/keywords.hpp"
@@ -16,7 +17,7 @@ enum class Kw : std::uint16_t { none, POVTRACE_KEYWORDS(POVTRACE_KW_ENUM) count 
 #undef POVTRACE_KW_ENUM
 
 const char* keyword_name(Kw k);
-Kw keyword_from_text(const std::string& text);  // Kw::none if not reserved
+Kw keyword_from_text(std::string_view text);  // Kw::none if not reserved (parser/keyword_table.cpp)
 
 enum class TokKind : std::uint8_t { End, Number, String, Keyword, Ident, Directive, Punct };
 
