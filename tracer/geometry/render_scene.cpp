@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <type_traits>
+#include <variant>
 
 #include "tracer/geometry/bvh.hpp"
 #include "tracer/geometry/csg_tree.hpp"
@@ -12,19 +14,84 @@
 
 namespace pov::trace {
 
+// Per-solid facts decided once, for the fast paths of the ray queries.
+struct SolidFast {
+    // A lone primitive (one leaf, no inverse, clipped_by or bounded_by): its crossings are
+    // the shape's own, so CsgTree::evaluate and its box test (done by the BVH) are skipped.
+    const Leaf* lone = nullptr;
+    bool opaque = false;  // opaque for shadows (see RenderScene::shadow_hits)
+};
+
 struct RenderScene::Impl {
     BuiltScene built;
     Bvh bvh;                     // over the finite solids
     std::vector<int> bvh_solid;  // bvh primitive -> solid index
     std::vector<int> unbounded;  // solids tested on every ray
+    std::vector<SolidFast> fast; // per solid
 };
+
+namespace {
+
+bool colour_opaque(const RGBFT& c) { return c.filter == 0.0 && c.transmit == 0.0; }
+
+// Every colour the pigment can return has filter = transmit = 0 (see Pigment::eval; a
+// colour_map blends its entries, so all entries opaque suffices).
+bool pigment_opaque(const Pigment& p) {
+    switch (p.kind) {
+    case PatternKind::Solid: return colour_opaque(p.color);
+    case PatternKind::Checker: return colour_opaque(p.checker[0]) && colour_opaque(p.checker[1]);
+    case PatternKind::Gradient:
+        if (!p.has_map) return true;  // the default grey ramp
+        for (const ColorMapEntry& e : p.map.entries)
+            if (!colour_opaque(e.color)) return false;
+        return true;
+    case PatternKind::Unsupported: return true;  // black
+    }
+    return false;
+}
+
+// The shadow filter is a product over layers: one opaque layer makes it black.
+bool texture_opaque(const Texture* t) {
+    if (t == nullptr) return false;
+    for (const TextureLayer& l : t->layers)
+        if (l.pigment && pigment_opaque(*l.pigment)) return true;
+    return false;
+}
+
+bool info_opaque(const SurfaceInfo* i) {
+    return i != nullptr && texture_opaque(i->texture) &&
+           (i->interior_texture == nullptr || texture_opaque(i->interior_texture));
+}
+
+// Every surface of the node's volume; clipped_by surfaces are never shown, so skipped.
+bool node_opaque(const CsgTree& tree, int index) {
+    const Node& n = tree.nodes[std::size_t(index)];
+    if (n.kind == NodeKind::Leaf) {
+        if (!info_opaque(n.leaf->info)) return false;
+        for (const SurfaceInfo* fi : n.leaf->face_info)
+            if (!info_opaque(fi)) return false;
+        return true;
+    }
+    for (int c : n.children)
+        if (!node_opaque(tree, c)) return false;
+    return true;
+}
+
+}  // namespace
 
 RenderScene::RenderScene(const Scene& scene) : scene_(scene), impl_(std::make_unique<Impl>()) {
     build_scene(scene, impl_->built);
     std::vector<AABB> boxes;
     const auto& solids = impl_->built.solids;
+    const CsgTree& tree = impl_->built.tree;
+    impl_->fast.resize(solids.size());
     for (std::size_t i = 0; i < solids.size(); ++i) {
         const Solid& s = solids[i];
+        const Node& n = tree.nodes[std::size_t(s.node)];
+        SolidFast& f = impl_->fast[i];
+        if (n.kind == NodeKind::Leaf && !n.inverse && n.clips.empty() && s.bounds.empty() && !n.empty)
+            f.lone = n.leaf;
+        f.opaque = node_opaque(tree, s.node);
         if (s.empty) continue;
         if (s.finite) {
             boxes.push_back(s.box);
@@ -73,11 +140,62 @@ bool visible_to(const ObjectFlags& f, RayKind kind) {
     return true;
 }
 
+static_assert(std::is_same_v<std::variant_alternative_t<0, Shape>, SphereShape> &&
+                  std::is_same_v<std::variant_alternative_t<1, Shape>, BoxShape> &&
+                  std::is_same_v<std::variant_alternative_t<2, Shape>, PlaneShape>,
+              "solid_crossings switches on these variant indices");
+
 // The crossings of one solid with tmin < t < tmax, in increasing t, passed to `f`
 // (which returns false to stop).
 template <class F>
-bool solid_crossings(const BuiltScene& bs, int si, const Ray& ray, const RaySlab& slab, double tmin,
-                     double tmax, F&& f) {
+bool solid_crossings(const BuiltScene& bs, const SolidFast& fast, int si, const Ray& ray, const RaySlab& slab,
+                     double tmin, double tmax, F&& f) {
+    if (fast.lone != nullptr) {
+        // The shape's spans and sheets, read exactly as below (same order, same tests); the
+        // commonest shapes straight from their roots, without a span list.
+        const Leaf& l = *fast.lone;
+        const Vec3 o = l.obj_point(ray.origin), d = l.obj_vector(ray.dir);
+        // One volume span [t0, t1]; a null boundary is an infinite end.
+        auto span = [&](double t0, const Leaf* l0, int p0, double t1, const Leaf* l1, int p1) {
+            if (t0 >= tmax) return true;
+            if (l0 && t0 > tmin && !f(Candidate{t0, Boundary{l0, p0, false}, si, true, false})) return false;
+            if (l1 && t1 > tmin && t1 < tmax && !f(Candidate{t1, Boundary{l1, p1, false}, si, false, false}))
+                return false;
+            return true;
+        };
+        switch (l.shape.index()) {
+        case 0: {  // SphereShape
+            double t0, t1;
+            if (!sphere_roots(*std::get_if<SphereShape>(&l.shape), o, d, t0, t1)) return true;
+            return span(t0, &l, 0, t1, &l, 0);
+        }
+        case 1: {  // BoxShape
+            double t0, t1;
+            int f0, f1;
+            if (!box_roots(*std::get_if<BoxShape>(&l.shape), o, d, t0, t1, f0, f1)) return true;
+            return span(t0, &l, f0, t1, &l, f1);
+        }
+        case 2: {  // PlaneShape
+            double t;
+            bool leaving, inside_parallel;
+            if (!plane_root(*std::get_if<PlaneShape>(&l.shape), o, d, t, leaving, inside_parallel)) return true;
+            return leaving ? span(-kInf, nullptr, 0, t, &l, 0) : span(t, &l, 0, kInf, nullptr, 0);
+        }
+        default: break;
+        }
+        thread_local Hits lh;
+        lh.clear();
+        shape_hits(l.shape, &l, o, d, tmin, tmax, lh);
+        for (const Span& sp : lh.spans) {
+            if (sp.t0 >= tmax) break;
+            if (sp.b0.leaf && sp.t0 > tmin && !f(Candidate{sp.t0, sp.b0, si, true, false})) return false;
+            if (sp.b1.leaf && sp.t1 > tmin && sp.t1 < tmax && !f(Candidate{sp.t1, sp.b1, si, false, false}))
+                return false;
+        }
+        for (const Sheet& sh : lh.sheets)
+            if (sh.b.leaf && sh.t > tmin && sh.t < tmax && !f(Candidate{sh.t, sh.b, si, true, true})) return false;
+        return true;
+    }
     const Solid& s = bs.solids[std::size_t(si)];
     for (int b : s.bounds) {
         // bounded_by: skip the solid unless the segment meets the bound's volume
@@ -142,7 +260,7 @@ bool RenderScene::closest_hit(const Ray& ray, double tmin, double tmax, RayKind 
     auto test = [&](int si) {
         const Solid& s = bs.solids[std::size_t(si)];
         if (!visible_to(s.info->flags, kind)) return true;
-        solid_crossings(bs, si, ray, slab, tmin, limit(), [&](const Candidate& c) {
+        solid_crossings(bs, impl_->fast[std::size_t(si)], si, ray, slab, tmin, limit(), [&](const Candidate& c) {
             if (best.solid < 0) {
                 if (c.t < best.t) best = c;
             } else if (c.t < best.t - tol(best.t)) {
@@ -167,13 +285,56 @@ bool RenderScene::closest_hit(const Ray& ray, double tmin, double tmax, RayKind 
 }
 
 bool RenderScene::for_each_shadow_hit(const Ray& ray, double tmin, double tmax,
-                                      const std::function<bool(const SurfaceHit&)>& visit) const {
+                                      FunctionRef<bool(const SurfaceHit&)> visit) const {
     const BuiltScene& bs = impl_->built;
     const RaySlab slab(ray.origin, ray.dir);
     auto test = [&](int si) {
         const Solid& s = bs.solids[std::size_t(si)];
         if (s.info->flags.no_shadow) return true;
-        return solid_crossings(bs, si, ray, slab, tmin, tmax, [&](const Candidate& c) {
+        return solid_crossings(bs, impl_->fast[std::size_t(si)], si, ray, slab, tmin, tmax, [&](const Candidate& c) {
+            SurfaceHit h;
+            fill_hit(bs, ray, c, h);
+            return visit(h);
+        });
+    };
+    for (int si : impl_->unbounded)
+        if (!test(si)) return false;
+    double thi = tmax;
+    return impl_->bvh.traverse(slab, tmin, thi, [&](int prim) { return test(impl_->bvh_solid[std::size_t(prim)]); });
+}
+
+bool RenderScene::opaque_for_shadows(int solid_id) const {
+    return solid_id >= 0 && std::size_t(solid_id) < impl_->fast.size() && impl_->fast[std::size_t(solid_id)].opaque;
+}
+
+bool RenderScene::shadow_hits(const Ray& ray, double tmin, double tmax, FunctionRef<bool(const SurfaceHit&)> visit,
+                              int* last_blocker) const {
+    const BuiltScene& bs = impl_->built;
+    const RaySlab slab(ray.origin, ray.dir);
+    const auto& fast = impl_->fast;
+    auto casts = [&](int si) {
+        const Solid& s = bs.solids[std::size_t(si)];
+        return !s.empty && !s.info->flags.no_shadow;
+    };
+    auto any = [](const Candidate&) { return false; };  // first crossing found: stop
+    // The last blocker first: neighbouring shadow rays of one light mostly hit the same one.
+    int cached = last_blocker ? *last_blocker : -1;
+    if (cached >= 0 && (std::size_t(cached) >= fast.size() || !fast[std::size_t(cached)].opaque || !casts(cached)))
+        cached = -1;
+    if (cached >= 0) {
+        const Solid& s = bs.solids[std::size_t(cached)];
+        if (!s.finite || slab.enter(s.box, tmin, tmax) != kInf)
+            if (!solid_crossings(bs, fast[std::size_t(cached)], cached, ray, slab, tmin, tmax, any)) return false;
+    }
+    auto test = [&](int si) {
+        if (si == cached || !casts(si)) return true;
+        const SolidFast& f = fast[std::size_t(si)];
+        if (f.opaque) {
+            if (solid_crossings(bs, f, si, ray, slab, tmin, tmax, any)) return true;
+            if (last_blocker) *last_blocker = si;
+            return false;
+        }
+        return solid_crossings(bs, f, si, ray, slab, tmin, tmax, [&](const Candidate& c) {
             SurfaceHit h;
             fill_hit(bs, ray, c, h);
             return visit(h);

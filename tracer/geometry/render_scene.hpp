@@ -1,11 +1,11 @@
 #pragma once
 // The immutable render form of a scene: flattened CSG with interval lists, a BVH over
 // bounded solids, infinite solids kept aside. Built once, shared read-only by all threads.
-#include <functional>
 #include <memory>
 #include <vector>
 
 #include "scene/scene.hpp"
+#include "tracer/geometry/function_ref.hpp"
 #include "tracer/geometry/ray.hpp"
 
 namespace pov::trace {
@@ -26,7 +26,21 @@ public:
     // Every crossing with tmin < t < tmax of solids that cast shadows, in no particular
     // order; `visit` returns false to stop (an opaque blocker). Returns false if stopped.
     bool for_each_shadow_hit(const Ray& ray, double tmin, double tmax,
-                             const std::function<bool(const SurfaceHit&)>& visit) const;
+                             FunctionRef<bool(const SurfaceHit&)> visit) const;
+
+    // The shadow query of the integrator. A solid is opaque for shadows when every surface
+    // it can show has, in some texture layer, a pigment whose every colour has filter = 0
+    // and transmit = 0: then the product over layers of (filter * colour + transmit) that
+    // filters light (TraceShadowRay) is black at any of its crossings. Returns false as soon
+    // as an opaque solid that casts shadows crosses (tmin, tmax) - the light is blocked, no
+    // SurfaceHit is made - or when `visit` returns false. Otherwise calls `visit` for every
+    // crossing of the other shadow-casting solids (no particular order) and returns true.
+    // `last_blocker` (may be null; -1 = none) is a per-light, per-thread cache: the opaque
+    // solid that blocked last time is tested first, and a new blocker is written back.
+    bool shadow_hits(const Ray& ray, double tmin, double tmax, FunctionRef<bool(const SurfaceHit&)> visit,
+                     int* last_blocker) const;
+    // Whether solid `solid_id` is opaque for shadows (see shadow_hits).
+    bool opaque_for_shadows(int solid_id) const;
 
     // The solids whose inside contains p (for rays that start inside glass, e.g. the camera).
     // Each entry: solid_id and its surface info.

@@ -16,51 +16,17 @@ template <class... F>
 Overload(F...) -> Overload<F...>;
 }  // namespace
 
-// Sphere: the ray is re-centred on its closest approach to the centre and the half chord
-// comes from the geometric discriminant r^2 - |l|^2 (Ray Tracing Gems ch. 7), which keeps
-// full precision for grazing rays and for spheres far from the ray origin.
 void sphere_hits(const SphereShape& s, const Leaf* leaf, const Vec3& o, const Vec3& d, Hits& out) {
-    const double a = glm::dot(d, d);
-    if (!(a > 0.0)) return;
-    const Vec3 f = o - s.c;
-    double tc = -glm::dot(f, d) / a;
-    Vec3 l = f + tc * d;
-    // one refinement: f . d loses digits when the origin is far away compared to r
-    tc -= glm::dot(l, d) / a;
-    l = f + tc * d;
-    const double disc = s.r * s.r - glm::dot(l, l);
-    if (!(disc > 0.0)) return;
-    const double h = std::sqrt(disc / a);
-    out.spans.push_back(Span{tc - h, tc + h, Boundary{leaf, 0, false}, Boundary{leaf, 0, false}});
+    double t0, t1;
+    if (sphere_roots(s, o, d, t0, t1))
+        out.spans.push_back(Span{t0, t1, Boundary{leaf, 0, false}, Boundary{leaf, 0, false}});
 }
 
-// Box: slabs, with zero direction components handled exactly (no 0 * inf).
-// Faces: 2*axis for the low side, 2*axis+1 for the high side.
 void box_hits(const BoxShape& s, const Leaf* leaf, const Vec3& o, const Vec3& d, Hits& out) {
-    double tn = -kInf, tf = kInf;
-    int fn = -1, ff = -1;
-    for (int i = 0; i < 3; ++i) {
-        if (d[i] == 0.0) {
-            if (o[i] < s.lo[i] || o[i] > s.hi[i]) return;
-            continue;
-        }
-        double t1 = (s.lo[i] - o[i]) / d[i], t2 = (s.hi[i] - o[i]) / d[i];
-        int f1 = 2 * i, f2 = 2 * i + 1;
-        if (t1 > t2) {
-            std::swap(t1, t2);
-            std::swap(f1, f2);
-        }
-        if (t1 > tn) {
-            tn = t1;
-            fn = f1;
-        }
-        if (t2 < tf) {
-            tf = t2;
-            ff = f2;
-        }
-    }
-    if (fn < 0 || !(tn < tf)) return;  // fn < 0: zero direction
-    out.spans.push_back(Span{tn, tf, Boundary{leaf, fn, false}, Boundary{leaf, ff, false}});
+    double tn, tf;
+    int fn, ff;
+    if (box_roots(s, o, d, tn, tf, fn, ff))
+        out.spans.push_back(Span{tn, tf, Boundary{leaf, fn, false}, Boundary{leaf, ff, false}});
 }
 
 // The face a point lies on (nearest face plane), for normals recomputed from the point.
@@ -82,15 +48,14 @@ int box_face(const BoxShape& s, const Vec3& p) {
 }
 
 void plane_hits(const PlaneShape& s, const Leaf* leaf, const Vec3& o, const Vec3& d, Hits& out) {
-    const double side = glm::dot(s.n, o) - s.d;
-    const double dn = glm::dot(s.n, d);
+    double t;
+    bool leaving, inside_parallel;
     const Boundary b{leaf, 0, false};
-    if (dn == 0.0) {
-        if (side < 0.0) out.spans.push_back(Span{-kInf, kInf, Boundary{}, Boundary{}});
+    if (!plane_root(s, o, d, t, leaving, inside_parallel)) {
+        if (inside_parallel) out.spans.push_back(Span{-kInf, kInf, Boundary{}, Boundary{}});
         return;
     }
-    const double t = -side / dn;
-    if (dn > 0.0) out.spans.push_back(Span{-kInf, t, Boundary{}, b});
+    if (leaving) out.spans.push_back(Span{-kInf, t, Boundary{}, b});
     else out.spans.push_back(Span{t, kInf, b, Boundary{}});
 }
 

@@ -3,7 +3,9 @@
 // crossings along a line (volume spans or surface sheets), an inside test and a normal.
 // Lines are o + t d with d not necessarily unit: t is the world ray's parameter, because
 // the ray is carried into object space by the affine inverse without renormalising.
+#include <cmath>
 #include <memory>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -63,6 +65,71 @@ Vec3 shape_geometric_normal(const Shape& s, const Vec3& p, int part);
 AABB shape_bounds(const Shape& s);
 // Whether the shape encloses a volume (else it only produces sheets).
 bool shape_solid(const Shape& s);
+
+// The roots behind sphere_hits / box_hits / plane_hits, inline so that the lone-primitive
+// fast path of the ray queries gets bit-identical crossings without building span lists.
+// Sphere: the ray is re-centred on its closest approach to the centre and the half chord
+// comes from the geometric discriminant r^2 - |l|^2 (Ray Tracing Gems ch. 7), which keeps
+// full precision for grazing rays and for spheres far from the ray origin.
+inline bool sphere_roots(const SphereShape& s, const Vec3& o, const Vec3& d, double& t0, double& t1) {
+    const double a = glm::dot(d, d);
+    if (!(a > 0.0)) return false;
+    const Vec3 f = o - s.c;
+    double tc = -glm::dot(f, d) / a;
+    Vec3 l = f + tc * d;
+    // one refinement: f . d loses digits when the origin is far away compared to r
+    tc -= glm::dot(l, d) / a;
+    l = f + tc * d;
+    const double disc = s.r * s.r - glm::dot(l, l);
+    if (!(disc > 0.0)) return false;
+    const double h = std::sqrt(disc / a);
+    t0 = tc - h;
+    t1 = tc + h;
+    return true;
+}
+
+// Box: slabs, with zero direction components handled exactly (no 0 * inf).
+// Faces: 2*axis for the low side, 2*axis+1 for the high side.
+inline bool box_roots(const BoxShape& s, const Vec3& o, const Vec3& d, double& tn, double& tf, int& fn, int& ff) {
+    tn = -kInf;
+    tf = kInf;
+    fn = -1;
+    ff = -1;
+    for (int i = 0; i < 3; ++i) {
+        if (d[i] == 0.0) {
+            if (o[i] < s.lo[i] || o[i] > s.hi[i]) return false;
+            continue;
+        }
+        double t1 = (s.lo[i] - o[i]) / d[i], t2 = (s.hi[i] - o[i]) / d[i];
+        int f1 = 2 * i, f2 = 2 * i + 1;
+        if (t1 > t2) {
+            std::swap(t1, t2);
+            std::swap(f1, f2);
+        }
+        if (t1 > tn) {
+            tn = t1;
+            fn = f1;
+        }
+        if (t2 < tf) {
+            tf = t2;
+            ff = f2;
+        }
+    }
+    return fn >= 0 && tn < tf;  // fn < 0: zero direction
+}
+
+// Plane (half-space n.p < d): the one crossing t, and whether the ray leaves the inside
+// there (dn > 0). False when the ray is parallel (no crossing).
+inline bool plane_root(const PlaneShape& s, const Vec3& o, const Vec3& d, double& t, bool& leaving,
+                       bool& inside_parallel) {
+    const double side = glm::dot(s.n, o) - s.d;
+    const double dn = glm::dot(s.n, d);
+    inside_parallel = dn == 0.0 && side < 0.0;
+    if (dn == 0.0) return false;
+    t = -side / dn;
+    leaving = dn > 0.0;
+    return true;
+}
 
 // Per-shape kernels (one source file per family).
 void sphere_hits(const SphereShape& s, const Leaf* leaf, const Vec3& o, const Vec3& d, Hits& out);

@@ -92,10 +92,13 @@ private:
     // The light colour after blockers between point and light (TraceShadowRay).
     RGB shadow_colour(const PreparedLight& pl, const Vec3& point, const Vec3& dir, double depth,
                       const RGB& colour, const InteriorStack& media, TraceContext& ctx) const;
+    // `blocker`: this thread's cache of the light's last opaque blocker (see
+    // RenderScene::shadow_hits).
     RGB point_shadow(const Vec3& point, const Vec3& dir, double depth, const RGB& colour,
-                     const InteriorStack& media, TraceContext& ctx) const;
+                     const InteriorStack& media, TraceContext& ctx, int* blocker) const;
     RGB area_shadow(const PreparedLight& pl, const Vec3& point, const Vec3& centre_dir,
-                    const RGB& colour, const InteriorStack& media, TraceContext& ctx) const;
+                    const RGB& colour, const InteriorStack& media, TraceContext& ctx,
+                    int* blocker) const;
 
     const RenderScene& scene_;
     const Scene& pov_;

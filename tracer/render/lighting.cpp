@@ -125,13 +125,21 @@ RGB Integrator::lights_for_layer(const Finish& fin, const Vec3& point, const Vec
 RGB Integrator::shadow_colour(const PreparedLight& pl, const Vec3& point, const Vec3& dir,
                               double depth, const RGB& colour, const InteriorStack& media,
                               TraceContext& ctx) const {
-    if (pl.light->area) return area_shadow(pl, point, dir, colour, media, ctx);
-    return point_shadow(point, dir, depth, colour, media, ctx);
+    // Per thread and light: the solid that blocked this light's last shadow ray (shading
+    // points next to each other are mostly shadowed by the same object). A stale entry
+    // (another scene on this thread) costs one test, never a wrong answer: any opaque
+    // solid crossing the segment blocks the light.
+    thread_local std::vector<int> last_blocker;
+    const size_t li = size_t(&pl - lights_.data());
+    if (last_blocker.size() < lights_.size()) last_blocker.resize(lights_.size(), -1);
+    int* blocker = li < last_blocker.size() ? &last_blocker[li] : nullptr;
+    if (pl.light->area) return area_shadow(pl, point, dir, colour, media, ctx, blocker);
+    return point_shadow(point, dir, depth, colour, media, ctx, blocker);
 }
 
 RGB Integrator::point_shadow(const Vec3& point, const Vec3& dir, double depth,
                              const RGB& colour, const InteriorStack& media,
-                             TraceContext& ctx) const {
+                             TraceContext& ctx, int* blocker) const {
     ++ctx.counts->shadow;
     const double tmax = depth - kShadowTolerance;
     if (!(tmax > kShadowTolerance)) return colour;
@@ -146,7 +154,8 @@ RGB Integrator::point_shadow(const Vec3& point, const Vec3& dir, double depth,
     size_t count = 0;
     Ray ray{point, dir};
     bool blocked = false;
-    scene_.for_each_shadow_hit(ray, kShadowTolerance, tmax, [&](const SurfaceHit& h) {
+    // Opaque solids end the query themselves (no hit is filled); the others come here.
+    const bool clear = scene_.shadow_hits(ray, kShadowTolerance, tmax, [&](const SurfaceHit& h) {
         const SurfaceInfo& info = *h.info;
         const bool leaving = glm::dot(h.normal, dir) > 0.0;
         const Texture* tex = (leaving && info.interior_texture) ? info.interior_texture
@@ -174,8 +183,8 @@ RGB Integrator::point_shadow(const Vec3& point, const Vec3& dir, double depth,
         }
         ++count;
         return true;
-    });
-    if (blocked) return RGB(0.0);
+    }, blocker);
+    if (blocked || !clear) return RGB(0.0);
     if (count == 0) return colour;
     Blocker* bs = big.empty() ? small.data() : big.data();
     // Fade needs the blockers in ray order, with the medium bookkeeping of POV-Ray's
@@ -201,7 +210,7 @@ RGB Integrator::point_shadow(const Vec3& point, const Vec3& dir, double depth,
 
 RGB Integrator::area_shadow(const PreparedLight& pl, const Vec3& point, const Vec3& centre_dir,
                             const RGB& colour, const InteriorStack& media,
-                            TraceContext& ctx) const {
+                            TraceContext& ctx, int* blocker) const {
     const Light& l = *pl.light;
     const AreaLight& al = l.area_light;
     const int n1 = std::max(1, al.size1), n2 = std::max(1, al.size2);
@@ -249,7 +258,7 @@ RGB Integrator::area_shadow(const PreparedLight& pl, const Vec3& point, const Ve
         Vec3 dir;
         double depth;
         light_ray(pl, point, offset, dir, depth);
-        cell = point_shadow(point, dir, depth, colour, media, ctx);
+        cell = point_shadow(point, dir, depth, colour, media, ctx, blocker);
         return cell;
     };
 
