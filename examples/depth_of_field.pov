@@ -2,8 +2,9 @@
 // Demonstrates: camera aperture, blur_samples and focal_point: a row of spheres
 // going into the distance; the middle one (at the focal point) is sharp, the near
 // and far ones are blurred; the checker floor is sharp only across the focal plane.
-// Focal blur is stochastic in POV-Ray (random sub-sample jitter on the aperture):
-// the image test for this scene uses looser thresholds (see tests/image).
+// POV-Ray's focal blur noise is a fixed function of the pixel position (table-driven
+// sub-pixel and aperture jitter); povtrace reproduces it, so the image test for this
+// scene uses the normal thresholds.
 // Meant for: +W320 +H240 +A0.3 +AM1 +R3 -J (focal blur does its own supersampling).
 #version 3.7;
 global_settings { assumed_gamma 1.0 }

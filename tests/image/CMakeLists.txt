@@ -111,12 +111,10 @@ povtrace_image_test(torus               40  0.005)
 povtrace_image_test(mesh2               40  0.005)
 povtrace_image_test(cylinders_cones     40  0.005)
 povtrace_image_test(flat_shapes         40  0.005)
-# Focal blur: POV-Ray's aperture samples are pseudo-random (reproducible run to run, but
-# a renderer with other random numbers gives another noise pattern). Measured: this
-# reference differs from a converged render (blur_samples 150,300) by 39.4 dB with 24% of
-# pixels off by > 2/255, so two independent renders at the scene's settings are expected
-# near 36 dB / 40%: only the overall picture can be checked.
-povtrace_image_test(depth_of_field      32  0.60)
+# Focal blur: POV-Ray's aperture samples are pseudo-random but a fixed function of the
+# pixel position; povtrace draws the same ones (tracer/render/pov_random.hpp), so the
+# normal thresholds hold (measured 72.4 dB, 0.04% of pixels off by > 2/255).
+povtrace_image_test(depth_of_field      40  0.005)
 
 # Any example without a line above still gets a test, at the standard thresholds.
 file(GLOB _all_examples CONFIGURE_DEPENDS ${POVTRACE_EXAMPLES_DIR}/*.pov)

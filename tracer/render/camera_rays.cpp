@@ -67,8 +67,8 @@ double gamma_q(double a, double x) {
     return std::exp(-x + a * std::log(x) - lg) * h;
 }
 
-// A low-discrepancy point in the disc of radius 0.5 (Halton bases 2 and 3, polar map),
-// standing in for POV-Ray's sub-random disc generator.
+// POV-Ray's sub-random disc generator: point i (from 1) of the Halton sequences in bases 2
+// and 3, mapped to the disc of radius 0.5 by r^2 = 0.25 h2, angle = 2 pi h3.
 double radical_inverse(unsigned i, unsigned base) {
     double f = 1.0, r = 0.0;
     while (i > 0) {
@@ -79,7 +79,7 @@ double radical_inverse(unsigned i, unsigned base) {
     return r;
 }
 Vec2 disc_point(unsigned i) {
-    const double r = 0.5 * std::sqrt(radical_inverse(i, 2));
+    const double r = std::sqrt(radical_inverse(i, 2) * 0.25);
     const double phi = 2.0 * std::numbers::pi * radical_inverse(i, 3);
     return {r * std::cos(phi), r * std::sin(phi)};
 }

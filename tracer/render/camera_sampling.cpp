@@ -1,14 +1,14 @@
 // One image-plane sample: a camera ray (POV-Ray's TracePixel), or the focal-blur loop with
-// its confidence test (TraceRayWithFocalBlur). All randomness is seeded from (x, y).
+// its confidence test (TraceRayWithFocalBlur). All randomness is a function of (x, y).
 #include <cmath>
 
 #include "tracer/render/integrator.hpp"
+#include "tracer/render/pov_random.hpp"
 
 namespace pov::trace {
 
 namespace {
 constexpr uint64_t kAreaLightSalt = 0x61726561ull;   // "area"
-constexpr uint64_t kFocalSalt = 0x666f63616cull;     // "focal"
 }  // namespace
 
 TraceColour Integrator::sample(double x, double y, RayCounts& counts) const {
@@ -28,9 +28,12 @@ TraceColour Integrator::sample_pinhole(double x, double y, TraceContext& ctx) co
 }
 
 TraceColour Integrator::sample_focal_blur(double x, double y, TraceContext& ctx) const {
+    // POV-Ray's TraceRayWithFocalBlur, step for step, so that every pixel draws the same
+    // sample positions as POV-Ray: its blur noise is a fixed function of the position.
     const int max_samples = camera_.blur_samples_max();
     const int min_samples = camera_.blur_samples_min();
     const std::vector<int>& steps = camera_.samples_per_step();
+    const int seed = povrand::focal_seed(x, y);
     RGB sum(0.0), sum2(0.0);
     double tsum = 0.0, tsum2 = 0.0;
     int n = 0;
@@ -39,15 +42,23 @@ TraceColour Integrator::sample_focal_blur(double x, double y, TraceContext& ctx)
         int batch = 4;
         if (step < steps.size() && steps[step] > 0) batch = steps[step++];
         for (int i = 0; i < batch && n < max_samples; ++i, ++n) {
-            // As POV-Ray: each sample also moves to a jittered cell of a 16 x 16 sub-pixel
-            // grid (so focal blur anti-aliases too), then jitters its aperture point.
+            // Each sample also moves to a cell of a 16 x 16 sub-pixel grid, picked from the
+            // permutation, plus a jitter looked up from the cell (POV-Ray subtracts 0.5
+            // from a value already in [-0.5, 0.5]: the offset is in [-1, 0] cells).
             constexpr int kSubGrid = 16;
-            Rng r(hash_position(x, y, kFocalSalt + uint64_t(n)));
-            const int dxi = int(r.next() * kSubGrid), dyi = int(r.next() * kSubGrid);
-            const double sx = x + (2.0 * dxi + 1.0) / (2.0 * kSubGrid) - 0.5 + (r.next() - 0.5) / kSubGrid;
-            const double sy = y + (2.0 * dyi + 1.0) / (2.0 * kSubGrid) - 0.5 + (r.next() - 0.5) / kSubGrid;
+            const int dxi = povrand::permutation(seed + n) % kSubGrid;
+            const int dyi = povrand::permutation(seed + n + 1) % kSubGrid;
+            double dx = double(2 * dxi + 1) / double(2 * kSubGrid) - 0.5;
+            double dy = double(2 * dyi + 1) / double(2 * kSubGrid) - 0.5;
+            double rx, ry;
+            povrand::jitter2d(dx, dy, rx, ry);
+            dx += (rx - 0.5) / kSubGrid;
+            dy += (ry - 0.5) / kSubGrid;
+            const double sx = x + dx, sy = y + dy;
+            // The aperture jitter is looked up at POV-Ray's shifted position (its camera
+            // ray code moves x by +1/2 and y by -1/2 before jittering).
             double jx, jy;
-            jitter2d(sx, sy, kFocalSalt, jx, jy);
+            povrand::jitter2d(sx + 0.5, sy - 0.5, jx, jy);
             const Ray ray = camera_.blur_ray(sx, sy, n, jx, jy);
             ++ctx.counts->camera;
             const TraceColour c =
@@ -57,10 +68,14 @@ TraceColour Integrator::sample_focal_blur(double x, double y, TraceContext& ctx)
             tsum += c.transmit;
             tsum2 += c.transmit * c.transmit;
         }
-        // Stop once the variance of the mean is small in every channel.
+        // Stop once the variance of the mean is small in every channel. The transmit
+        // channel only counts with an alpha channel: without one POV-Ray's rays report no
+        // background transmit (measured: with it counted, horizon pixels mixing sky and
+        // floor took more samples than POV-Ray's).
         const double dn = n;
         const RGB var = (sum2 / dn - (sum / dn) * (sum / dn)) / dn;
-        const double tvar = (tsum2 / dn - (tsum / dn) * (tsum / dn)) / dn;
+        const double tvar =
+            settings_.alpha ? (tsum2 / dn - (tsum / dn) * (tsum / dn)) / dn : 0.0;
         const double thr = camera_.threshold(n);
         if (n >= min_samples && std::abs(var.r) < thr && std::abs(var.g) < thr &&
             std::abs(var.b) < thr && std::abs(tvar) < thr)

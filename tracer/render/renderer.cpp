@@ -23,12 +23,11 @@
 #include "tracer/render/aa_metric.hpp"
 #include "tracer/render/constants.hpp"
 #include "tracer/render/integrator.hpp"
+#include "tracer/render/pov_random.hpp"
 
 namespace pov::trace {
 
 namespace {
-
-constexpr uint64_t kAaJitterSalt = 0x6a6974746572ull;  // "jitter"
 
 // Prints "Rendering: NN%" on stderr as the finished share of the image grows: every 1% on a
 // terminal (rewriting one line), every 10% on its own line otherwise (logs stay short).
@@ -208,7 +207,7 @@ private:
                 double sx = x + xx, sy = y + yy;
                 if (js > 0.0) {
                     double rx, ry;
-                    jitter2d(sx, sy, kAaJitterSalt, rx, ry);
+                    povrand::jitter2d(sx, sy, rx, ry);
                     sx += rx * js;
                     sy += ry * js;
                 }
@@ -271,7 +270,7 @@ private:
         if (buf.sampled(bx, by)) return;
         if (js > 0.0) {
             double rx, ry;
-            jitter2d(x, y, kAaJitterSalt, rx, ry);
+            povrand::jitter2d(x, y, rx, ry);
             buf.set(bx, by, trace(x + rx * js, y + ry * js));
         } else {
             buf.set(bx, by, trace(x, y));
