@@ -74,8 +74,8 @@ Scene run_parser(std::shared_ptr<SourceFile> file, const ParseOptions& options) 
     pthread_attr_t attr;
     pthread_t thread;
     bool started = false;
-    if (pthread_attr_init(&attr) == 0) {
-        if (pthread_attr_setstacksize(&attr, std::size_t(512) << 20) == 0 &&
+    if (options.parse_stack_bytes != 0 && pthread_attr_init(&attr) == 0) {
+        if (pthread_attr_setstacksize(&attr, options.parse_stack_bytes) == 0 &&
             pthread_create(&thread, &attr, run_job, &job) == 0)
             started = true;
         pthread_attr_destroy(&attr);
@@ -106,7 +106,10 @@ Scene load_scene(const std::string& path, const ParseOptions& options) {
     std::stringstream ss;
     ss << in.rdbuf();
     const std::string dir = fs::path(path).parent_path().string();
-    return run_parser(tokenize(path, dir, ss.str()), options);
+    // The scene's own folder may be written to (#fopen ... write), as in POV-Ray.
+    ParseOptions with_scene_dir = options;
+    with_scene_dir.write_dirs.push_back({dir.empty() ? std::string(".") : dir, true});
+    return run_parser(tokenize(path, dir, ss.str()), with_scene_dir);
 }
 
 Scene load_scene_from_string(const std::string& text, const std::string& name, const ParseOptions& options) {

@@ -1,5 +1,7 @@
 #pragma once
 // Public entry points of the scene-language interpreter.
+#include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <string>
 #include <utility>
@@ -16,6 +18,25 @@ struct ParseOptions {
     int image_width = 800, image_height = 600;                  // for image_width/image_height
     std::function<void(const std::string&)> message_sink;       // #debug/#warning text and warnings; default: stderr
     bool use_default_library = true;                            // append POV-Ray's installed include dir
+
+    // #fopen ... write/append may create files only inside these folders (POV-Ray's
+    // [File I/O Security] "restricted": read+write paths). load_scene() adds the scene file's
+    // folder; the povtrace program adds the output image's folder, the current folder (that
+    // folder only, as POV-Ray's default povray.conf `read+write = .`) and each --allow-write
+    // folder. Reading (#fopen ... read) searches like #include and is not restricted.
+    struct WriteDir {
+        std::string path;
+        bool subfolders = true;  // also every folder below `path`
+    };
+    std::vector<WriteDir> write_dirs;
+    bool unrestricted_writes = false;  // --allow-write=any: no write restriction at all
+
+    // Limits for untrusted input (the fuzzer); 0 = none. Every token the interpreter fetches
+    // counts, so loops and macro calls, which re-read their tokens, are bounded too.
+    std::uint64_t max_tokens = 0;
+    // The interpreter recurses once per nesting level and runs on a thread with this much
+    // stack; 0 = on the calling thread, whose stack must then be as large (see DepthGuard).
+    std::size_t parse_stack_bytes = std::size_t(512) << 20;
 };
 
 // Throws pov::SceneError (file:line:column + source line) on any error.

@@ -185,6 +185,7 @@ private:
     const SourceFile* last_file_ = nullptr;
     int last_line_ = 0, last_column_ = 0;
     int depth_ = 0;     // nesting of expressions and blocks
+    std::uint64_t tokens_fetched_ = 0;  // for ParseOptions::max_tokens
     // While a directive reads its own arguments, lookahead must not run the next
     // directive or macro (it could be in a branch not taken, or read a name the
     // directive is about to define). Inside blocks lookahead runs them, so that

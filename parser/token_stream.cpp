@@ -86,6 +86,11 @@ Token Parser::source_next() {
         if (s.pos < s.end) {
             const RawToken& r = s.file->tokens[s.pos];
             if (r.kind != TokKind::End) {
+                if (options_.max_tokens != 0 && ++tokens_fetched_ > options_.max_tokens) {
+                    const Token t = s.file->token(s.pos);
+                    error(t, "the scene needs more than " + std::to_string(options_.max_tokens) +
+                                 " tokens to run (the limit set for this parse; an endless loop?)");
+                }
                 last_file_ = s.file;
                 last_line_ = r.line;
                 last_column_ = r.column;
