@@ -3,6 +3,8 @@
 // scene's working gamma, encoded with Antialias_Gamma (default 2.5), and compared by
 // |dr| + |dg| + |db| + |dt| >= threshold. The transmit term only counts when an alpha
 // channel is rendered (without one POV-Ray's transmit is always 0).
+// The encoding costs two pow() per channel, so callers encode each sample once
+// (AaMetric::Encoded) and compare the encoded values.
 #include <cmath>
 #include <optional>
 
@@ -13,6 +15,11 @@ namespace pov::trace {
 
 class AaMetric {
 public:
+    // A colour in the metric's space (transmit as is).
+    struct Encoded {
+        double r = 0.0, g = 0.0, b = 0.0, t = 0.0;
+    };
+
     AaMetric(const RenderSettings& s, std::optional<double> working_gamma)
         : threshold_(s.aa_threshold),
           decode_(working_gamma.value_or(1.0)),
@@ -24,16 +31,17 @@ public:
         if (encode_ != 1.0) v = std::pow(std::max(v, 0.0), encode_);
         return v;
     }
-    double distance(const TraceColour& a, const TraceColour& b) const {
-        double d = std::abs(encode(a.rgb.r) - encode(b.rgb.r)) +
-                   std::abs(encode(a.rgb.g) - encode(b.rgb.g)) +
-                   std::abs(encode(a.rgb.b) - encode(b.rgb.b));
-        if (use_transmit_) d += std::abs(a.transmit - b.transmit);
-        return d;
+    Encoded encode(const TraceColour& c) const {
+        return {encode(c.rgb.r), encode(c.rgb.g), encode(c.rgb.b), use_transmit_ ? c.transmit : 0.0};
     }
+    double distance(const Encoded& a, const Encoded& b) const {
+        return std::abs(a.r - b.r) + std::abs(a.g - b.g) + std::abs(a.b - b.b) + std::abs(a.t - b.t);
+    }
+    bool differs(const Encoded& a, const Encoded& b) const { return distance(a, b) >= threshold_; }
     bool differs(const TraceColour& a, const TraceColour& b) const {
-        return distance(a, b) >= threshold_;
+        return differs(encode(a), encode(b));
     }
+    double threshold() const { return threshold_; }
 
 private:
     double threshold_, decode_, encode_;

@@ -74,14 +74,15 @@ std::vector<Tile> make_tiles(int x0, int y0, int x1, int y1, int size) {
 
 // A (w+1) x (h+1) grid of colours addressed from (-1, -1): POV-Ray's pixel block with its
 // frame (the row above and the column left of it).
+template <class T>
 class FramedGrid {
 public:
     FramedGrid(int w, int h) : w_(w), h_(h), c_(size_t(w + 1) * (h + 1)) {}
-    TraceColour& at(int x, int y) { return c_[size_t(y + 1) * (w_ + 1) + (x + 1)]; }
+    T& at(int x, int y) { return c_[size_t(y + 1) * (w_ + 1) + (x + 1)]; }
 
 private:
     int w_, h_;
-    std::vector<TraceColour> c_;
+    std::vector<T> c_;
 };
 
 TraceColour operator+(const TraceColour& a, const TraceColour& b) {
@@ -151,7 +152,7 @@ private:
     void grid_m1(Image& img) {
         const int w = s_.width, h = s_.height, n = std::clamp(s_.aa_depth, 1, 9);
         const double js = jitter_scale(n);
-        FramedGrid centres(w, h);
+        FramedGrid<TraceColour> centres(w, h);
         // Pass 1: every centre, plus the row above and the column left of the image.
         trace_region(-1, -1, w, h, 0.0, 0.0, [&](int x, int y, const TraceColour& c) {
             if (x >= 0 || y >= 0) centres.at(x, y) = c;
@@ -161,36 +162,30 @@ private:
         tbb::parallel_for(size_t(0), blocks.size(), [&](size_t bi) {
             const Tile& b = blocks[bi];
             const int bw = b.x1 - b.x0, bh = b.y1 - b.y0;
-            FramedGrid px(bw, bh);
-            std::vector<char> done(size_t(bw + 1) * (bh + 1), 0);
-            auto flag = [&](int x, int y) -> char& { return done[size_t(y + 1) * (bw + 1) + (x + 1)]; };
+            FramedGrid<TraceColour> px(bw, bh);
+            // Each colour in the metric's space, encoded once and again after supersampling.
+            FramedGrid<AaMetric::Encoded> enc(bw, bh);
+            FramedGrid<char> flag(bw, bh);
             for (int y = -1; y < bh; ++y)
                 for (int x = -1; x < bw; ++x) {
                     if (x < 0 && y < 0) continue;
                     px.at(x, y) = centres.at(b.x0 + x, b.y0 + y);
+                    enc.at(x, y) = metric_.encode(px.at(x, y));
                     // The frame cannot be supersampled from this block: claim it was.
-                    flag(x, y) = (x < 0 || y < 0) ? 1 : 0;
+                    flag.at(x, y) = (x < 0 || y < 0) ? 1 : 0;
                 }
+            auto resample = [&](int x, int y) {
+                supersample_m1(b.x0 + x, b.y0 + y, n, js, px.at(x, y));
+                enc.at(x, y) = metric_.encode(px.at(x, y));
+                flag.at(x, y) = 1;
+            };
             for (int y = 0; y < bh; ++y)
                 for (int x = 0; x < bw; ++x) {
-                    TraceColour& cur = px.at(x, y);
-                    TraceColour& left = px.at(x - 1, y);
-                    TraceColour& top = px.at(x, y - 1);
-                    const bool leftdiff = metric_.differs(left, cur);
-                    const bool topdiff = metric_.differs(top, cur);
-                    const double X = b.x0 + x, Y = b.y0 + y;
-                    if (!flag(x - 1, y) && leftdiff) {
-                        supersample_m1(X - 1.0, Y, n, js, left);
-                        flag(x - 1, y) = 1;
-                    }
-                    if (!flag(x, y - 1) && topdiff) {
-                        supersample_m1(X, Y - 1.0, n, js, top);
-                        flag(x, y - 1) = 1;
-                    }
-                    if (leftdiff || topdiff) {
-                        supersample_m1(X, Y, n, js, cur);
-                        flag(x, y) = 1;
-                    }
+                    const bool leftdiff = metric_.differs(enc.at(x - 1, y), enc.at(x, y));
+                    const bool topdiff = metric_.differs(enc.at(x, y - 1), enc.at(x, y));
+                    if (!flag.at(x - 1, y) && leftdiff) resample(x - 1, y);
+                    if (!flag.at(x, y - 1) && topdiff) resample(x, y - 1);
+                    if (leftdiff || topdiff) resample(x, y);
                 }
             for (int y = 0; y < bh; ++y)
                 for (int x = 0; x < bw; ++x) store(img, b.x0 + x, b.y0 + y, px.at(x, y));
@@ -222,9 +217,11 @@ private:
         const int w = s_.width, h = s_.height, depth = std::clamp(s_.aa_depth, 1, 9);
         const int sub = 1 << depth;
         const double js = jitter_scale(double(sub + 1));
-        FramedGrid corners(w, h);  // corner (x, y) stored at (x - 1, y - 1)
+        FramedGrid<TraceColour> corners(w, h);  // corner (x, y) stored at (x - 1, y - 1)
+        FramedGrid<AaMetric::Encoded> encoded(w, h);
         trace_region(0, 0, w + 1, h + 1, -0.5, -0.5, [&](int x, int y, const TraceColour& c) {
             corners.at(x - 1, y - 1) = c;
+            encoded.at(x - 1, y - 1) = metric_.encode(c);
         });
         tbb::enumerable_thread_specific<SubdivisionBuffer> buffers(
             [sub] { return SubdivisionBuffer(sub + 1); });
@@ -235,10 +232,10 @@ private:
             for (int y = t.y0; y < t.y1; ++y)
                 for (int x = t.x0; x < t.x1; ++x) {
                     buf.clear();
-                    buf.set(0, 0, corners.at(x - 1, y - 1));
-                    buf.set(0, sub, corners.at(x - 1, y));
-                    buf.set(sub, 0, corners.at(x, y - 1));
-                    buf.set(sub, sub, corners.at(x, y));
+                    buf.set(0, 0, corners.at(x - 1, y - 1), encoded.at(x - 1, y - 1));
+                    buf.set(0, sub, corners.at(x - 1, y), encoded.at(x - 1, y));
+                    buf.set(sub, 0, corners.at(x, y - 1), encoded.at(x, y - 1));
+                    buf.set(sub, sub, corners.at(x, y), encoded.at(x, y));
                     TraceColour result;
                     subdivide(x, y, 0.5, 0, 0, sub, buf, result, depth - 1, js);
                     store(img, x, y, result);
@@ -249,19 +246,23 @@ private:
 
     class SubdivisionBuffer {
     public:
-        explicit SubdivisionBuffer(int size) : size_(size), c_(size_t(size) * size), stamp_(c_.size(), 0) {}
+        explicit SubdivisionBuffer(int size)
+            : size_(size), c_(size_t(size) * size), e_(c_.size()), stamp_(c_.size(), 0) {}
         void clear() { ++gen_; }
         bool sampled(int x, int y) const { return stamp_[idx(x, y)] == gen_; }
-        void set(int x, int y, const TraceColour& c) {
+        void set(int x, int y, const TraceColour& c, const AaMetric::Encoded& e) {
             c_[idx(x, y)] = c;
+            e_[idx(x, y)] = e;
             stamp_[idx(x, y)] = gen_;
         }
         const TraceColour& at(int x, int y) const { return c_[idx(x, y)]; }
+        const AaMetric::Encoded& encoded(int x, int y) const { return e_[idx(x, y)]; }
 
     private:
         size_t idx(int x, int y) const { return size_t(x) + size_t(y) * size_; }
         int size_;
         std::vector<TraceColour> c_;
+        std::vector<AaMetric::Encoded> e_;
         std::vector<uint32_t> stamp_;
         uint32_t gen_ = 1;
     };
@@ -271,10 +272,11 @@ private:
         if (js > 0.0) {
             double rx, ry;
             povrand::jitter2d(x, y, rx, ry);
-            buf.set(bx, by, trace(x + rx * js, y + ry * js));
-        } else {
-            buf.set(bx, by, trace(x, y));
+            x += rx * js;
+            y += ry * js;
         }
+        const TraceColour c = trace(x, y);
+        buf.set(bx, by, c, metric_.encode(c));
     }
 
     void subdivide(double x, double y, double d, int bx, int by, int bstep,
@@ -282,9 +284,12 @@ private:
         const TraceColour c00 = buf.at(bx, by), c02 = buf.at(bx, by + bstep);
         const TraceColour c20 = buf.at(bx + bstep, by), c22 = buf.at(bx + bstep, by + bstep);
         const int half = bstep / 2;
-        if (level > 0 && (metric_.differs(c00, c02) || metric_.differs(c00, c20) ||
-                          metric_.differs(c00, c22) || metric_.differs(c02, c20) ||
-                          metric_.differs(c02, c22) || metric_.differs(c20, c22))) {
+        const AaMetric::Encoded &e00 = buf.encoded(bx, by), &e02 = buf.encoded(bx, by + bstep);
+        const AaMetric::Encoded &e20 = buf.encoded(bx + bstep, by),
+                                &e22 = buf.encoded(bx + bstep, by + bstep);
+        if (level > 0 && (metric_.differs(e00, e02) || metric_.differs(e00, e20) ||
+                          metric_.differs(e00, e22) || metric_.differs(e02, e20) ||
+                          metric_.differs(e02, e22) || metric_.differs(e20, e22))) {
             sample_into(buf, bx, by + half, x - d, y, js);
             sample_into(buf, bx + half, by, x, y - d, js);
             sample_into(buf, bx + bstep, by + half, x + d, y, js);
