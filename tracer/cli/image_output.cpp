@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <cstring>
 #include <memory>
+#include <optional>
 #include <filesystem>
 #include <stdexcept>
 #include <system_error>
@@ -207,6 +208,48 @@ void write_exr(const std::string& path, const EncodedPixels& px) {
     if (!ok) throw std::runtime_error(err[0] ? err : "OpenImageIO failed to write EXR");
 }
 
+// 8-bit codes without a pow() per channel: code(v) = encode_channel(v, gamma, 255) is
+// non-decreasing in v, so it is the number of thresholds T_k <= v, where T_k is the smallest
+// double whose code exceeds k, found by bisection on encode_channel itself. Codes are thus
+// exactly those of encode_channel (at 1280x960 the pow() calls cost ~0.1 s).
+class Code8Table {
+public:
+    explicit Code8Table(std::optional<double> working_gamma) : gamma_(working_gamma) {
+        // Above 1 in linear terms every code is 255; below 0 every code is 0.
+        double lo_bound = 0.0;
+        for (int k = 0; k < 255; ++k) {
+            double lo = lo_bound, hi = 1.0;  // code(lo) <= k < code(hi)
+            if (code(lo) > k) {
+                threshold_[k] = lo;
+                continue;
+            }
+            while (true) {
+                const double mid = lo + (hi - lo) / 2.0;
+                if (mid <= lo || mid >= hi) break;
+                (code(mid) > k ? hi : lo) = mid;
+            }
+            threshold_[k] = hi;
+            lo_bound = lo;
+        }
+    }
+    uint16_t operator()(double v) const {
+        if (!std::isfinite(v)) return code(v);
+        // binary search: the number of thresholds <= v
+        int lo = 0, hi = 255;
+        while (lo < hi) {
+            const int mid = (lo + hi) / 2;
+            if (threshold_[mid] <= v) lo = mid + 1;
+            else hi = mid;
+        }
+        return uint16_t(lo);
+    }
+
+private:
+    int code(double v) const { return encode_channel(v, gamma_, 255); }
+    std::optional<double> gamma_;
+    double threshold_[255] = {};
+};
+
 EncodedPixels encode(const trace::Image& image, std::optional<double> working_gamma, const OutputSpec& spec) {
     const bool is_float = spec.type == FileType::EXR || spec.type == FileType::HDR;
     const bool alpha = spec.alpha && (spec.type == FileType::PNG || spec.type == FileType::TGA ||
@@ -219,6 +262,11 @@ EncodedPixels encode(const trace::Image& image, std::optional<double> working_ga
     const int max_code = spec.bits == 16 && spec.type != FileType::TGA ? 65535 : 255;
     if (is_float) px.floats.resize(n * size_t(px.channels));
     else px.ints.resize(n * size_t(px.channels));
+    std::optional<Code8Table> code8;
+    if (!is_float && max_code == 255) code8.emplace(working_gamma);
+    auto int_code = [&](double v) {
+        return code8 ? (*code8)(v) : encode_channel(v, working_gamma, max_code);
+    };
     for (size_t i = 0; i < n; ++i) {
         // With alpha the renderer's colours are associated (premultiplied). POV-Ray 3.7 stores
         // integer files unassociated, encode(colour / alpha) (measured in its PNG bytes:
@@ -230,10 +278,9 @@ EncodedPixels encode(const trace::Image& image, std::optional<double> working_ga
             const double v = image.color[i][c];
             if (is_float) px.floats[base + size_t(c)] = linear_channel(v, working_gamma);
             else if (alpha) {
-                const double e = a > 0.0 ? encode_value(v / a, working_gamma) : 0.0;
-                px.ints[base + size_t(c)] = static_cast<uint16_t>(std::floor(e * max_code + 0.5));
+                px.ints[base + size_t(c)] = a > 0.0 ? int_code(v / a) : 0;
             } else {
-                px.ints[base + size_t(c)] = encode_channel(v, working_gamma, max_code);
+                px.ints[base + size_t(c)] = int_code(v);
             }
         }
         if (alpha) {

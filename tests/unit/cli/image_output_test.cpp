@@ -74,3 +74,45 @@ TEST_CASE("output checks fail early for a missing folder", "[cli]") {
     CHECK_THROWS_WITH(check_output_writable("/nonexistent-povtrace-dir/x.png"), Catch::Contains("does not exist"));
     CHECK_NOTHROW(check_output_writable((std::filesystem::temp_directory_path() / "x.png").string()));
 }
+
+TEST_CASE("8-bit files carry exactly encode_channel's codes (table lookup, no pow per pixel)", "[cli]") {
+    const auto dir = std::filesystem::temp_directory_path() / "povtrace_image_codes_test";
+    std::filesystem::create_directories(dir);
+    // values on a fine ramp past 1, plus the two doubles around every code boundary of the
+    // formula (found from the formula, not from the writer)
+    std::vector<double> values;
+    for (int i = -10; i <= 12000; ++i) values.push_back(i * 1e-4);
+    for (const std::optional<double> gamma : {std::optional<double>(1.0), std::optional<double>(2.2),
+                                              std::optional<double>()}) {
+        std::vector<double> v = values;
+        for (int k = 1; k < 256; ++k) {
+            double lo = 0.0, hi = 1.0;  // encode_channel(lo) < k <= encode_channel(hi)
+            for (int it = 0; it < 200; ++it) {
+                const double mid = lo + (hi - lo) / 2.0;
+                if (mid <= lo || mid >= hi) break;
+                (encode_channel(mid, gamma, 255) >= k ? hi : lo) = mid;
+            }
+            v.push_back(lo);
+            v.push_back(hi);
+        }
+        trace::Image img;
+        img.width = int(v.size());
+        img.height = 1;
+        for (double x : v) {
+            img.color.emplace_back(x, x, x);
+            img.alpha.push_back(1.0);
+        }
+        const std::string path = (dir / "codes.png").string();
+        write_image(img, gamma, OutputSpec{path, FileType::PNG, 8, false});
+        auto in = OIIO::ImageInput::open(path);
+        REQUIRE(in);
+        std::vector<unsigned char> px(v.size() * 3);
+        REQUIRE(in->read_image(0, 0, 0, 3, OIIO::TypeDesc::UINT8, px.data()));
+        in->close();
+        size_t mismatches = 0;
+        for (size_t i = 0; i < v.size(); ++i)
+            if (px[3 * i] != encode_channel(v[i], gamma, 255)) ++mismatches;
+        CHECK(mismatches == 0);
+    }
+    std::filesystem::remove_all(dir);
+}
