@@ -3,9 +3,10 @@
 // same code with larger counts.
 //
 //   povtrace_stress_report [--rays N] [--threads T] [--only leaks|reintersect|accuracy|quartic|speckle]
-//                          [--povtrace PATH] [--povray PATH] [--out DIR]
+//                          [--solid NAME] [--povtrace PATH] [--povray PATH] [--out DIR]
 //
-// --rays N: rays per solid for item 1 (default 10^6; the recorded figure uses 10^7).
+// --rays N: rays per solid for item 1 (default 10^6; the recorded figure uses 10^7);
+// --solid NAME: item 1 for that solid only (e.g. mesh_sphere, three_cylinders).
 // Item 7/5 speckles: renders tests/stress/scenes/*.pov with povtrace (in-process and with the
 // executable) and with POV-Ray (`povray`, if found) at 320x240 without anti-aliasing and
 // counts speckle pixels by the rule of tests/unit/stress/speckle.hpp.
@@ -76,7 +77,7 @@ std::string which(const std::string& name) {
 int main(int argc, char** argv) {
     uint64_t rays = 1000000;
     int threads = 2;
-    std::string only, povtrace = std::string(POVTRACE_BINARY_DIR) + "/povtrace", povray = which("povray");
+    std::string only, solid_filter, povtrace = std::string(POVTRACE_BINARY_DIR) + "/povtrace", povray = which("povray");
     std::string out = std::filesystem::temp_directory_path().string() + "/povtrace-stress";
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
@@ -90,11 +91,12 @@ int main(int argc, char** argv) {
         if (a == "--rays") rays = std::strtoull(next().c_str(), nullptr, 10);
         else if (a == "--threads") threads = std::atoi(next().c_str());
         else if (a == "--only") only = next();
+        else if (a == "--solid") solid_filter = next();
         else if (a == "--povtrace") povtrace = next();
         else if (a == "--povray") povray = next();
         else if (a == "--out") out = next();
         else {
-            std::fprintf(stderr, "usage: %s [--rays N] [--threads T] [--only SECTION] [--povtrace PATH] [--povray PATH] [--out DIR]\n", argv[0]);
+            std::fprintf(stderr, "usage: %s [--rays N] [--threads T] [--only SECTION] [--solid NAME] [--povtrace PATH] [--povray PATH] [--out DIR]\n", argv[0]);
             return 2;
         }
     }
@@ -109,6 +111,8 @@ int main(int argc, char** argv) {
                     (unsigned long long)rays);
         std::printf("| solid | rays | leaks | wrong side | false exit |\n|---|---|---|---|---|\n");
         for (const SolidCase& sc : closed_solids()) {
+            // --solid NAME: one solid's row only (long 10^7 runs can be split up)
+            if (!solid_filter.empty() && sc.name != solid_filter) continue;
             const LeakFigures f = run_leak_case(sc, rays, 1234, threads);
             std::printf("| %s | %llu | %llu | %llu | %llu |\n", sc.name.c_str(), (unsigned long long)f.rays,
                         (unsigned long long)f.leaks, (unsigned long long)f.wrong_side, (unsigned long long)f.false_exit);
