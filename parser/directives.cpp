@@ -1,6 +1,7 @@
 // Directives, executed by the token layer when a `#` token is fetched:
 // #declare #local #undef #if #ifdef #ifndef #elseif #else #switch #case #range #break
-// #while #for #macro #include #version #default #debug #warning #error.
+// #while #for #macro #include #version #default #debug #warning #error
+// (#fopen #fclose #read #write: file_io.cpp).
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -134,6 +135,10 @@ void Parser::process_directive(const Token& t) {
         case Kw::k_debug: message(parse_string()); break;
         case Kw::k_warning: message(format_diagnostic(loc_of(t), "warning", parse_string(), source_line_of(t))); break;
         case Kw::k_error: error(t, parse_string());
+        case Kw::k_fopen: directive_fopen(t); break;
+        case Kw::k_fclose: directive_fclose(t); break;
+        case Kw::k_read: directive_read(t); break;
+        case Kw::k_write: directive_write(t); break;
         case Kw::k_statistics:
         case Kw::k_render: parse_string(); break;
         default: error(t, "#" + t.text + " is not supported yet");
@@ -380,7 +385,7 @@ void Parser::directive_macro(const Token& t) {
     assign(def->name, v, false);
 }
 
-std::string Parser::find_include(const std::string& name, const SourceFile* from) const {
+std::string Parser::find_include(const std::string& name, const SourceFile* from, bool with_inc) const {
     std::vector<std::string> dirs;
     if (fs::path(name).is_absolute()) dirs.push_back("");
     if (from) dirs.push_back(from->dir);
@@ -389,6 +394,7 @@ std::string Parser::find_include(const std::string& name, const SourceFile* from
     if (options_.use_default_library)
         for (const auto& d : default_library_paths()) dirs.push_back(d);
     for (const std::string& cand : {name, name + ".inc"}) {
+        if (!with_inc && cand != name) break;
         for (const auto& d : dirs) {
             const fs::path p = d.empty() ? fs::path(cand) : fs::path(d) / cand;
             std::error_code ec;

@@ -52,6 +52,7 @@ const char* type_name(const Val& v) {
         case 13: return "macro";
         case 14: return "color_map";
         case 15: return std::get<std::shared_ptr<const UnsupportedVal>>(v)->what.c_str();
+        case 16: return "file identifier";
     }
     return "value";
 }

@@ -28,8 +28,7 @@ struct ParseOptions {
         std::string path;
         bool subfolders = true;  // also every folder below `path`
     };
-    std::vector<WriteDir> write_dirs;
-    bool unrestricted_writes = false;  // --allow-write=any: no write restriction at all
+    std::vector<WriteDir> write_dirs;  // {"/", true} permits every folder
 
     // Limits for untrusted input (the fuzzer); 0 = none. Every token the interpreter fetches
     // counts, so loops and macro calls, which re-read their tokens, are bounded too.

@@ -103,7 +103,19 @@ private:
     void directive_end(const Token& t);
     void directive_default(const Token& t);
     bool switch_matches(const Token& t, Kw kind, double value);
-    std::string find_include(const std::string& name, const SourceFile* from) const;
+    // `with_inc`: also try `name.inc`, as #include does
+    std::string find_include(const std::string& name, const SourceFile* from, bool with_inc = true) const;
+
+    // file I/O (file_io.cpp)
+    void directive_fopen(const Token& t);
+    void directive_fclose(const Token& t);
+    void directive_read(const Token& t);
+    void directive_write(const Token& t);
+    bool may_write(const std::string& name) const;
+    std::string find_data_file(const std::string& name, const SourceFile* from) const;
+    std::shared_ptr<FileVal> file_of(const Token& id);
+    void close_file(const std::string& id);
+    bool read_data_value(FileVal& f, Val& out);
 
     // symbol tables: [0] global, then one per include file / macro call
     std::vector<std::unordered_map<std::string, ValuePtr>> scopes_;

@@ -1,6 +1,7 @@
 #pragma once
 // Values an identifier can hold, and that expressions and blocks produce.
 #include <array>
+#include <iosfwd>
 #include <memory>
 #include <string>
 #include <variant>
@@ -60,6 +61,15 @@ struct MaterialVal {
     std::shared_ptr<const Interior> interior;
 };
 
+// A file opened by #fopen (parser/file_io.cpp). A file being read is tokenised when it is
+// opened and read value by value; `pos` is the next token.
+struct FileVal {
+    std::string path;                    // for messages
+    std::shared_ptr<SourceFile> data;    // read
+    std::size_t pos = 0;
+    std::shared_ptr<std::ofstream> out;  // write / append
+};
+
 // What an expression or block evaluates to. Big payloads sit behind shared pointers
 // so that deeply nested expressions keep small stack frames.
 using Val = std::variant<double, VecVal, std::string, std::shared_ptr<ArrayVal>,
@@ -68,7 +78,8 @@ using Val = std::variant<double, VecVal, std::string, std::shared_ptr<ArrayVal>,
                          std::shared_ptr<const Interior>, std::shared_ptr<const MaterialVal>,
                          std::shared_ptr<const ObjectVal>, std::shared_ptr<const Transform>,
                          std::shared_ptr<const CameraSpec>, std::shared_ptr<const MacroDef>,
-                         std::shared_ptr<const ColorMap>, std::shared_ptr<const UnsupportedVal>>;
+                         std::shared_ptr<const ColorMap>, std::shared_ptr<const UnsupportedVal>,
+                         std::shared_ptr<FileVal>>;
 
 // A named value in a symbol table.
 struct Value {

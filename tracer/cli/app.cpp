@@ -84,6 +84,12 @@ int run(const std::vector<std::string>& args) {
         popts.clock = options.clock;
         popts.image_width = options.render.width;
         popts.image_height = options.render.height;
+        // Where #fopen may write (load_scene adds the scene's folder), as POV-Ray's default
+        // povray.conf: the output's folder and its subfolders, the current folder itself.
+        const std::string out_dir = std::filesystem::path(output).parent_path().string();
+        popts.write_dirs.push_back({out_dir.empty() ? std::string(".") : out_dir, true});
+        popts.write_dirs.push_back({".", false});
+        for (const auto& d : options.allow_write) popts.write_dirs.push_back({d, true});
 
         const auto t0 = Clock::now();
         const Scene scene = parse::load_scene(options.input, popts);

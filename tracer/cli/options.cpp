@@ -224,6 +224,12 @@ void apply_argument(Options& o, const std::string& arg) {
     if (arg.empty()) return;
     if (arg == "--help" || arg == "-help" || arg == "-?") { o.show_help = true; return; }
     if (arg == "--version") { o.show_version = true; return; }
+    if (arg.rfind("--allow-write=", 0) == 0) {
+        const std::string dir = arg.substr(14);
+        if (dir.empty()) throw OptionError("--allow-write= needs a folder");
+        o.allow_write.push_back(dir);
+        return;
+    }
     if (arg.rfind("--", 0) == 0) throw OptionError("unknown option '" + arg + "' (see --help)");
     if ((arg[0] == '+' || arg[0] == '-') && arg.size() > 1) {
         if (!apply_switch(o, arg[0] == '+', arg.substr(1), arg))
@@ -298,6 +304,9 @@ Renders a POV-Ray 3.7 scene. Options follow POV-Ray's syntax:
   +K<clock>       clock value            +UA        write an alpha channel
   Declare=Name=Value   declare a float (or string) identifier
   file.ini[sect]  read options from an INI file (Input_File_Name=, Width=, Antialias=on, ...)
+  --allow-write=DIR  let #fopen write files in DIR and below (repeatable; / = anywhere).
+                  Without it, scenes may write only in the scene's folder, the output
+                  image's folder (both with subfolders) and the current folder
   --help, --version
 Display, pause, verbose and similar options are accepted and ignored.
 )";

@@ -20,6 +20,7 @@ struct Options {
     bool output_to_file = true;       // -F: render without writing
     bool output_alpha = false;        // +UA
     std::vector<std::string> library_paths;
+    std::vector<std::string> allow_write;  // --allow-write=DIR: #fopen may also write there (and below)
     std::vector<std::pair<std::string, std::string>> declares;
     double clock = 0.0;
     trace::RenderSettings render;
