@@ -76,6 +76,36 @@ void MeshAccel::hits(const Leaf* leaf, const Vec3& o, const Vec3& d, double wlo,
     }
 }
 
+bool MeshAccel::nearest(const Vec3& o, const Vec3& d, double tmin, double tmax, double& t, int& tri) const {
+    const RaySlab slab(o, d);
+    // Boxes entered beyond the best t (plus a margin far above the slab test's rounding)
+    // are skipped; the margin keeps equal-t ties on shared edges, so the choice is exact.
+    double thi = tmax;
+    tri = -1;
+    bvh_.traverse(slab, tmin, thi, [&](int k) {
+        const Vec3* p = &tri_[3 * std::size_t(k)];
+        double tk, u, v;
+        if (triangle_intersect(p[0], p[1], p[2], o, d, tk, u, v) && tk >= tmin && tk <= tmax &&
+            (tri < 0 || tk < t || (tk == t && k < tri))) {
+            t = tk;
+            tri = k;
+            thi = std::min(tmax, tk + 1e-9 * std::max(1.0, std::abs(tk)));
+        }
+        return true;
+    });
+    return tri >= 0;
+}
+
+bool MeshAccel::any(const Vec3& o, const Vec3& d, double tmin, double tmax) const {
+    const RaySlab slab(o, d);
+    double thi = tmax;
+    return !bvh_.traverse(slab, tmin, thi, [&](int k) {
+        const Vec3* p = &tri_[3 * std::size_t(k)];
+        double tk, u, v;
+        return !(triangle_intersect(p[0], p[1], p[2], o, d, tk, u, v) && tk > tmin && tk < tmax);
+    });
+}
+
 bool MeshAccel::inside(const Vec3& p) const {
     if (!solid()) return false;
     thread_local std::vector<Crossing> xs;

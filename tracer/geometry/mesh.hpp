@@ -16,6 +16,13 @@ public:
     explicit MeshAccel(std::shared_ptr<const MeshData> data);
 
     void hits(const Leaf* leaf, const Vec3& o, const Vec3& d, double wlo, double whi, Hits& out) const;
+    // Surface meshes (not solid()), for the lone-mesh fast paths of the ray queries, which
+    // shrink the BVH range as closer hits are found / stop at the first hit:
+    // the lowest (t, triangle) crossing with tmin <= t <= tmax - the first sheet hits()
+    // would give - or false if there is none;
+    bool nearest(const Vec3& o, const Vec3& d, double tmin, double tmax, double& t, int& tri) const;
+    // whether some triangle crosses with tmin < t < tmax.
+    bool any(const Vec3& o, const Vec3& d, double tmin, double tmax) const;
     bool inside(const Vec3& p) const;
     Vec3 normal(int tri, const Vec3& p, Vec2& uv) const;
     Vec3 geometric_normal(int tri) const;

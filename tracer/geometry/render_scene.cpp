@@ -145,11 +145,16 @@ static_assert(std::is_same_v<std::variant_alternative_t<0, Shape>, SphereShape> 
                   std::is_same_v<std::variant_alternative_t<2, Shape>, PlaneShape>,
               "solid_crossings switches on these variant indices");
 
+// What the caller of solid_crossings needs: every crossing; the nearest one only (a lone
+// shape may then pass just its first crossing); or only whether one exists (f may then be
+// called with a default Candidate).
+enum class Want { All, Nearest, Any };
+
 // The crossings of one solid with tmin < t < tmax, in increasing t, passed to `f`
 // (which returns false to stop).
 template <class F>
 bool solid_crossings(const BuiltScene& bs, const SolidFast& fast, int si, const Ray& ray, const RaySlab& slab,
-                     double tmin, double tmax, F&& f) {
+                     double tmin, double tmax, Want want, F&& f) {
     if (fast.lone != nullptr) {
         // The shape's spans and sheets, read exactly as below (same order, same tests); the
         // commonest shapes straight from their roots, without a span list.
@@ -182,6 +187,20 @@ bool solid_crossings(const BuiltScene& bs, const SolidFast& fast, int si, const 
             return leaving ? span(-kInf, nullptr, 0, t, &l, 0) : span(t, &l, 0, kInf, nullptr, 0);
         }
         default: break;
+        }
+        if (want != Want::All) {
+            // Surface meshes: the mesh BVH shrinks to the nearest hit or stops at the first.
+            const auto* ms = std::get_if<MeshShape>(&l.shape);
+            if (ms != nullptr && !ms->mesh->solid()) {
+                if (want == Want::Any) return !ms->mesh->any(o, d, tmin, tmax) || f(Candidate{});
+                double t;
+                int tri;
+                if (!ms->mesh->nearest(o, d, tmin, tmax, t, tri)) return true;
+                if (t < tmax && t > tmin) return f(Candidate{t, Boundary{&l, tri, false}, si, true, true});
+                if (t >= tmax) return true;
+                // t == tmin exactly: the general path below drops shared-edge duplicates of
+                // it exactly as before
+            }
         }
         thread_local Hits lh;
         lh.clear();
@@ -226,10 +245,14 @@ void fill_hit(const BuiltScene& bs, const Ray& ray, const Candidate& c, SurfaceH
     const Vec3 op = l.obj_point(hit.point);
     Vec2 uv(0.0);
     Vec3 n = l.normal3 * shape_normal(l.shape, op, c.b.part, uv);
-    Vec3 g = l.normal3 * shape_geometric_normal(l.shape, op, c.b.part);
-    const double nl = glm::length(n), gl = glm::length(g);
+    const double nl = glm::length(n);
     n = nl > 0.0 ? n / nl : Vec3(0.0, 1.0, 0.0);
-    g = gl > 0.0 ? g / gl : n;
+    Vec3 g = n;  // shape_geometric_normal is shape_normal except for (smooth) triangles and meshes
+    if (std::holds_alternative<TriangleShape>(l.shape) || std::holds_alternative<MeshShape>(l.shape)) {
+        g = l.normal3 * shape_geometric_normal(l.shape, op, c.b.part);
+        const double gl = glm::length(g);
+        g = gl > 0.0 ? g / gl : n;
+    }
     if (c.b.flip) {
         n = -n;
         g = -g;
@@ -260,7 +283,7 @@ bool RenderScene::closest_hit(const Ray& ray, double tmin, double tmax, RayKind 
     auto test = [&](int si) {
         const Solid& s = bs.solids[std::size_t(si)];
         if (!visible_to(s.info->flags, kind)) return true;
-        solid_crossings(bs, impl_->fast[std::size_t(si)], si, ray, slab, tmin, limit(), [&](const Candidate& c) {
+        solid_crossings(bs, impl_->fast[std::size_t(si)], si, ray, slab, tmin, limit(), Want::Nearest, [&](const Candidate& c) {
             if (best.solid < 0) {
                 if (c.t < best.t) best = c;
             } else if (c.t < best.t - tol(best.t)) {
@@ -291,7 +314,7 @@ bool RenderScene::for_each_shadow_hit(const Ray& ray, double tmin, double tmax,
     auto test = [&](int si) {
         const Solid& s = bs.solids[std::size_t(si)];
         if (s.info->flags.no_shadow) return true;
-        return solid_crossings(bs, impl_->fast[std::size_t(si)], si, ray, slab, tmin, tmax, [&](const Candidate& c) {
+        return solid_crossings(bs, impl_->fast[std::size_t(si)], si, ray, slab, tmin, tmax, Want::All, [&](const Candidate& c) {
             SurfaceHit h;
             fill_hit(bs, ray, c, h);
             return visit(h);
@@ -324,17 +347,17 @@ bool RenderScene::shadow_hits(const Ray& ray, double tmin, double tmax, Function
     if (cached >= 0) {
         const Solid& s = bs.solids[std::size_t(cached)];
         if (!s.finite || slab.enter(s.box, tmin, tmax) != kInf)
-            if (!solid_crossings(bs, fast[std::size_t(cached)], cached, ray, slab, tmin, tmax, any)) return false;
+            if (!solid_crossings(bs, fast[std::size_t(cached)], cached, ray, slab, tmin, tmax, Want::Any, any)) return false;
     }
     auto test = [&](int si) {
         if (si == cached || !casts(si)) return true;
         const SolidFast& f = fast[std::size_t(si)];
         if (f.opaque) {
-            if (solid_crossings(bs, f, si, ray, slab, tmin, tmax, any)) return true;
+            if (solid_crossings(bs, f, si, ray, slab, tmin, tmax, Want::Any, any)) return true;
             if (last_blocker) *last_blocker = si;
             return false;
         }
-        return solid_crossings(bs, f, si, ray, slab, tmin, tmax, [&](const Candidate& c) {
+        return solid_crossings(bs, f, si, ray, slab, tmin, tmax, Want::All, [&](const Candidate& c) {
             SurfaceHit h;
             fill_hit(bs, ray, c, h);
             return visit(h);
