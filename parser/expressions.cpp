@@ -81,7 +81,11 @@ Val Parser::parse_expression() {
 int Parser::parse_int(const char* what, long long lo, long long hi) {
     const Token at = peek();
     const double v = parse_float();
-    if (!(v >= double(lo) && v <= double(hi))) {
+    return whole(v, at, what, lo, hi);
+}
+
+int Parser::whole(double v, const Token& at, const char* what, long long lo, long long hi) const {
+    if (!(v >= double(lo) && v <= double(hi))) {  // also false for NaN
         char shown[32];
         std::snprintf(shown, sizeof shown, "%.6g", v);
         error(at, std::string(what) + " must be from " + std::to_string(lo) + " to " + std::to_string(hi) +
@@ -355,12 +359,13 @@ Val Parser::parse_postfix() {
             for (std::size_t d = 0; d < arr->dims.size(); ++d) {
                 if (d > 0) expect('[', "for the next array index");
                 double fi;
+                const Token index_at = peek();
                 {
                     InVector iv(false);
                     fi = parse_float();
                 }
                 expect(']', "after an array index");
-                const int i = static_cast<int>(fi);
+                const int i = whole(fi, index_at, "an array index", 0, 2147483647);
                 if (i < 0 || i >= arr->dims[d])
                     error(open, "array index " + std::to_string(i) + " out of range (size " +
                                     std::to_string(arr->dims[d]) + ")");
@@ -591,7 +596,7 @@ Val Parser::parse_array_decl(const Token& kw) {
             n = parse_float();
         }
         expect(']', "after an array size");
-        if (n < 1 || n > 1e8) error(kw, "invalid array size");
+        if (!(n >= 1 && n <= 1e8)) error(kw, "invalid array size");  // NaN too
         a->dims.push_back(static_cast<int>(n));
     }
     if (a->dims.empty()) error(kw, "expected '[' size ']' after array");

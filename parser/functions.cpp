@@ -149,29 +149,38 @@ Val Parser::parse_builtin(const Token& kw) {
         }
         case Kw::k_seed: {
             need(1, 1);
-            rand_streams_.push_back(static_cast<std::uint32_t>(static_cast<std::int64_t>(f(0))));
+            // whole seeds of any size wrap modulo 2^32; converting NaN, inf or beyond 2^63 is UB
+            const double sd = f(0);
+            if (!std::isfinite(sd)) error(at[0], "seed() of a number that is not finite");
+            rand_streams_.push_back(static_cast<std::uint32_t>(static_cast<std::int64_t>(std::fmod(std::trunc(sd), 4294967296.0))));
             return static_cast<double>(rand_streams_.size() - 1);
         }
         case Kw::k_rand: {
             need(1, 1);
             const double s = f(0);
-            if (s < 0 || s >= static_cast<double>(rand_streams_.size())) error(kw, "rand() of something that is not a seed() stream");
+            if (!(s >= 0 && s < static_cast<double>(rand_streams_.size())))  // NaN too
+                error(kw, "rand() of something that is not a seed() stream");
             // POV-Ray 3.7's generator: a 32-bit linear congruential step, scaled to [0, 1].
             std::uint32_t& st = rand_streams_[static_cast<std::size_t>(s)];
             st = st * 1812433253u + 12345u;
             return static_cast<double>(st) / 4294967295.0;
         }
         case Kw::k_strlen: need(1, 1); return static_cast<double>(str(0).size());
-        case Kw::k_str: need(3, 3); return format_float(f(0), static_cast<int>(f(1)), static_cast<int>(f(2)));
+        case Kw::k_str:
+            need(3, 3);
+            return format_float(f(0), whole(f(1), at[1], "the str() length", -1000000, 1000000),
+                                whole(f(2), at[2], "the str() precision", -1000000, 1000000));
         case Kw::k_vstr: {
             need(5, 5);
-            const int n = static_cast<int>(f(0));
+            const int n = whole(f(0), at[0], "the vstr() component count", -1000000, 1000000);
             const VecVal v = vec(1);
             const std::string sep = str(2);
             std::string out;
             for (int i = 0; i < std::clamp(n, 0, 5); ++i) {
                 if (i) out += sep;
-                out += format_float(v.c[static_cast<std::size_t>(i)], static_cast<int>(f(3)), static_cast<int>(f(4)));
+                out += format_float(v.c[static_cast<std::size_t>(i)],
+                                    whole(f(3), at[3], "the vstr() length", -1000000, 1000000),
+                                    whole(f(4), at[4], "the vstr() precision", -1000000, 1000000));
             }
             return out;
         }
@@ -180,12 +189,14 @@ Val Parser::parse_builtin(const Token& kw) {
             for (std::size_t i = 0; i < args.size(); ++i) out += str(i);
             return out;
         }
-        case Kw::k_chr: need(1, 1); return std::string(1, static_cast<char>(static_cast<int>(f(0))));
+        case Kw::k_chr: need(1, 1); return std::string(1, static_cast<char>(whole(f(0), at[0], "the chr() code", 0, 255)));
         case Kw::k_substr: {
             need(3, 3);
             const std::string s = str(0);
-            const int p = static_cast<int>(f(1)), l = static_cast<int>(f(2));
-            if (p < 1 || l < 0 || static_cast<std::size_t>(p - 1 + l) > s.size()) error(kw, "substr() out of range");
+            const int p = whole(f(1), at[1], "the substr() position", -2147483647, 2147483647);
+            const int l = whole(f(2), at[2], "the substr() length", -2147483647, 2147483647);
+            if (p < 1 || l < 0 || static_cast<std::size_t>(p - 1) + static_cast<std::size_t>(l) > s.size())
+                error(kw, "substr() out of range");
             return s.substr(static_cast<std::size_t>(p - 1), static_cast<std::size_t>(l));
         }
         case Kw::k_val: need(1, 1); return std::strtod(str(0).c_str(), nullptr);
@@ -215,7 +226,7 @@ Val Parser::parse_builtin(const Token& kw) {
             const auto* a = std::get_if<std::shared_ptr<ArrayVal>>(&args[0]);
             if (!a) error(at[0], std::string(name) + "() needs an array");
             if (kw.kw == Kw::k_dimensions) return static_cast<double>((*a)->dims.size());
-            const int d = static_cast<int>(f(1));
+            const int d = whole(f(1), at[1], "the dimension", -2147483647, 2147483647);
             if (d < 1 || d > static_cast<int>((*a)->dims.size())) return 0.0;
             return static_cast<double>((*a)->dims[static_cast<std::size_t>(d - 1)]);
         }

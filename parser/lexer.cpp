@@ -183,7 +183,10 @@ std::shared_ptr<SourceFile> tokenize(std::string name, std::string dir, std::str
     file->name = std::move(name);
     file->dir = std::move(dir);
     file->text = std::move(text);
-    file->tokens.reserve(file->text.size() / 3 + 16);
+    // Dense data ("1,2,3,") has a token every 2 characters. Reserving that much costs only
+    // address space (untouched pages are never faulted in) and spares big files a
+    // reallocation that copies every token (mesh2 data has one per ~2.8 characters).
+    file->tokens.reserve(file->text.size() / 2 + 16);
     file->strings.emplace_back();
     file->line_starts.push_back(0);
     for (std::size_t i = 0; i < file->text.size(); ++i)

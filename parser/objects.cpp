@@ -488,7 +488,7 @@ void Parser::parse_mesh2(ObjectVal& ov, const Token& kw) {
     auto count_of = [&](const Token& t) {
         expect('{', ("after " + t.text).c_str());
         const double n = parse_float();
-        if (n < 0 || n > 1e8) error(t, "invalid count in " + t.text);
+        if (!(n >= 0 && n <= 1e8)) error(t, "invalid count in " + t.text);  // NaN too
         return static_cast<std::size_t>(n);
     };
     std::vector<std::array<int, 3>> normal_idx, uv_idx;
@@ -520,9 +520,10 @@ void Parser::parse_mesh2(ObjectVal& ov, const Token& kw) {
             data->faces.reserve(n);
             for (std::size_t i = 0; i < n; ++i) {
                 optional_comma();
+                const Token at = peek();
                 const Vec3 v = parse_vector3();
                 MeshData::Face f;
-                for (int k = 0; k < 3; ++k) f.v[k] = static_cast<int>(v[k]);
+                for (int k = 0; k < 3; ++k) f.v[k] = whole(v[k], at, "a vertex index", 0, 2147483647);
                 // optional texture indices: one (whole face) or three (per vertex)
                 auto index_follows = [&] {
                     const Token& p = peek();
@@ -552,8 +553,10 @@ void Parser::parse_mesh2(ObjectVal& ov, const Token& kw) {
             auto& list = t.is(Kw::k_normal_indices) ? normal_idx : uv_idx;
             for (std::size_t i = 0; i < n; ++i) {
                 optional_comma();
+                const Token at = peek();
                 const Vec3 v = parse_vector3();
-                list.push_back({static_cast<int>(v.x), static_cast<int>(v.y), static_cast<int>(v.z)});
+                list.push_back({whole(v.x, at, "an index", 0, 2147483647), whole(v.y, at, "an index", 0, 2147483647),
+                                whole(v.z, at, "an index", 0, 2147483647)});
             }
             accept(',');
             expect('}', ("after the values of " + t.text).c_str());

@@ -48,6 +48,9 @@ public:
     // A float that must be a whole number in [lo, hi] (counts, sizes, indices): anything else,
     // including inf/NaN and values beyond int, is an error at the expression's location.
     int parse_int(const char* what, long long lo, long long hi);
+    // The same check for a float already evaluated (converting inf, NaN or a value beyond int
+    // to int is undefined behaviour): truncated, as POV-Ray does, or an error at `where`.
+    int whole(double v, const Token& where, const char* what, long long lo, long long hi) const;
     double parse_vector_component();        // a float where a bare '>' ends the value
     VecVal parse_vector_val();              // float promoted to a 3-vector
     Vec3 parse_vector3();
@@ -185,7 +188,7 @@ private:
     std::shared_ptr<const CameraSpec> parse_camera_block(const Token& kw);
     void parse_background(const Token& kw);
     void parse_global_settings(const Token& kw);
-    void add_top_level(const ObjectVal& ov);
+    void add_top_level(std::shared_ptr<const ObjectVal> ov);
     void parse_top_level();
 
     const ParseOptions& options_;

@@ -107,10 +107,7 @@ void Parser::parse_global_settings(const Token& kw) {
             case Kw::k_assumed_gamma: scene_.settings.assumed_gamma = parse_float(); break;
             case Kw::k_max_trace_level: {
                 const Token at = peek();
-                const double v = parse_float();
-                if (!(v >= 1.0 && v <= 256.0))
-                    error(at, "max_trace_level must be from 1 to 256, not " + std::to_string(static_cast<long long>(v)));
-                scene_.settings.max_trace_level = static_cast<int>(v);
+                scene_.settings.max_trace_level = whole(parse_float(), at, "max_trace_level", 1, 256);
                 break;
             }
             case Kw::k_adc_bailout: scene_.settings.adc_bailout = parse_float(); break;
@@ -184,12 +181,15 @@ void Parser::check_supported(const Object& o) const {
         for (const auto& child : c->children) check_supported(child);
 }
 
-void Parser::add_top_level(const ObjectVal& ov) {
+void Parser::add_top_level(std::shared_ptr<const ObjectVal> p) {
+    const ObjectVal& ov = *p;
     if (!ov.unsupported.empty())
         throw SceneError(ov.unsupported_where, ov.unsupported + " is not supported yet", ov.unsupported_line);
     for (const auto& l : ov.lights) scene_.lights.push_back(l);
     if (ov.light_only) return;
-    Object o = ov.obj;
+    // A value nobody else holds (the usual case: just parsed) is moved, not copied; the
+    // ObjectVal was created non-const, so casting the const away is sound.
+    Object o = p.use_count() == 1 ? std::move(const_cast<ObjectVal&>(ov).obj) : ov.obj;
     if (!o.texture) o.texture = default_texture_;
     check_supported(o);
     scene_.objects.push_back(std::move(o));
@@ -201,7 +201,7 @@ void Parser::parse_top_level() {
         if (t.kind == TokKind::End) break;
         if (t.kind == TokKind::Keyword) {
             if (is_object_keyword(t.kw)) {
-                add_top_level(*parse_object(t));
+                add_top_level(parse_object(t));
                 continue;
             }
             switch (t.kw) {
@@ -237,6 +237,19 @@ Scene Parser::run(std::shared_ptr<SourceFile> main_file) {
         scopes_.front()[name] = v;
     }
     files_[main_file->name] = main_file;
+    // Big generated scenes list their objects one after another at the top level: reserve
+    // for those written outside any block, so that 10^5 objects of ~560 bytes are not moved
+    // through ~17 reallocations (each touching fresh pages). Objects made by loops, macros
+    // or includes still grow the vector as usual.
+    {
+        std::size_t top = 0;
+        int depth = 0;
+        for (const RawToken& r : main_file->tokens) {
+            if (r.kind == TokKind::Punct) depth += r.op == '{' ? 1 : r.op == '}' ? -1 : 0;
+            else if (depth == 0 && r.kind == TokKind::Keyword && is_object_keyword(r.kw)) ++top;
+        }
+        scene_.objects.reserve(top);
+    }
     Source s;
     s.file = main_file.get();
     s.end = main_file->tokens.size();
