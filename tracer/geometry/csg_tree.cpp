@@ -73,6 +73,31 @@ void CsgTree::evaluate(int index, const Ray& ray, const RaySlab& slab, double wl
                 if (out.spans.empty() && out.sheets.empty()) break;
                 continue;
             }
+            // An operand whose box the line meets only away from the result so far (by
+            // more than the coincidence tolerance) cannot change it: an intersection is
+            // then empty; a difference keeps its spans if the sweep would keep them as
+            // they are (spans_settled) - its sheets are kept inside !child in any case.
+            const Node& cn = nodes[std::size_t(c)];
+            if (cn.finite && !cn.empty) {
+                double lo = kInf, hi = -kInf;
+                if (!out.spans.empty()) {
+                    lo = out.spans[0].t0;
+                    hi = out.spans[out.spans.size() - 1].t1;
+                }
+                if (!out.sheets.empty()) {
+                    lo = std::min(lo, out.sheets[0].t);
+                    hi = std::max(hi, out.sheets[out.sheets.size() - 1].t);
+                }
+                lo -= 2.0 * coincidence_tolerance(lo);
+                hi += 2.0 * coincidence_tolerance(hi);
+                if (slab.enter(cn.box, lo, hi) == kInf) {
+                    if (n.kind == NodeKind::Intersection) {
+                        out.clear();
+                        break;
+                    }
+                    if (spans_settled(out.spans)) continue;
+                }
+            }
             evaluate(c, ray, slab, wlo, whi, child);
             if (n.kind == NodeKind::Difference) {
                 if (child.spans.empty() && child.sheets.empty()) continue;

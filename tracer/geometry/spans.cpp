@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace pov::trace {
 
@@ -28,7 +29,7 @@ void complement(Hits& h) {
         prev_b.flip = !prev_b.flip;
     }
     if (prev < kInf) out.push_back(Span{prev, kInf, prev_b, Boundary{}});
-    h.spans = out;
+    h.spans = std::move(out);
 }
 
 namespace {
@@ -51,6 +52,18 @@ bool coincident(double a, double b) {
     if (std::isinf(a) || std::isinf(b)) return a == b;
     return std::abs(b - a) <= kCoincide * std::max({1.0, std::abs(a), std::abs(b)});
 }
+
+}  // namespace
+
+bool spans_settled(const SpanList& s) {
+    for (std::size_t i = 0; i < s.size(); ++i) {
+        if (coincident(s[i].t0, s[i].t1)) return false;
+        if (i > 0 && coincident(s[i - 1].t1, s[i].t0)) return false;
+    }
+    return true;
+}
+
+namespace {
 
 // The sweep behind every binary operator; see the coincidence rule in spans.hpp.
 void sweep(const SpanList& a, const SpanList& b, bool intersect, bool hide_b, SpanList& out) {
@@ -103,7 +116,7 @@ void merge_sorted(SheetList& a, const SheetList& b) {
         if (j >= b.size() || (i < a.size() && a[i].t <= b[j].t)) out.push_back(a[i++]);
         else out.push_back(b[j++]);
     }
-    a = out;
+    a = std::move(out);
 }
 
 void combine(Hits& a, const Hits& b, bool intersect, int sheet_rule) {
@@ -113,13 +126,13 @@ void combine(Hits& a, const Hits& b, bool intersect, int sheet_rule) {
         keep_sheets(sa, a.sheets, b.spans, sheet_rule == 2);
         keep_sheets(sb, b.sheets, a.spans, sheet_rule == 2);
         merge_sorted(sa, sb);
-        a.sheets = sa;
+        a.sheets = std::move(sa);
     } else {
         merge_sorted(a.sheets, b.sheets);
     }
     SpanList out;
     sweep(a.spans, b.spans, intersect, false, out);
-    a.spans = out;
+    a.spans = std::move(out);
 }
 
 }  // namespace
@@ -132,11 +145,11 @@ void apply_clip(Hits& a, const Hits& clip) {
     if (!a.sheets.empty()) {
         SheetList kept;
         keep_sheets(kept, a.sheets, clip.spans, true);
-        a.sheets = kept;
+        a.sheets = std::move(kept);
     }
     SpanList out;
     sweep(a.spans, clip.spans, true, true, out);
-    a.spans = out;
+    a.spans = std::move(out);
 }
 
 }  // namespace pov::trace

@@ -56,6 +56,14 @@ struct Hits {
 // True if t lies in one of the (closed) spans.
 bool in_spans(const SpanList& s, double t);
 
+// True if no span and no gap between spans is within the coincidence tolerance: the
+// operators' sweep then leaves the list as it is (used to skip an operand that cannot
+// touch it).
+bool spans_settled(const SpanList& s);
+
+// The coincidence tolerance at t (see above): 1e-9 * max(1, |t|).
+inline double coincidence_tolerance(double t) { return 1e-9 * std::max(1.0, std::abs(t)); }
+
 // Volume complement (ends keep their surfaces with the normal flipped); sheets unchanged.
 void complement(Hits& h);
 
