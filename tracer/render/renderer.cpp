@@ -98,6 +98,7 @@ public:
     void run(Image& img) {
         if (!s_.antialias) plain(img);
         else if (s_.aa_method == 2) adaptive_m2(img);
+        else if (s_.aa_method == 3) adaptive_m3(img);
         else grid_m1(img);
     }
 
@@ -209,6 +210,110 @@ private:
                 col = col + trace(sx, sy);
             }
         col = scaled(col, 1.0 / (n * n + 1));
+    }
+
+    // +AM3: povtrace's own error-driven supersampling (not in POV-Ray; +R gives the budget).
+    // Pass 1 traces every pixel centre. A pixel whose centre differs from one of its four
+    // neighbours' by at least threshold / 2 (AA metric) is refined: samples from a
+    // low-discrepancy set over the pixel (Halton bases 2 and 3: every prefix is stratified)
+    // in doubling batches 4, 8, 16, ... up to 4^R (R <= 5). After each batch the error of the
+    // pixel's mean is estimated from the samples' spread in the metric's space (summed over
+    // channels), shrunk towards a prior spread of half the neighbour contrast (4 pseudo-
+    // samples: a few samples that all miss an edge do not stop it), and taken to fall as
+    // n^-3/4 (stratified sampling of an edge; plain random samples would give n^-1/2).
+    // Refinement stops when that estimate is below threshold / 8. Pixels are refined from
+    // pass-1 values only, so the image does not depend on threads or tiles; +J rotates the
+    // point set by a per-pixel amount (hash of the pixel).
+    static constexpr double kM3CandidateDivisor = 2.0;
+    static constexpr double kM3ErrorDivisor = 8.0;
+    static constexpr double kM3PriorSamples = 4.0;
+    static constexpr double kM3ErrorExponent = 0.75;
+
+    void adaptive_m3(Image& img) {
+        const int w = s_.width, h = s_.height;
+        const int max_samples = 1 << (2 * std::clamp(s_.aa_depth, 1, 5));
+        const double tol = s_.aa_threshold / kM3ErrorDivisor;
+        const double jit = s_.jitter ? std::clamp(s_.jitter_amount, 0.0, 1.0) : 0.0;
+        std::vector<TraceColour> centre(size_t(w) * h);
+        std::vector<AaMetric::Encoded> enc(centre.size());
+        trace_region(0, 0, w, h, 0.0, 0.0, [&](int x, int y, const TraceColour& c) {
+            centre[size_t(y) * w + x] = c;
+            enc[size_t(y) * w + x] = metric_.encode(c);
+        });
+        // The largest metric distance from the pixel's centre to its four neighbours'.
+        auto contrast = [&](int x, int y) {
+            const AaMetric::Encoded& e = enc[size_t(y) * w + x];
+            double d = 0.0;
+            if (x > 0) d = std::max(d, metric_.distance(e, enc[size_t(y) * w + x - 1]));
+            if (x + 1 < w) d = std::max(d, metric_.distance(e, enc[size_t(y) * w + x + 1]));
+            if (y > 0) d = std::max(d, metric_.distance(e, enc[size_t(y - 1) * w + x]));
+            if (y + 1 < h) d = std::max(d, metric_.distance(e, enc[size_t(y + 1) * w + x]));
+            return d;
+        };
+        const std::vector<Tile> tiles = make_tiles(0, 0, w, h, s_.tile_size);
+        tbb::parallel_for(size_t(0), tiles.size(), [&](size_t i) {
+            const Tile& t = tiles[i];
+            for (int y = t.y0; y < t.y1; ++y)
+                for (int x = t.x0; x < t.x1; ++x) {
+                    const TraceColour& c = centre[size_t(y) * w + x];
+                    const double d = contrast(x, y);
+                    const bool refine = d >= s_.aa_threshold / kM3CandidateDivisor;
+                    store(img, x, y, refine ? refine_m3(x, y, c, d, max_samples, tol, jit) : c);
+                }
+            progress_.add(uint64_t(t.x1 - t.x0) * uint64_t(t.y1 - t.y0));
+        });
+    }
+
+    static double radical_inverse(unsigned i, unsigned base) {
+        double f = 1.0, r = 0.0;
+        for (; i > 0; i /= base) {
+            f /= base;
+            r += f * double(i % base);
+        }
+        return r;
+    }
+
+    // Pixel (x, y) from its centre sample plus Halton points 1, 2, ... shifted by 1/2 (so that
+    // point 0 is the centre) and, with jitter, by a per-pixel rotation.
+    TraceColour refine_m3(int x, int y, const TraceColour& centre, double contrast,
+                          int max_samples, double tol, double jit) {
+        double sx = 0.5, sy = 0.5;  // Halton point 0 lands on the pixel centre
+        if (jit > 0.0) {
+            Rng r(hash_position(x, y, 0x616d33ull));  // "am3"
+            sx += jit * r.next();
+            sy += jit * r.next();
+        }
+        // Sums of the samples in the metric's space, for their spread.
+        AaMetric::Encoded s1, s2;
+        auto add = [&](const TraceColour& c) {
+            const AaMetric::Encoded e = metric_.encode(c);
+            s1.r += e.r; s1.g += e.g; s1.b += e.b; s1.t += e.t;
+            s2.r += e.r * e.r; s2.g += e.g * e.g; s2.b += e.b * e.b; s2.t += e.t * e.t;
+        };
+        TraceColour sum = centre;
+        add(centre);
+        int n = 1;
+        const double prior = 0.5 * contrast;
+        for (int target = 4; n < max_samples; target = std::min(2 * target, max_samples)) {
+            for (; n < target; ++n) {
+                double u = radical_inverse(unsigned(n), 2) + sx;
+                double v = radical_inverse(unsigned(n), 3) + sy;
+                u -= std::floor(u);
+                v -= std::floor(v);
+                const TraceColour c = trace(x + u - 0.5, y + v - 0.5);
+                sum = sum + c;
+                add(c);
+            }
+            auto spread = [n](double a, double q) {
+                return std::sqrt(std::max(0.0, (q - a * a / n) / (n - 1)));
+            };
+            const double sd = spread(s1.r, s2.r) + spread(s1.g, s2.g) + spread(s1.b, s2.b) +
+                              spread(s1.t, s2.t);
+            const double shrunk = std::sqrt((sd * sd * (n - 1) + prior * prior * kM3PriorSamples) /
+                                            (n - 1 + kM3PriorSamples));
+            if (shrunk * std::pow(double(n), -kM3ErrorExponent) < tol) break;
+        }
+        return scaled(sum, 1.0 / n);
     }
 
     // +AM2: POV-Ray's AdaptiveSupersamplingM2: shared pixel corners, recursive

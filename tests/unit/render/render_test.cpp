@@ -166,7 +166,7 @@ void require_same(const Image& a, const Image& b) {
 TEST_CASE("image is bit-identical for any thread count and tile size, with AA and jitter") {
     const Scene s = busy_scene();
     RenderScene rs(s);
-    for (int method : {1, 2}) {
+    for (int method : {1, 2, 3}) {
         RenderSettings a = tiny(48, 36);
         a.antialias = true;
         a.aa_method = method;
