@@ -5,7 +5,6 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
 #include "parser/parser.hpp"
 
@@ -414,11 +413,9 @@ void Parser::directive_include(const Token& t) {
     if (it != files_.end()) {
         file = it->second;
     } else {
-        std::ifstream in(path, std::ios::binary);
-        if (!in) error(t, "cannot open include file \"" + path + "\"");
-        std::stringstream ss;
-        ss << in.rdbuf();
-        file = tokenize(path, fs::path(path).parent_path().string(), ss.str());
+        std::string text;
+        if (!read_text_file(path, text)) error(t, "cannot open include file \"" + path + "\"");
+        file = tokenize(path, fs::path(path).parent_path().string(), std::move(text));
         files_[path] = file;
     }
     if (sources_.size() >= 1000) error(t, "include files nested too deeply");

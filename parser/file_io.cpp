@@ -8,7 +8,6 @@
 #include <charconv>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
 #include "parser/parser.hpp"
 
@@ -98,12 +97,10 @@ void Parser::directive_fopen(const Token& t) {
         const SourceFile* from = sources_.empty() ? nullptr : sources_.back().file;
         const std::string path = find_data_file(name, from);
         if (path.empty()) error(name_tok, "cannot find file \"" + name + "\" to read (#fopen " + id.text + ")");
-        std::ifstream in(path, std::ios::binary);
-        if (!in) error(name_tok, "cannot open file \"" + path + "\" for reading");
-        std::stringstream ss;
-        ss << in.rdbuf();
+        std::string text;
+        if (!read_text_file(path, text)) error(name_tok, "cannot open file \"" + path + "\" for reading");
         file->path = path;
-        file->data = tokenize(path, fs::path(path).parent_path().string(), ss.str());
+        file->data = tokenize(path, fs::path(path).parent_path().string(), std::move(text));
     } else {
         if (!may_write(name))
             error(name_tok, "writing to \"" + resolved(name).string() +

@@ -1,6 +1,7 @@
 // Runs the PEGTL lexical grammar over a file and collects tokens.
 #include <charconv>
 #include <cstdlib>
+#include <fstream>
 
 #include "grammar/lexical.hpp"
 #include "parser/token.hpp"
@@ -147,6 +148,19 @@ struct action<grammar::punctuation> {
 };
 
 }  // namespace
+
+bool read_text_file(const std::string& path, std::string& out) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) return false;
+    in.seekg(0, std::ios::end);
+    const std::streamoff size = in.tellg();
+    if (size < 0) return false;
+    in.seekg(0, std::ios::beg);
+    out.assign(static_cast<std::size_t>(size), '\0');
+    in.read(out.data(), size);
+    out.resize(static_cast<std::size_t>(in.gcount()));
+    return !in.bad();
+}
 
 std::string SourceFile::line_text(int line) const {
     if (line < 1 || static_cast<std::size_t>(line) > line_starts.size()) return {};

@@ -7,7 +7,6 @@
 #include <exception>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
 #include "parser/parser.hpp"
 
@@ -101,15 +100,13 @@ std::vector<std::string> default_library_paths() {
 }
 
 Scene load_scene(const std::string& path, const ParseOptions& options) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw SceneError(SourceLoc{path, 0, 0}, "cannot open scene file");
-    std::stringstream ss;
-    ss << in.rdbuf();
+    std::string text;
+    if (!read_text_file(path, text)) throw SceneError(SourceLoc{path, 0, 0}, "cannot open scene file");
     const std::string dir = fs::path(path).parent_path().string();
     // The scene's own folder may be written to (#fopen ... write), as in POV-Ray.
     ParseOptions with_scene_dir = options;
     with_scene_dir.write_dirs.push_back({dir.empty() ? std::string(".") : dir, true});
-    return run_parser(tokenize(path, dir, ss.str()), with_scene_dir);
+    return run_parser(tokenize(path, dir, std::move(text)), with_scene_dir);
 }
 
 Scene load_scene_from_string(const std::string& text, const std::string& name, const ParseOptions& options) {

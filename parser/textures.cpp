@@ -249,15 +249,20 @@ std::shared_ptr<const Finish> Parser::parse_finish_block(const Finish& base) {
     DepthGuard guard(*this, open);
     Finish f = base;
     f.where = loc_of(open);
+    // `finish { F }` (the usual form in generated scenes) is F itself: shared, not copied.
+    // An identifier replaces everything before it, so only what follows it can change it.
+    std::shared_ptr<const Finish> same;
     for (;;) {
         Token t = next();
         if (t.is('}')) break;
         if (t.kind == TokKind::Ident && t.sym) {
             if (auto* fp = std::get_if<std::shared_ptr<const Finish>>(&t.sym->data)) {
                 f = **fp;
+                same = *fp;
                 continue;
             }
         }
+        same.reset();
         if (t.kind != TokKind::Keyword) error(t, "unexpected token in finish");
         switch (t.kw) {
             case Kw::k_ambient: f.ambient = parse_color().rgb; break;
@@ -323,6 +328,7 @@ std::shared_ptr<const Finish> Parser::parse_finish_block(const Finish& base) {
             default: error(t, "unexpected '" + t.text + "' in finish");
         }
     }
+    if (same) return same;
     return std::make_shared<Finish>(f);
 }
 

@@ -64,6 +64,10 @@ struct SourceFile {
     Token token(std::size_t index) const;  // the full token at `index`
 };
 
+// Reads a whole file into `out` with one allocation (a stringstream copies a big scene
+// several times); false if it cannot be opened or read.
+bool read_text_file(const std::string& path, std::string& out);
+
 // Tokenises `text`; throws SceneError with the location of a lexical error.
 std::shared_ptr<SourceFile> tokenize(std::string name, std::string dir, std::string text);
 

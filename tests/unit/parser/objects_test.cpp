@@ -301,3 +301,19 @@ TEST_CASE("object errors name the location", "[objects][errors]") {
     CHECK(parse_error("sphere { 0, 1 } }").find("test.pov:1:17: error: unmatched '}'") != std::string::npos);
     CHECK(parse_error("blob { threshold 0.5 sphere { 0, 1, 1 } }").find("test.pov:1:1: error: blob is not supported yet") != std::string::npos);
 }
+
+TEST_CASE("finish { F } shares F; anything after F in the block makes a changed copy", "[textures]") {
+    auto p = parse("#declare F = finish { phong 0.5 phong_size 10 }\n"
+                   "sphere { 0, 1 finish { F } }\n"
+                   "sphere { 0, 1 finish { F phong 0.25 } }\n"
+                   "sphere { 0, 1 finish { phong 0.75 F } }\n"  // F replaces what came before it
+                   "sphere { 0, 1 finish { F } }\n");
+    REQUIRE(p.scene.objects.size() == 4);
+    const auto fin = [&](std::size_t i) { return p.scene.objects[i].texture->layers.front().finish; };
+    CHECK(fin(0)->phong == 0.5);
+    CHECK(fin(1)->phong == 0.25);
+    CHECK(fin(1)->phong_size == 10.0);
+    CHECK(fin(2)->phong == 0.5);
+    CHECK(fin(3)->phong == 0.5);  // F itself was not changed by the second sphere
+    CHECK(fin(0) == fin(3));      // one shared finish, not a copy per object
+}
