@@ -4,6 +4,7 @@
 // `#` directive words. The parser tokenises a whole file with `file` and replays the
 // tokens (POV-Ray's language is token based: macros replay tokens).
 #include <tao/pegtl.hpp>
+#include <tao/pegtl/contrib/analyze_traits.hpp>
 
 namespace pov::grammar {
 
@@ -12,14 +13,47 @@ using namespace pegtl;
 
 // ---- whitespace and comments -------------------------------------------------
 struct line_comment : seq<two<'/'>, until<eolf>> {};
-struct block_comment;
-struct block_comment_body : until<string<'*', '/'>, sor<block_comment, any>> {};
-struct block_comment_closed : seq<string<'/', '*'>, block_comment_body> {};
+// A closed block comment, nested ones included. Matched by a counting loop, not by a
+// recursive rule: 300 000 nested `/*` (a 600 KB file) overflowed the stack.
+struct block_comment_closed {
+    using rule_t = block_comment_closed;
+    using subs_t = empty_list;
+    template <typename Input>
+    [[nodiscard]] static bool match(Input& in) {
+        if (in.size(2) < 2 || in.peek_char(0) != '/' || in.peek_char(1) != '*') return false;
+        std::size_t depth = 0, i = 0;
+        const std::size_t n = in.size(std::size_t(-1));
+        while (i + 1 < n) {
+            const char a = in.peek_char(i), b = in.peek_char(i + 1);
+            if (a == '/' && b == '*') {
+                ++depth;
+                i += 2;
+            } else if (a == '*' && b == '/') {
+                i += 2;
+                if (--depth == 0) {
+                    in.bump(i);  // counts the lines inside, for token positions
+                    return true;
+                }
+            } else {
+                ++i;
+            }
+        }
+        return false;  // unclosed: nothing consumed, reported where it starts
+    }
+};
 struct unterminated_comment : string<'/', '*'> {};
 // Block comments nest, as in POV-Ray. An unclosed one is reported where it starts.
 struct block_comment : sor<block_comment_closed, seq<at<string<'/', '*'>>, raise<unterminated_comment>>> {};
 struct skip : sor<plus<space>, line_comment, block_comment> {};
 struct skips : star<skip> {};
+
+}  // namespace pov::grammar
+
+// For analyze<>(): block_comment_closed consumes input whenever it succeeds.
+template <typename Name>
+struct tao::pegtl::analyze_traits<Name, pov::grammar::block_comment_closed> : analyze_any_traits<> {};
+
+namespace pov::grammar {
 
 // ---- numbers: 1  1.  1.5  .5  1e-3  2.5E+4 ----------------------------------
 struct exponent : seq<one<'e', 'E'>, opt<one<'+', '-'>>, plus<digit>> {};

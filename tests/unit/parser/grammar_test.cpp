@@ -56,3 +56,18 @@ TEST_CASE("lexical errors carry file:line:column", "[grammar][errors]") {
     const std::string d = parse_error("#frobnicate 1");
     CHECK(d.find("test.pov:1:1: error: unknown directive '#frobnicate'") != std::string::npos);
 }
+
+TEST_CASE("block comments nested a million deep neither overflow the stack nor lose lines", "[grammar][errors]") {
+    std::string deep;
+    for (int i = 0; i < 1000000; ++i) deep += "/*";
+    deep += "\n";
+    for (int i = 0; i < 1000000; ++i) deep += "*/";
+    auto f = pov::parse::tokenize("t", "", deep + "\n  sphere");
+    REQUIRE(f->tokens.size() == 2);
+    CHECK(f->tokens[0].kw == Kw::k_sphere);
+    CHECK(f->tokens[0].line == 3);
+    CHECK(f->tokens[0].column == 3);
+    // unclosed: reported where the outermost comment starts
+    const std::string e = parse_error("sphere { 0, 1 }\n " + deep.substr(0, 2000000) + "\n");
+    CHECK(e.find("test.pov:2:2: error: unterminated block comment") != std::string::npos);
+}
