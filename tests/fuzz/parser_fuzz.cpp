@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <string>
 
 #include "parser/load_scene.hpp"
@@ -17,6 +18,8 @@ namespace {
 // DepthGuard allows 1000 nesting levels; with ASan frames that needs far more than the
 // default 8 MB of stack, so the run must raise the limit (`ulimit -s 1048576`).
 constexpr rlim_t kStackNeeded = rlim_t(512) << 20;
+// The only folder inputs may write to (a fixed name, so that the fuzzer can learn it).
+const char* const kScratch = "/tmp/povtrace-fuzz-scratch";
 }  // namespace
 
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
@@ -26,6 +29,8 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
                      static_cast<unsigned long long>(r.rlim_cur / 1024));
         std::exit(2);
     }
+    std::error_code ec;
+    std::filesystem::create_directories(kScratch, ec);
     return 0;
 }
 
@@ -37,8 +42,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     // execution (thousands of executions a second instead of ~50). The include files are
     // covered by the parser tests.
     options.use_default_library = false;
-    // No folder may be written to: #fopen ... write is parsed and refused, never creates files.
-    options.write_dirs.clear();
+    // #fopen ... write may create files only in one scratch folder, emptied after every input,
+    // so that #write, #read of what was written and #fclose are fuzzed too.
+    options.write_dirs = {{kScratch, true}};
     // A bound on the work one input may cause: #while/#for loops and recursive macros end in
     // an error after this many tokens: ten times what a 4 KB input holds (~2000 tokens). 200000
     // let 0.5% of the inputs take 75% of the time (up to 1.5 s each under ASan).
@@ -48,5 +54,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         (void)pov::parse::load_scene_from_string(text, "fuzz.pov", options);
     } catch (const pov::SceneError&) {
     }
+    std::error_code ec;
+    if (!std::filesystem::is_empty(kScratch, ec))
+        for (const auto& e : std::filesystem::directory_iterator(kScratch, ec)) std::filesystem::remove_all(e.path(), ec);
     return 0;
 }
