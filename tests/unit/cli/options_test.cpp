@@ -96,6 +96,12 @@ TEST_CASE("unknown and bad options are errors that name them", "[cli]") {
     CHECK_THAT(message_of({"Frobnicate=1"}), Catch::Contains("Frobnicate"));
     CHECK_THAT(message_of({"missing.ini"}), Catch::Contains("missing.ini"));
     CHECK_THAT(message_of({"+R12"}), Catch::Contains("+R12"));
+    CHECK_THAT(message_of({"+AM4"}), Catch::Contains("+AM4"));
+}
+
+TEST_CASE("+AM3 selects povtrace's adaptive antialiasing, also from an INI file", "[cli]") {
+    CHECK(parse_command_line({"+Iscene.pov", "+A0.1", "+AM3"}).render.aa_method == 3);
+    CHECK(parse_command_line({"+Iscene.pov", "Sampling_Method=3"}).render.aa_method == 3);
 }
 
 TEST_CASE("display, pause and verbose switches are accepted and ignored", "[cli]") {
