@@ -238,6 +238,14 @@ bool solid_crossings(const BuiltScene& bs, const SolidFast& fast, int si, const 
     return true;
 }
 
+// Coincident crossings of two solids: a surface the ray enters (or a sheet) beats a surface
+// it leaves, so an opaque floor under glass or water is hit rather than passed through; among
+// crossings of the same kind the first-written solid wins.
+bool tie_wins(const Candidate& c, const Candidate& best) {
+    if (c.entering != best.entering) return c.entering;
+    return c.solid < best.solid;
+}
+
 void fill_hit(const BuiltScene& bs, const Ray& ray, const Candidate& c, SurfaceHit& hit) {
     const Leaf& l = *c.b.leaf;
     hit.t = c.t;
@@ -288,7 +296,7 @@ bool RenderScene::closest_hit(const Ray& ray, double tmin, double tmax, RayKind 
                 if (c.t < best.t) best = c;
             } else if (c.t < best.t - tol(best.t)) {
                 best = c;
-            } else if (c.t <= best.t + tol(best.t) && c.solid < best.solid) {
+            } else if (c.t <= best.t + tol(best.t) && tie_wins(c, best)) {
                 best = c;
             }
             return true;
