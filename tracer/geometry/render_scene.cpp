@@ -282,8 +282,8 @@ bool RenderScene::closest_hit(const Ray& ray, double tmin, double tmax, RayKind 
     const BuiltScene& bs = impl_->built;
     const RaySlab slab(ray.origin, ray.dir);
     // Coincident surfaces of different solids (the same t within the CSG coincidence
-    // tolerance, see spans.hpp): the first-written solid wins, whatever the rounding and
-    // the BVH order, so a face shared by two objects shows one of them, not noise.
+    // tolerance, see spans.hpp): tie_wins decides, whatever the rounding and the BVH
+    // order, so a face shared by two objects shows one of them, not noise.
     Candidate best;
     best.t = tmax;
     auto tol = [](double t) { return 1e-9 * std::max(1.0, std::abs(t)); };

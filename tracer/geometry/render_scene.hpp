@@ -19,8 +19,9 @@ public:
     RenderScene& operator=(const RenderScene&) = delete;
 
     // Nearest crossing with tmin < t < tmax, skipping solids invisible to `kind`. Crossings of
-    // different solids within 1e-9 * max(1, |t|) of each other are coincident: the solid
-    // written first in the scene wins (the same rule as inside CSG, see spans.hpp).
+    // different solids within 1e-9 * max(1, |t|) of each other are coincident: a surface the
+    // ray enters (or a sheet) wins over one it leaves, then the solid written first in the
+    // scene wins (entries before exits and left before right, as inside CSG: spans.hpp).
     bool closest_hit(const Ray& ray, double tmin, double tmax, RayKind kind, SurfaceHit& hit) const;
 
     // Every crossing with tmin < t < tmax of solids that cast shadows, in no particular
