@@ -36,6 +36,10 @@ AA_FULL = [("noaa", "-A", {}), ("a0.3r2", "+AM1 +A0.3 +R2", {}), ("a0.3r3", "+AM
            ("a0.1r3", "+AM1 +A0.1 +R3", {}), ("a0.03r4", "+AM1 +A0.03 +R4", {}),
            ("am2a0.1r2", "+AM2 +A0.1 +R2", {})]
 AA_QUICK = [("noaa", "-A", {}), ("a0.3r3", "+AM1 +A0.3 +R3", {}), ("a0.1r3", "+AM1 +A0.1 +R3", {})]
+# povtrace's own adaptive mode (+AM3, not in POV-Ray: run for povtrace only), added to every
+# anti-aliasing sweep; the "+AM3 vs +AM1/+AM2" table compares it with povtrace's other modes
+AM3 = [("am3a0.3r3", "+AM3 +A0.3 +R3", {}), ("am3a0.15r3", "+AM3 +A0.15 +R3", {}),
+       ("am3a0.07r3", "+AM3 +A0.07 +R3", {})]
 # examples/ and sample scenes get three settings (cheap, standard, fine) to keep the full run
 # near an hour on 2 cores; the bench/ scenes get the whole sweep
 AA_SHORT = [("noaa", "-A", {}), ("a0.3r3", "+AM1 +A0.3 +R3", {}), ("a0.03r4", "+AM1 +A0.03 +R4", {})]
@@ -45,7 +49,11 @@ PREFERRED_SAMPLES = ("advanced/infinitybox.pov", "advanced/sombrero.pov", "inter
                      "interior/atten1.pov", "lights/arealit1.pov", "lights/arealit2.pov", "lights/soft.pov",
                      "objects/polygon.pov")
 STD = "a0.3r3"
-REF_AA = "+AM1 +A0.0 +R5"
+REF_AA = "+AM1 +A0.0 +R5"  # --ref-aa replaces it (e.g. "+AM1 +A0.0 +R9 +J": closer to converged)
+
+
+def povtrace_only(opts):
+    return "+AM3" in opts.split()
 
 
 def area_sweep(quick):
@@ -66,14 +74,14 @@ def blur_sweep(quick):
 
 
 class Scene:
-    def __init__(self, name, path, group, sweep, std, ref=(REF_AA, {})):
+    def __init__(self, name, path, group, sweep, std, ref=None):
         self.name, self.path, self.group = name, path, group
-        self.sweep, self.std, self.ref = sweep, std, ref
+        self.sweep, self.std, self.ref = sweep, std, ref or (REF_AA, {})
 
 
 def scene_list(args):
-    aa = AA_QUICK if args.quick else AA_FULL
-    short = AA_QUICK if args.quick else AA_SHORT
+    aa = (AA_QUICK if args.quick else AA_FULL) + AM3
+    short = (AA_QUICK if args.quick else AA_SHORT) + AM3
     scenes = []
     ex = sorted(f[:-4] for f in os.listdir(os.path.join(ROOT, "examples")) if f.endswith(".pov"))
     if args.quick:
@@ -251,6 +259,7 @@ def fmt(x, d=3):
 # ---------------------------------------------------------------- main
 
 def main():
+    global REF_AA
     ap = argparse.ArgumentParser()
     ap.add_argument("--povtrace", default="")
     ap.add_argument("--povray", default=shutil.which("povray") or "povray")
@@ -263,11 +272,15 @@ def main():
     ap.add_argument("--growth-only", action="store_true",
                     help="only the growth and throughput runs, added to an existing results.csv")
     ap.add_argument("--timeout", type=float, default=600)
+    ap.add_argument("--ref-aa", default="", help="anti-aliasing options of the POV-Ray references "
+                    "(default %s)" % REF_AA)
     ap.add_argument("--out", default=os.path.join(HERE, "results"))
     ap.add_argument("--work", default=os.path.join(HERE, "work"))
     ap.add_argument("--report-only", action="store_true",
                     help="rewrite results.md and the plots from an existing results.csv")
     args = ap.parse_args()
+    if args.ref_aa:
+        REF_AA = args.ref_aa
     if args.report_only:
         report_only(args)
         return
@@ -303,6 +316,8 @@ def main():
             print("  reference %.1f s" % r["wall_s"], flush=True)
         for label, opts, decl in sc.sweep:
             for rn in ("povray", "povtrace"):
+                if rn == "povray" and povtrace_only(opts):
+                    continue
                 out = os.path.join(imgdir, "%s__%s__%s.png" % (safe, rn, label))
                 r = timed(rn, bins, sc, out, w, h, opts, decl, runs, args.timeout)
                 e = image_error(tool, out, ref) if r["status"] == "ok" else (float("nan"),) * 3
@@ -442,6 +457,24 @@ def equal_error_table(rows, scenes):
     return table
 
 
+def am3_table(rows, scenes):
+    """povtrace's +AM3 points against the front of its +AM1/+AM2 settings."""
+    table = []
+    for sc in scenes:
+        pt = [r for r in rows if r["scene"] == sc.name and r["group"] == sc.group and
+              r["renderer"] == "povtrace" and r.get("status") == "ok"]
+        mine = [r for r in pt if povtrace_only(r["options"])]
+        other = [r for r in pt if not povtrace_only(r["options"]) and ("+AM1" in r["options"] or "+AM2" in r["options"])]
+        if not mine or not other:
+            continue
+        front = [(r["wall_s"], r["rmse"]) for r in other]
+        for r in sorted(mine, key=lambda r: r["wall_s"]):
+            t, how = time_at_error(front, r["rmse"])
+            table.append(dict(scene=sc.name, setting=r["setting"], wall=r["wall_s"], rmse=r["rmse"], other=t,
+                              ratio=r["wall_s"] / t if t == t and t > 0 else float("nan"), how=how))
+    return table
+
+
 def extra_from_rows(rows):
     """The growth and throughput runs, regrouped from the result rows."""
     ok = [r for r in rows if r.get("group") in ("growth-count", "growth-size", "throughput")]
@@ -496,6 +529,20 @@ def write_md(args, rows, scenes, extra, runs, w, h):
                      statistics.median(ratios), len(ratios),
                      statistics.median([t["render_ratio"] for t in tab if t["render_ratio"] == t["render_ratio"]] or [0]),
                      sum(1 for t in tab if t["how"] == "not reached"), sum(1 for t in tab if t["below"]), len(tab)))
+    am3 = am3_table(rows, scenes)
+    if am3:
+        L.append("## povtrace +AM3 against its +AM1/+AM2 at equal error\n")
+        L.append("For each +AM3 setting: the wall time povtrace's +AM1/+AM2 front (all its other "
+                 "anti-aliased settings) needs for the same RMSE, interpolated log-log. ratio < 1: +AM3 "
+                 "is faster at that error; `not reached` = +AM1/+AM2 never get that low (time of their "
+                 "most accurate setting).\n")
+        L.append("| scene | +AM3 setting | +AM3 s | RMSE | +AM1/+AM2 s at equal RMSE | ratio | how |")
+        L.append("|---|---|---|---|---|---|---|")
+        for t in am3:
+            L.append("| %s | %s | %s | %s | %s | **%s** | %s |" % (
+                t["scene"], t["setting"], fmt(t["wall"], 2), fmt(t["rmse"], 5), fmt(t["other"], 2),
+                fmt(t["ratio"], 2), t["how"]))
+        L.append("")
     L.append("Plot: `error_vs_time.png` (RMSE vs wall time, log-log, one panel per scene).\n")
     if extra:
         L.append("## Ray throughput (640x480, -A; Mrays/s per core)\n")

@@ -221,11 +221,11 @@ private:
     // channels), shrunk towards a prior spread of half the neighbour contrast (4 pseudo-
     // samples: a few samples that all miss an edge do not stop it), and taken to fall as
     // n^-3/4 (stratified sampling of an edge; plain random samples would give n^-1/2).
-    // Refinement stops when that estimate is below threshold / 8. Pixels are refined from
+    // Refinement stops when that estimate is below threshold / 4. Pixels are refined from
     // pass-1 values only, so the image does not depend on threads or tiles; +J rotates the
     // point set by a per-pixel amount (hash of the pixel).
     static constexpr double kM3CandidateDivisor = 2.0;
-    static constexpr double kM3ErrorDivisor = 8.0;
+    static constexpr double kM3ErrorDivisor = 4.0;
     static constexpr double kM3PriorSamples = 4.0;
     static constexpr double kM3ErrorExponent = 0.75;
 

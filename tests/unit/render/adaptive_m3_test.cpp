@@ -77,5 +77,5 @@ TEST_CASE("+AM3: +R bounds the samples; a larger budget lowers the error") {
     const double e1 = std::abs(r1.image.color[4].r - 0.3);
     const double e5 = std::abs(r5.image.color[4].r - 0.3);
     CHECK(e5 < e1);
-    CHECK(e5 < 0.01);
+    CHECK(e5 < 0.02);
 }
