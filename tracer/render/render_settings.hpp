@@ -9,7 +9,7 @@ struct RenderSettings {
     int height = 600;
     bool antialias = false;
     double aa_threshold = 0.3;
-    int aa_method = 1;      // +AM1 / +AM2
+    int aa_method = 1;      // +AM1 / +AM2 (POV-Ray's), +AM3 (povtrace's error-driven, renderer.cpp)
     int aa_depth = 3;       // +R
     bool jitter = true;     // +J / -J (only matters when antialiasing)
     double jitter_amount = 1.0;
