@@ -1,5 +1,8 @@
 // Runs the PEGTL lexical grammar over a file and collects tokens.
+#include <sys/mman.h>
+
 #include <charconv>
+#include <cstdint>
 #include <cstdlib>
 #include <fstream>
 
@@ -149,6 +152,13 @@ struct action<grammar::punctuation> {
 
 }  // namespace
 
+void advise_huge_pages(const void* p, std::size_t bytes) {
+    constexpr std::uintptr_t kHuge = std::uintptr_t(2) << 20;
+    const auto b = reinterpret_cast<std::uintptr_t>(p);
+    const std::uintptr_t first = (b + kHuge - 1) & ~(kHuge - 1), last = (b + bytes) & ~(kHuge - 1);
+    if (last > first) (void)madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
+}
+
 bool read_text_file(const std::string& path, std::string& out) {
     std::ifstream in(path, std::ios::binary);
     if (!in) return false;
@@ -201,6 +211,7 @@ std::shared_ptr<SourceFile> tokenize(std::string name, std::string dir, std::str
     // address space (untouched pages are never faulted in) and spares big files a
     // reallocation that copies every token (mesh2 data has one per ~2.8 characters).
     file->tokens.reserve(file->text.size() / 2 + 16);
+    advise_huge_pages(file->tokens.data(), file->tokens.capacity() * sizeof(RawToken));
     file->strings.emplace_back();
     file->line_starts.push_back(0);
     for (std::size_t i = 0; i < file->text.size(); ++i)

@@ -249,6 +249,7 @@ Scene Parser::run(std::shared_ptr<SourceFile> main_file) {
             else if (depth == 0 && r.kind == TokKind::Keyword && is_object_keyword(r.kw)) ++top;
         }
         scene_.objects.reserve(top);
+        advise_huge_pages(scene_.objects.data(), scene_.objects.capacity() * sizeof(Object));
     }
     Source s;
     s.file = main_file.get();

@@ -68,6 +68,11 @@ struct SourceFile {
 // several times); false if it cannot be opened or read.
 bool read_text_file(const std::string& path, std::string& out);
 
+// Asks the kernel to back [p, p + bytes) with transparent huge pages where it can (a hint;
+// no effect where THP is off). Big arrays the parser fills once (tokens, objects) otherwise
+// take one page fault per 4 KB: 16 000 for the tokens of 10^5 spheres.
+void advise_huge_pages(const void* p, std::size_t bytes);
+
 // Tokenises `text`; throws SceneError with the location of a lexical error.
 std::shared_ptr<SourceFile> tokenize(std::string name, std::string dir, std::string text);
 
