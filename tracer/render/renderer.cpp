@@ -82,7 +82,7 @@ public:
 
 private:
     int w_, h_;
-    std::vector<T> c_;
+    std::vector<T, HugePageAllocator<T>> c_;
 };
 
 TraceColour operator+(const TraceColour& a, const TraceColour& b) {
@@ -234,8 +234,8 @@ private:
         const int max_samples = 1 << (2 * std::clamp(s_.aa_depth, 1, 5));
         const double tol = s_.aa_threshold / kM3ErrorDivisor;
         const double jit = s_.jitter ? std::clamp(s_.jitter_amount, 0.0, 1.0) : 0.0;
-        std::vector<TraceColour> centre(size_t(w) * h);
-        std::vector<AaMetric::Encoded> enc(centre.size());
+        std::vector<TraceColour, HugePageAllocator<TraceColour>> centre(size_t(w) * h);
+        std::vector<AaMetric::Encoded, HugePageAllocator<AaMetric::Encoded>> enc(centre.size());
         trace_region(0, 0, w, h, 0.0, 0.0, [&](int x, int y, const TraceColour& c) {
             centre[size_t(y) * w + x] = c;
             enc[size_t(y) * w + x] = metric_.encode(c);

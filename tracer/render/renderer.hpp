@@ -6,6 +6,7 @@
 
 #include "scene/color.hpp"
 #include "tracer/geometry/render_scene.hpp"
+#include "tracer/render/huge_pages.hpp"
 #include "tracer/render/render_settings.hpp"
 
 namespace pov::trace {
@@ -17,8 +18,8 @@ struct RayCounts {
 // Linear (working-space) pixels, row 0 at the top; alpha = 1 - transmit of what was seen.
 struct Image {
     int width = 0, height = 0;
-    std::vector<RGB> color;
-    std::vector<double> alpha;
+    std::vector<RGB, HugePageAllocator<RGB>> color;
+    std::vector<double, HugePageAllocator<double>> alpha;
 };
 
 struct RenderResult {
