@@ -56,7 +56,7 @@ void CsgTree::evaluate(int index, const Ray& ray, const RaySlab& slab, double wl
                 continue;
             }
             evaluate(c, ray, slab, wlo, whi, child);
-            if (n.kind == NodeKind::Union) combine_union(out, child);
+            if (n.kind == NodeKind::Union) combine_union(out, child, wlo, whi);
             else combine_merge(out, child);
         }
         break;

@@ -34,10 +34,12 @@ struct Leaf {
     void corner_infos(int part, const Vec3& op, SurfaceHit& hit) const;
 };
 
-// Operators. Semantics that differ from POV-Ray on purpose (documented simplifications):
-//  - A union nested inside another CSG contributes the union of its children's volumes, so
-//    surfaces of one child inside another child are dropped (POV-Ray keeps them as extra
-//    crossings). A top-level union is split into separate solids first, which keeps them.
+// Operators. A union nested inside another CSG keeps, as POV-Ray does, the surfaces of one
+// child that lie inside another child: its volume is the union of the children's, and those
+// surfaces are inner crossings (see Sheet in spans.hpp) that the enclosing operators keep or
+// drop by their inside rules; an inverse (or being subtracted) drops them, as POV-Ray's
+// inverse turns the union into an intersection. A top-level union is split into separate
+// solids first. Semantics that differ from POV-Ray on purpose (documented simplifications):
 //  - inverse complements the volume and flips every surface normal (POV-Ray's De Morgan
 //    morph gives the same volume); thin surfaces (sheets) are unchanged by inverse.
 //  - difference {A B C} = A * !B * !C.

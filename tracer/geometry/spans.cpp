@@ -30,6 +30,12 @@ void complement(Hits& h) {
     }
     if (prev < kInf) out.push_back(Span{prev, kInf, prev_b, Boundary{}});
     h.spans = std::move(out);
+    if (!h.sheets.empty()) {
+        SheetList kept;
+        for (const Sheet& sh : h.sheets)
+            if (!sh.inner) kept.push_back(sh);
+        h.sheets = std::move(kept);
+    }
 }
 
 namespace {
@@ -103,9 +109,35 @@ void sweep(const SpanList& a, const SpanList& b, bool intersect, bool hide_b, Sp
     }
 }
 
+// Where t lies relative to a span list: 2 strictly inside a span (farther than the
+// coincidence tolerance from its ends), 1 on an end (within the tolerance), 0 outside.
+int locate(const SpanList& s, double t) {
+    for (const Span& sp : s) {
+        if (coincident(t, sp.t0) || coincident(t, sp.t1)) return 1;
+        if (t < sp.t0) return 0;
+        if (t < sp.t1) return 2;
+    }
+    return 0;
+}
+
 void keep_sheets(SheetList& out, const SheetList& from, const SpanList& other, bool inside) {
-    for (const Sheet& s : from)
-        if (in_spans(other, s.t) == inside) out.push_back(s);
+    for (const Sheet& s : from) {
+        const bool keep = s.inner ? locate(other, s.t) == (inside ? 2 : 0) : in_spans(other, s.t) == inside;
+        if (keep) out.push_back(s);
+    }
+}
+
+// The ends of `from` strictly inside `other` (with lo <= t <= hi), as inner crossings, in order.
+void inner_ends(SheetList& out, const SpanList& from, const SpanList& other, double lo, double hi) {
+    if (from.empty() || other.empty()) return;
+    // Cheap common case: the operands do not overlap along the line at all.
+    if (from[from.size() - 1].t1 <= other[0].t0 || from[0].t0 >= other[other.size() - 1].t1) return;
+    for (const Span& sp : from) {
+        if (sp.b0.leaf && sp.t0 >= lo && sp.t0 <= hi && locate(other, sp.t0) == 2)
+            out.push_back(Sheet{sp.t0, sp.b0, true});
+        if (sp.b1.leaf && sp.t1 >= lo && sp.t1 <= hi && locate(other, sp.t1) == 2)
+            out.push_back(Sheet{sp.t1, sp.b1, true});
+    }
 }
 
 void merge_sorted(SheetList& a, const SheetList& b) {
@@ -137,7 +169,23 @@ void combine(Hits& a, const Hits& b, bool intersect, int sheet_rule) {
 
 }  // namespace
 
-void combine_union(Hits& a, const Hits& b) { combine(a, b, false, 0); }
+void combine_union(Hits& a, const Hits& b, double lo, double hi) {
+    SheetList ia, ib;
+    inner_ends(ia, a.spans, b.spans, lo, hi);
+    inner_ends(ib, b.spans, a.spans, lo, hi);
+    combine(a, b, false, 0);
+    if (ia.empty() && ib.empty()) return;
+    merge_sorted(ia, ib);
+    merge_sorted(a.sheets, ia);
+    // Two inner crossings at one surface position (coincident child faces, both inside a
+    // third child) are one surface: the first in order is kept.
+    SheetList out;
+    for (const Sheet& sh : a.sheets) {
+        if (sh.inner && !out.empty() && out.back().inner && coincident(out.back().t, sh.t)) continue;
+        out.push_back(sh);
+    }
+    a.sheets = std::move(out);
+}
 void combine_merge(Hits& a, const Hits& b) { combine(a, b, false, 1); }
 void combine_intersection(Hits& a, const Hits& b) { combine(a, b, true, 2); }
 

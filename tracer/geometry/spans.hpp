@@ -36,9 +36,18 @@ struct Span {
     Boundary b0, b1;
 };
 
+// A point crossing kept or dropped by the operators' inside rules. Either a thin surface, or
+// (inner = true) the boundary of one child of a nested union where it lies inside another
+// child: POV-Ray's union keeps every child's crossings, so these surfaces stay visible inside
+// the union's volume (b.flip still orients the normal out of that child, so the side the ray
+// meets is exact). Inner crossings follow the sheet rules, but strictly (one within the
+// coincidence tolerance of another operand's surface is dropped: that surface bounds the
+// result there), and a complement drops them (POV-Ray's inverse turns a union into an
+// intersection of the inverted children, which keeps no inner surfaces).
 struct Sheet {
     double t = 0.0;
     Boundary b;
+    bool inner = false;
 };
 
 using SpanList = SmallVec<Span, 4>;
@@ -64,17 +73,21 @@ bool spans_settled(const SpanList& s);
 // The coincidence tolerance at t (see above): 1e-9 * max(1, |t|).
 inline double coincidence_tolerance(double t) { return 1e-9 * std::max(1.0, std::abs(t)); }
 
-// Volume complement (ends keep their surfaces with the normal flipped); sheets unchanged.
+// Volume complement (ends keep their surfaces with the normal flipped); thin sheets
+// unchanged, inner crossings dropped.
 void complement(Hits& h);
 
 // a := a op b. Sheets follow POV-Ray's per-operator inside rules:
 //   union: all sheets kept; merge: a sheet is kept only outside the other operand's volume;
 //   intersection: only inside the other operand's volume.
-void combine_union(Hits& a, const Hits& b);
+// union also adds, as inner crossings, the span ends of each operand that lie strictly inside
+// the other operand's volume (only those with lo <= t <= hi, the window sheets are wanted in).
+void combine_union(Hits& a, const Hits& b, double lo = -kInf, double hi = kInf);
 void combine_merge(Hits& a, const Hits& b);
 void combine_intersection(Hits& a, const Hits& b);
 // clipped_by: the volume is cut by the clip volume, but the clip's own surfaces stay
-// invisible (the result is open); a's sheets survive only inside the clip volume.
+// invisible (the result is open); a's sheets survive only inside the clip volume (inner
+// crossings only strictly inside).
 void apply_clip(Hits& a, const Hits& clip);
 
 }  // namespace pov::trace
