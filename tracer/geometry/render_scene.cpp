@@ -150,6 +150,21 @@ static_assert(std::is_same_v<std::variant_alternative_t<0, Shape>, SphereShape> 
 // called with a default Candidate).
 enum class Want { All, Nearest, Any };
 
+// Passes the visible crossings of solid `si` in `h` with tmin < t < tmax to `f`: span ends
+// in increasing t (entries, then exits), then sheets. False if `f` stopped.
+template <class F>
+bool emit_crossings(const Hits& h, int si, double tmin, double tmax, F& f) {
+    for (const Span& sp : h.spans) {
+        if (sp.t0 >= tmax) break;
+        if (sp.b0.leaf && sp.t0 > tmin && !f(Candidate{sp.t0, sp.b0, si, true, false})) return false;
+        if (sp.b1.leaf && sp.t1 > tmin && sp.t1 < tmax && !f(Candidate{sp.t1, sp.b1, si, false, false}))
+            return false;
+    }
+    for (const Sheet& sh : h.sheets)
+        if (sh.b.leaf && sh.t > tmin && sh.t < tmax && !f(Candidate{sh.t, sh.b, si, true, true})) return false;
+    return true;
+}
+
 // The crossings of one solid with tmin < t < tmax, in increasing t, passed to `f`
 // (which returns false to stop).
 template <class F>
@@ -205,15 +220,7 @@ bool solid_crossings(const BuiltScene& bs, const SolidFast& fast, int si, const 
         thread_local Hits lh;
         lh.clear();
         shape_hits(l.shape, &l, o, d, tmin, tmax, lh);
-        for (const Span& sp : lh.spans) {
-            if (sp.t0 >= tmax) break;
-            if (sp.b0.leaf && sp.t0 > tmin && !f(Candidate{sp.t0, sp.b0, si, true, false})) return false;
-            if (sp.b1.leaf && sp.t1 > tmin && sp.t1 < tmax && !f(Candidate{sp.t1, sp.b1, si, false, false}))
-                return false;
-        }
-        for (const Sheet& sh : lh.sheets)
-            if (sh.b.leaf && sh.t > tmin && sh.t < tmax && !f(Candidate{sh.t, sh.b, si, true, true})) return false;
-        return true;
+        return emit_crossings(lh, si, tmin, tmax, f);
     }
     const Solid& s = bs.solids[std::size_t(si)];
     for (int b : s.bounds) {
@@ -227,15 +234,7 @@ bool solid_crossings(const BuiltScene& bs, const SolidFast& fast, int si, const 
     }
     Hits h;
     bs.tree.evaluate(s.node, ray, slab, tmin, tmax, h);
-    for (const Span& sp : h.spans) {
-        if (sp.t0 >= tmax) break;
-        if (sp.b0.leaf && sp.t0 > tmin && !f(Candidate{sp.t0, sp.b0, si, true, false})) return false;
-        if (sp.b1.leaf && sp.t1 > tmin && sp.t1 < tmax && !f(Candidate{sp.t1, sp.b1, si, false, false}))
-            return false;
-    }
-    for (const Sheet& sh : h.sheets)
-        if (sh.b.leaf && sh.t > tmin && sh.t < tmax && !f(Candidate{sh.t, sh.b, si, true, true})) return false;
-    return true;
+    return emit_crossings(h, si, tmin, tmax, f);
 }
 
 // Coincident crossings of two solids: a surface the ray enters (or a sheet) beats a surface
