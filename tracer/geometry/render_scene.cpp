@@ -28,6 +28,16 @@ struct RenderScene::Impl {
     std::vector<int> bvh_solid;  // bvh primitive -> solid index
     std::vector<int> unbounded;  // solids tested on every ray
     std::vector<SolidFast> fast; // per solid
+
+    // test(si) for the unbounded solids, then for the BVH's solids along the ray, until one
+    // returns false (then false).
+    template <class F>
+    bool each_solid_along(const RaySlab& slab, double tmin, double tmax, F&& test) const {
+        for (int si : unbounded)
+            if (!test(si)) return false;
+        double thi = tmax;
+        return bvh.traverse(slab, tmin, thi, [&](int prim) { return test(bvh_solid[std::size_t(prim)]); });
+    }
 };
 
 namespace {
@@ -275,6 +285,18 @@ void fill_hit(const BuiltScene& bs, const Ray& ray, const Candidate& c, SurfaceH
     hit.surface_only = c.sheet;
 }
 
+// Every crossing of solid `si` in (tmin, tmax) as a filled SurfaceHit, passed to `visit`
+// (which returns false to stop). False if stopped.
+template <class Visit>
+bool visit_filled_crossings(const BuiltScene& bs, const SolidFast& fast, int si, const Ray& ray,
+                            const RaySlab& slab, double tmin, double tmax, Visit& visit) {
+    return solid_crossings(bs, fast, si, ray, slab, tmin, tmax, Want::All, [&](const Candidate& c) {
+        SurfaceHit h;
+        fill_hit(bs, ray, c, h);
+        return visit(h);
+    });
+}
+
 }  // namespace
 
 bool RenderScene::closest_hit(const Ray& ray, double tmin, double tmax, RayKind kind, SurfaceHit& hit) const {
@@ -318,19 +340,11 @@ bool RenderScene::for_each_shadow_hit(const Ray& ray, double tmin, double tmax,
                                       FunctionRef<bool(const SurfaceHit&)> visit) const {
     const BuiltScene& bs = impl_->built;
     const RaySlab slab(ray.origin, ray.dir);
-    auto test = [&](int si) {
+    return impl_->each_solid_along(slab, tmin, tmax, [&](int si) {
         const Solid& s = bs.solids[std::size_t(si)];
         if (s.info->flags.no_shadow) return true;
-        return solid_crossings(bs, impl_->fast[std::size_t(si)], si, ray, slab, tmin, tmax, Want::All, [&](const Candidate& c) {
-            SurfaceHit h;
-            fill_hit(bs, ray, c, h);
-            return visit(h);
-        });
-    };
-    for (int si : impl_->unbounded)
-        if (!test(si)) return false;
-    double thi = tmax;
-    return impl_->bvh.traverse(slab, tmin, thi, [&](int prim) { return test(impl_->bvh_solid[std::size_t(prim)]); });
+        return visit_filled_crossings(bs, impl_->fast[std::size_t(si)], si, ray, slab, tmin, tmax, visit);
+    });
 }
 
 bool RenderScene::opaque_for_shadows(int solid_id) const {
@@ -356,7 +370,7 @@ bool RenderScene::shadow_hits(const Ray& ray, double tmin, double tmax, Function
         if (!s.finite || slab.enter(s.box, tmin, tmax) != kInf)
             if (!solid_crossings(bs, fast[std::size_t(cached)], cached, ray, slab, tmin, tmax, Want::Any, any)) return false;
     }
-    auto test = [&](int si) {
+    return impl_->each_solid_along(slab, tmin, tmax, [&](int si) {
         if (si == cached || !casts(si)) return true;
         const SolidFast& f = fast[std::size_t(si)];
         if (f.opaque) {
@@ -364,16 +378,8 @@ bool RenderScene::shadow_hits(const Ray& ray, double tmin, double tmax, Function
             if (last_blocker) *last_blocker = si;
             return false;
         }
-        return solid_crossings(bs, f, si, ray, slab, tmin, tmax, Want::All, [&](const Candidate& c) {
-            SurfaceHit h;
-            fill_hit(bs, ray, c, h);
-            return visit(h);
-        });
-    };
-    for (int si : impl_->unbounded)
-        if (!test(si)) return false;
-    double thi = tmax;
-    return impl_->bvh.traverse(slab, tmin, thi, [&](int prim) { return test(impl_->bvh_solid[std::size_t(prim)]); });
+        return visit_filled_crossings(bs, f, si, ray, slab, tmin, tmax, visit);
+    });
 }
 
 std::vector<RenderScene::Containing> RenderScene::containing(const Vec3& p) const {
