@@ -76,6 +76,17 @@ inline QuarticFigures quartic_family(const std::string& family, int polys, uint6
         double r[4];
         bool simple[4] = {true, true, true, true};
         auto mag = [&] { return (rng.uniform() < 0.5 ? -1.0 : 1.0) * rng.log_uniform(1e-6, 1e6); };
+        // r[2], r[3]: simple roots at least 10% apart from each other and from `a`
+        auto two_simple_roots_apart_from = [&](double a) {
+            for (;;) {
+                r[2] = mag();
+                r[3] = mag();
+                if (std::abs(r[2] - r[3]) > 0.1 * std::max(std::abs(r[2]), std::abs(r[3])) &&
+                    std::abs(r[2] - a) > 0.1 * std::max(std::abs(r[2]), std::abs(a)) &&
+                    std::abs(r[3] - a) > 0.1 * std::max(std::abs(r[3]), std::abs(a)))
+                    return;
+            }
+        };
         if (family == "separated") {
             for (;;) {
                 for (double& x : r) x = mag();
@@ -93,28 +104,14 @@ inline QuarticFigures quartic_family(const std::string& family, int polys, uint6
             const double a = mag();
             r[0] = r[1] = a;
             simple[0] = simple[1] = false;
-            for (;;) {
-                r[2] = mag();
-                r[3] = mag();
-                if (std::abs(r[2] - r[3]) > 0.1 * std::max(std::abs(r[2]), std::abs(r[3])) &&
-                    std::abs(r[2] - a) > 0.1 * std::max(std::abs(r[2]), std::abs(a)) &&
-                    std::abs(r[3] - a) > 0.1 * std::max(std::abs(r[3]), std::abs(a)))
-                    break;
-            }
+            two_simple_roots_apart_from(a);
         } else {  // cluster
             const double a = mag();
             const double gap = rng.log_uniform(1e-8, 1e-4);
             r[0] = a;
             r[1] = a * (1.0 + gap);
             simple[0] = simple[1] = false;  // ill-conditioned: reported against the known roots only
-            for (;;) {
-                r[2] = mag();
-                r[3] = mag();
-                if (std::abs(r[2] - r[3]) > 0.1 * std::max(std::abs(r[2]), std::abs(r[3])) &&
-                    std::abs(r[2] - a) > 0.1 * std::max(std::abs(r[2]), std::abs(a)) &&
-                    std::abs(r[3] - a) > 0.1 * std::max(std::abs(r[3]), std::abs(a)))
-                    break;
-            }
+            two_simple_roots_apart_from(a);
         }
         std::sort(r, r + 4);
         double c[5];
