@@ -36,6 +36,10 @@ struct ParseOptions {
     // The interpreter recurses once per nesting level and runs on a thread with this much
     // stack; 0 = on the calling thread, whose stack must then be as large (see DepthGuard).
     std::size_t parse_stack_bytes = std::size_t(512) << 20;
+    // Nesting also ends in "nesting too deep" once the interpreter's stack use passes this many
+    // bytes (0 = 3/4 of parse_stack_bytes, or no byte bound when that is 0). The fuzzer sets
+    // 48 MB: ASan stops tracking stacks that grow beyond 64 MB and then reports false positives.
+    std::size_t max_stack_bytes = 0;
 };
 
 // Throws pov::SceneError (file:line:column + source line) on any error.

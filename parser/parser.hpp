@@ -5,6 +5,7 @@
 //    are fetched, the way POV-Ray's language is defined;
 //  - expressions (expressions.cpp, functions.cpp): recursive descent over the tokens;
 //  - scene items (textures.cpp, objects.cpp, scene_items.cpp): blocks -> pov::Scene.
+#include <cstdint>
 #include <deque>
 #include <map>
 #include <memory>
@@ -200,6 +201,8 @@ private:
     const SourceFile* last_file_ = nullptr;
     int last_line_ = 0, last_column_ = 0;
     int depth_ = 0;     // nesting of expressions and blocks
+    std::uintptr_t stack_base_ = 0;    // frame address when run() started
+    std::size_t stack_budget_ = 0;     // 0 = no bound on stack bytes (see max_stack_bytes)
     std::uint64_t tokens_fetched_ = 0;  // for ParseOptions::max_tokens
     // While a directive reads its own arguments, lookahead must not run the next
     // directive or macro (it could be in a branch not taken, or read a name the
@@ -234,6 +237,17 @@ struct DepthGuard {
         if (++p.depth_ > kMaxDepth) {
             --p.depth_;
             p.error(where, "nesting too deep (more than " + std::to_string(kMaxDepth) + " levels)");
+        }
+        if (p.stack_budget_ != 0) {
+            const auto here = reinterpret_cast<std::uintptr_t>(__builtin_frame_address(0));
+            const std::uintptr_t used = here < p.stack_base_ ? p.stack_base_ - here : here - p.stack_base_;
+            if (used > p.stack_budget_) {
+                --p.depth_;
+                const bool mb = p.stack_budget_ >= (std::size_t(1) << 20);
+                p.error(where, "nesting too deep (the parser's stack use passed " +
+                                   std::to_string(mb ? p.stack_budget_ >> 20 : p.stack_budget_ >> 10) +
+                                   (mb ? " MB)" : " KB)"));
+            }
         }
     }
     ~DepthGuard() { --p.depth_; }

@@ -228,6 +228,8 @@ void Parser::parse_top_level() {
 }
 
 Scene Parser::run(std::shared_ptr<SourceFile> main_file) {
+    stack_base_ = reinterpret_cast<std::uintptr_t>(__builtin_frame_address(0));
+    stack_budget_ = options_.max_stack_bytes != 0 ? options_.max_stack_bytes : options_.parse_stack_bytes / 4 * 3;
     for (const auto& [name, value] : options_.declares) {
         auto v = std::make_shared<Value>();
         char* end = nullptr;

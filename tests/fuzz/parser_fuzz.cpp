@@ -50,6 +50,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     // let 0.5% of the inputs take 75% of the time (up to 1.5 s each under ASan).
     options.max_tokens = 20000;
     options.parse_stack_bytes = 0;
+    // Below ASan's 64 MB: beyond it ASan stops unpoisoning the stack and reports false positives.
+    options.max_stack_bytes = std::size_t(48) << 20;
     try {
         (void)pov::parse::load_scene_from_string(text, "fuzz.pov", options);
     } catch (const pov::SceneError&) {

@@ -145,6 +145,25 @@ TEST_CASE("deep nesting ends in an error, not a stack overflow", "[expressions][
     CHECK(parse_error(unions).find("nesting too deep") != std::string::npos);
 }
 
+TEST_CASE("a stack byte budget ends nesting before the level limit", "[expressions][errors]") {
+    // 900 levels are within the 1000-level limit, but not within 64 KB of stack.
+    const std::string deep = "#declare A = " + std::string(900, '(') + "1" + std::string(900, ')') + ";";
+    pov::parse::ParseOptions opt;
+    opt.message_sink = [](const std::string&) {};
+    opt.use_default_library = false;
+    opt.max_stack_bytes = 64 << 10;
+    std::string message;
+    try {
+        (void)pov::parse::load_scene_from_string(deep, "test.pov", opt);
+    } catch (const pov::SceneError& e) {
+        message = e.what();
+    }
+    CHECK(message.find("nesting too deep (the parser's stack use passed") != std::string::npos);
+    // The same input parses with the default budget (3/4 of the parse thread's stack).
+    opt.max_stack_bytes = 0;
+    CHECK_NOTHROW(pov::parse::load_scene_from_string(deep, "test.pov", opt));
+}
+
 TEST_CASE("random numbers follow POV-Ray 3.7's generator", "[expressions]") {
     // values printed by POV-Ray 3.7.0.10 for seed(123) and seed(0)
     CHECK(eval_float("rand(S)", "#declare S = seed(123);") == Approx(0.9047729822).epsilon(1e-9));
