@@ -1,5 +1,7 @@
 #include "tracer/cli/image_output.hpp"
 
+#include "tracer/render/huge_pages.hpp"
+
 #include <unistd.h>
 
 #include <dlfcn.h>
@@ -63,8 +65,10 @@ namespace {
 // Pixels ready for a file: interleaved, `channels` per pixel, row 0 at the top.
 struct EncodedPixels {
     int width = 0, height = 0, channels = 3;
-    std::vector<uint16_t> ints;  // integer formats (8- or 16-bit codes)
-    std::vector<float> floats;   // float formats (linear)
+    // 2 MiB pages and no zero fill (every element is written): at 1280x960 the 7 MB of codes
+    // in 4 KiB pages cost ~1800 page faults.
+    std::vector<uint16_t, trace::HugePageAllocator<uint16_t>> ints;  // integer formats (8- or 16-bit codes)
+    std::vector<float, trace::HugePageAllocator<float>> floats;      // float formats (linear)
 };
 
 using FilePtr = std::unique_ptr<FILE, int (*)(FILE*)>;
@@ -95,6 +99,9 @@ void write_png(const std::string& path, const EncodedPixels& px, int bits) {
                  px.channels == 4 ? PNG_COLOR_TYPE_RGB_ALPHA : PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
                  PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
     png_set_sRGB(png, info, PNG_sRGB_INTENT_PERCEPTUAL);
+    // One row filter (Sub) instead of libpng's per-row trial of all five: rendered images
+    // come out as small or smaller, and writing takes ~60 ms less at 1280x960.
+    png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
     png_write_info(png, info);
     for (int y = 0; y < px.height; ++y) {
         const uint16_t* src = px.ints.data() + size_t(y) * size_t(px.width) * size_t(px.channels);

@@ -8,6 +8,8 @@
 
 #include <cstddef>
 #include <new>
+#include <type_traits>
+#include <utility>
 
 namespace pov::trace {
 
@@ -35,6 +37,17 @@ struct HugePageAllocator {
         const std::size_t bytes = n * sizeof(T);
         if (bytes < kHuge) ::operator delete(p);
         else ::munmap(p, mapped_size(bytes));
+    }
+    // Elements are default-initialised, not value-initialised: resize(n) of a vector of
+    // doubles or glm vectors leaves them unwritten (mmap'd pages are zero already; the user
+    // writes every element), so the pages are touched once, by the writer, not by a memset.
+    template <class U>
+    void construct(U* p) noexcept(std::is_nothrow_default_constructible_v<U>) {
+        ::new (static_cast<void*>(p)) U;
+    }
+    template <class U, class... A>
+    void construct(U* p, A&&... args) {
+        ::new (static_cast<void*>(p)) U(std::forward<A>(args)...);
     }
     template <class U>
     bool operator==(const HugePageAllocator<U>&) const { return true; }

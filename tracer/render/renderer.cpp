@@ -150,19 +150,41 @@ private:
     }
 
     // +AM1: POV-Ray's NonAdaptiveSupersamplingM1, block by block.
+    // Pass 1 traces every centre, plus the row above and the column left of the image, straight
+    // into the image (transmit in the alpha slot until the block is done): no second whole-
+    // image buffer, whose first touch (page zeroing) cost more than tracing a simple scene.
+    // A block's frame (the row above it and the column left of it) must be the neighbours'
+    // pass-1 centres, but the neighbour may already have overwritten them with its result, so
+    // pass 1 also keeps a copy of every row and column that frames a block.
     void grid_m1(Image& img) {
         const int w = s_.width, h = s_.height, n = std::clamp(s_.aa_depth, 1, 9);
         const double js = jitter_scale(n);
-        FramedGrid<TraceColour> centres(w, h);
-        // Pass 1: every centre, plus the row above and the column left of the image.
-        trace_region(-1, -1, w, h, 0.0, 0.0, [&](int x, int y, const TraceColour& c) {
-            if (x >= 0 || y >= 0) centres.at(x, y) = c;
-        });
         const int bs = std::max(1, s_.aa_block_size);
+        const int block_rows = (h + bs - 1) / bs, block_cols = (w + bs - 1) / bs;
+        // frame_row[r]: image row r*bs - 1 at x = -1 .. w-1; frame_col[c]: column c*bs - 1 at
+        // y = -1 .. h-1 (index + 1).
+        // y = -1 .. h-1 (index + 1). One buffer, so that it gets 2 MiB pages at 1280x960.
+        const size_t rows_size = size_t(block_rows) * size_t(w + 1);
+        std::vector<TraceColour, HugePageAllocator<TraceColour>> frames(rows_size + size_t(block_cols) * size_t(h + 1));
+        auto row_at = [&](int r, int x) -> TraceColour& { return frames[size_t(r) * size_t(w + 1) + size_t(x + 1)]; };
+        auto col_at = [&](int c, int y) -> TraceColour& {
+            return frames[rows_size + size_t(c) * size_t(h + 1) + size_t(y + 1)];
+        };
+        trace_region(-1, -1, w, h, 0.0, 0.0, [&](int x, int y, const TraceColour& c) {
+            if (x < 0 && y < 0) return;
+            if ((y + 1) % bs == 0 && y + 1 < h) row_at((y + 1) / bs, x) = c;
+            if ((x + 1) % bs == 0 && x + 1 < w) col_at((x + 1) / bs, y) = c;
+            if (x >= 0 && y >= 0) {
+                const size_t i = size_t(y) * size_t(w) + size_t(x);
+                img.color[i] = c.rgb;
+                img.alpha[i] = c.transmit;
+            }
+        });
         const std::vector<Tile> blocks = make_tiles(0, 0, w, h, bs);
         tbb::parallel_for(size_t(0), blocks.size(), [&](size_t bi) {
             const Tile& b = blocks[bi];
             const int bw = b.x1 - b.x0, bh = b.y1 - b.y0;
+            const int br = b.y0 / bs, bc = b.x0 / bs;
             FramedGrid<TraceColour> px(bw, bh);
             // Each colour in the metric's space, encoded once and again after supersampling.
             FramedGrid<AaMetric::Encoded> enc(bw, bh);
@@ -170,8 +192,14 @@ private:
             for (int y = -1; y < bh; ++y)
                 for (int x = -1; x < bw; ++x) {
                     if (x < 0 && y < 0) continue;
-                    px.at(x, y) = centres.at(b.x0 + x, b.y0 + y);
-                    enc.at(x, y) = metric_.encode(px.at(x, y));
+                    TraceColour& c = px.at(x, y);
+                    if (y < 0) c = row_at(br, b.x0 + x);
+                    else if (x < 0) c = col_at(bc, b.y0 + y);
+                    else {
+                        const size_t i = size_t(b.y0 + y) * size_t(w) + size_t(b.x0 + x);
+                        c = TraceColour{img.color[i], img.alpha[i]};
+                    }
+                    enc.at(x, y) = metric_.encode(c);
                     // The frame cannot be supersampled from this block: claim it was.
                     flag.at(x, y) = (x < 0 || y < 0) ? 1 : 0;
                 }
@@ -434,8 +462,9 @@ RenderResult render(const RenderScene& scene, const RenderSettings& settings) {
     Image& img = result.image;
     img.width = settings.width;
     img.height = settings.height;
-    img.color.assign(size_t(img.width) * img.height, RGB(0.0));
-    img.alpha.assign(img.color.size(), 1.0);
+    // Not zero-filled: every mode writes every pixel, and the pages come zeroed from the kernel.
+    img.color.resize(size_t(img.width) * img.height);
+    img.alpha.resize(img.color.size());
 
     ImageRenderer r(integ, settings, metric);
     tbb::task_arena arena(result.threads);
