@@ -2,6 +2,9 @@
 
 #include "tracer/render/huge_pages.hpp"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include <unistd.h>
 
 #include <dlfcn.h>
@@ -238,8 +241,24 @@ public:
             threshold_[k] = hi;
             lo_bound = lo;
         }
+        // start_[i]: the code of i / kSteps (the number of thresholds <= it).
+        for (int i = 0; i <= kSteps; ++i) start_[i] = search(double(i) / kSteps);
     }
     uint16_t operator()(double v) const {
+        if (v >= 0.0 && v < 1.0) {
+            // i / kSteps <= v exactly (scaling by a power of two is exact), and codes do not
+            // decrease, so the code is start_[i] plus the few thresholds in between.
+            const int i = int(v * kSteps);
+            int k = start_[i];
+            while (k < 255 && threshold_[k] <= v) ++k;
+            return uint16_t(k);
+        }
+        return search(v);
+    }
+
+private:
+    static constexpr int kSteps = 1024;
+    uint16_t search(double v) const {
         if (!std::isfinite(v)) return code(v);
         // binary search: the number of thresholds <= v
         int lo = 0, hi = 255;
@@ -250,11 +269,10 @@ public:
         }
         return uint16_t(lo);
     }
-
-private:
     int code(double v) const { return encode_channel(v, gamma_, 255); }
     std::optional<double> gamma_;
     double threshold_[255] = {};
+    uint16_t start_[kSteps + 1] = {};
 };
 
 EncodedPixels encode(const trace::Image& image, std::optional<double> working_gamma, const OutputSpec& spec) {
@@ -274,7 +292,9 @@ EncodedPixels encode(const trace::Image& image, std::optional<double> working_ga
     auto int_code = [&](double v) {
         return code8 ? (*code8)(v) : encode_channel(v, working_gamma, max_code);
     };
-    for (size_t i = 0; i < n; ++i) {
+    // Rows in parallel: each pixel is independent (~35 ms on one core at 1280x960).
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 16384), [&](const tbb::blocked_range<size_t>& range) {
+    for (size_t i = range.begin(); i < range.end(); ++i) {
         // With alpha the renderer's colours are associated (premultiplied). POV-Ray 3.7 stores
         // integer files unassociated, encode(colour / alpha) (measured in its PNG bytes:
         // rgbt <0.5,0,0,0.5> at ambient 1 over the default background -> 188, 0, 0, 128);
@@ -295,6 +315,7 @@ EncodedPixels encode(const trace::Image& image, std::optional<double> working_ga
             else px.ints[base + 3] = static_cast<uint16_t>(std::floor(a * max_code + 0.5));
         }
     }
+    });
     return px;
 }
 
