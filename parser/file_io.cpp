@@ -235,6 +235,9 @@ void Parser::directive_write(const Token& t) {
             error(where, std::string("#write takes strings, floats and vectors, not ") + type_name(v));
         }
     }
+    // A directive met while reading the arguments may have closed the file (fuzzer finding:
+    // `#write (Out, "a", ⏎ #fclose Out`).
+    if (!f->out) error(id, "file '" + id.text + "' was closed while #write read its arguments");
     *f->out << text;
     if (!*f->out) error(id, "cannot write to \"" + f->path + "\"");
 }

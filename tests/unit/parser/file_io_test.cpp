@@ -171,6 +171,10 @@ TEST_CASE("file I/O errors", "[io][errors]") {
     // reading a file opened for writing
     CHECK(error_of("#fopen F \"" + d.file("w.txt") + "\" write #read (F, A)\n", o).find("opened for writing") !=
           std::string::npos);
+    // libFuzzer finding: a directive met while #write reads its arguments closes the file
+    // (this wrote through a null stream).
+    CHECK(error_of("#fopen Out \"" + d.file("c.txt") + "\" write\n#write (Out, \"a\",\n#fclose Out\n\"b\")\n", o)
+              .find("io.pov:2:9: error: file 'Out' was closed while #write read its arguments") != std::string::npos);
 }
 
 TEST_CASE("load_scene lets a scene write into its own folder", "[io]") {
