@@ -101,12 +101,13 @@ void CsgTree::evaluate(int index, const Ray& ray, const RaySlab& slab, double wl
             evaluate(c, ray, slab, wlo, whi, child);
             if (n.kind == NodeKind::Difference) {
                 if (child.spans.empty() && child.sheets.empty()) continue;
-                complement(child);
+                combine_difference(out, child);
             } else if (child.spans.empty() && child.sheets.empty()) {
                 out.clear();
                 break;
+            } else {
+                combine_intersection(out, child);
             }
-            combine_intersection(out, child);
             if (out.spans.empty() && out.sheets.empty()) break;
         }
         break;

@@ -40,24 +40,79 @@ void complement(Hits& h) {
 
 namespace {
 
-// Walks the ends of a span list in order: even index = entry, odd = exit.
-struct EndStream {
-    const SpanList& s;
-    std::size_t k = 0;
-    bool done() const { return k >= 2 * s.size(); }
-    double t() const { return (k & 1) ? s[k >> 1].t1 : s[k >> 1].t0; }
-    bool exit() const { return (k & 1) != 0; }
-    const Boundary& b() const { return (k & 1) ? s[k >> 1].b1 : s[k >> 1].b0; }
-};
-
 // Span ends closer than this (relative to |t|, at least 1) are one surface position: faces
 // that coincide in the scene but went through different transforms differ by a few ulps.
 constexpr double kCoincide = 1e-9;
 
-bool coincident(double a, double b) {
-    if (std::isinf(a) || std::isinf(b)) return a == b;
-    return std::abs(b - a) <= kCoincide * std::max({1.0, std::abs(a), std::abs(b)});
+// Equal ends (this also matches an infinity with itself), or finite ends within
+// kCoincide * max(1, |a|, |b|); an infinite end never coincides with another value. The
+// same answers as an isinf guard plus std::max({...}) with fewer branches: the sweep
+// calls this for every pair of ends it compares.
+inline bool coincident(double a, double b) {
+    if (a == b) return true;
+    const double m = std::max(std::abs(a), std::abs(b));
+    return m < kInf && std::abs(b - a) <= kCoincide * std::max(1.0, m);
 }
+
+// Walks the ends of a span list in order: even index = entry, odd = exit.
+struct SpanEnds {
+    const Span* s;
+    std::size_t n2;
+    std::size_t k = 0;
+    explicit SpanEnds(const SpanList& l) : s(l.data()), n2(2 * l.size()) {}
+    bool done() const { return k >= n2; }
+    double t() const { return (k & 1) ? s[k >> 1].t1 : s[k >> 1].t0; }
+    bool exit() const { return (k & 1) != 0; }
+    Boundary b() const { return (k & 1) ? s[k >> 1].b1 : s[k >> 1].b0; }
+    void next() { ++k; }
+};
+
+Boundary flipped(Boundary b) {
+    b.flip = !b.flip;
+    return b;
+}
+
+// Walks the ends of complement(l) without building it: its spans are made one at a time
+// exactly as complement() makes them (the gap before l[i] only if l[i].t0 is above the
+// previous exit, the last gap only if the last exit is finite).
+struct ComplementEnds {
+    const Span* s;
+    std::size_t n;
+    std::size_t j = 0;  // the gap in use ends at s[j].t0 (j == n: at +inf)
+    bool at_exit = false, fin = false;
+    double lo = -kInf, hi = kInf;
+    Boundary blo, bhi;
+    explicit ComplementEnds(const SpanList& l) : s(l.data()), n(l.size()) { seek(0, -kInf, Boundary{}); }
+    // The first gap from s[i] on that starts at prev (with surface prev_b).
+    void seek(std::size_t i, double prev, Boundary prev_b) {
+        at_exit = false;
+        lo = prev;
+        blo = prev_b;
+        for (; i < n; ++i) {
+            if (s[i].t0 > lo) {
+                j = i;
+                hi = s[i].t0;
+                bhi = flipped(s[i].b0);
+                return;
+            }
+            lo = s[i].t1;
+            blo = flipped(s[i].b1);
+        }
+        j = n;
+        fin = !(lo < kInf);
+        hi = kInf;
+        bhi = Boundary{};
+    }
+    bool done() const { return fin; }
+    double t() const { return at_exit ? hi : lo; }
+    bool exit() const { return at_exit; }
+    Boundary b() const { return at_exit ? bhi : blo; }
+    void next() {
+        if (!at_exit) at_exit = true;
+        else if (j < n) seek(j + 1, s[j].t1, flipped(s[j].b1));
+        else fin = true;
+    }
+};
 
 }  // namespace
 
@@ -72,9 +127,9 @@ bool spans_settled(const SpanList& s) {
 namespace {
 
 // The sweep behind every binary operator; see the coincidence rule in spans.hpp.
-void sweep(const SpanList& a, const SpanList& b, bool intersect, bool hide_b, SpanList& out) {
+template <class EA, class EB>
+void sweep(EA ea, EB eb, bool intersect, bool hide_b, SpanList& out) {
     out.clear();
-    EndStream ea{a}, eb{b};
     bool in_a = false, in_b = false, in_r = false;
     Span cur;
     while (!ea.done() || !eb.done()) {
@@ -84,12 +139,20 @@ void sweep(const SpanList& a, const SpanList& b, bool intersect, bool hide_b, Sp
         else if (!coincident(ea.t(), eb.t())) take_a = ea.t() < eb.t();
         else if (ea.exit() != eb.exit()) take_a = !ea.exit();  // entries first
         else take_a = true;
-        EndStream& e = take_a ? ea : eb;
-        const double t = e.t();
-        Boundary bd = e.b();
-        if (!take_a && hide_b) bd.leaf = nullptr;
-        (take_a ? in_a : in_b) = !e.exit();
-        ++e.k;
+        double t;
+        Boundary bd;
+        if (take_a) {
+            t = ea.t();
+            bd = ea.b();
+            in_a = !ea.exit();
+            ea.next();
+        } else {
+            t = eb.t();
+            bd = eb.b();
+            if (hide_b) bd.leaf = nullptr;
+            in_b = !eb.exit();
+            eb.next();
+        }
         const bool r = intersect ? (in_a && in_b) : (in_a || in_b);
         if (r == in_r) continue;
         in_r = r;
@@ -107,6 +170,112 @@ void sweep(const SpanList& a, const SpanList& b, bool intersect, bool hide_b, Sp
             out.push_back(cur);
         }
     }
+}
+
+// One span per operand, the overwhelmingly common case: the sweep's four ends in closed
+// form. Every decision below is the one the sweep loop makes at that step (the same
+// coincident() and < tests in the same order), so the result is identical bit for bit.
+// a_first(x, x_exit, y, y_exit): whether the loop processes end x of `a` before end y of `b`.
+inline bool a_first(double x, bool x_exit, double y, bool y_exit) {
+    if (!coincident(x, y)) return x < y;
+    if (x_exit != y_exit) return !x_exit;  // entries first
+    return true;
+}
+
+void push_span(SpanList& out, double t0, const Boundary& b0, double t1, const Boundary& b1) {
+    if (!coincident(t0, t1)) out.push_back(Span{t0, t1, b0, b1});
+}
+
+void sweep11(const Span& a, const Span& b, bool intersect, bool hide_b, SpanList& out) {
+    out.clear();
+    Boundary B0 = b.b0, B1 = b.b1;
+    if (hide_b) B0.leaf = B1.leaf = nullptr;
+    const bool a_enters_first = a_first(a.t0, false, b.t0, false);
+    if (intersect) {
+        // the result starts at the second entry, if that comes before the first exit, and
+        // ends at the first exit
+        if (a_enters_first) {
+            if (a_first(a.t1, true, b.t0, false)) return;
+            if (a_first(a.t1, true, b.t1, true)) push_span(out, b.t0, B0, a.t1, a.b1);
+            else push_span(out, b.t0, B0, b.t1, B1);
+        } else {
+            if (!a_first(a.t0, false, b.t1, true)) return;
+            if (a_first(a.t1, true, b.t1, true)) push_span(out, a.t0, a.b0, a.t1, a.b1);
+            else push_span(out, a.t0, a.b0, b.t1, B1);
+        }
+        return;
+    }
+    // union: two spans if the first exit comes before the second entry (they are then not
+    // coincident, so no fusing), else one span to the last exit
+    if (a_enters_first) {
+        if (a_first(a.t1, true, b.t0, false)) {
+            push_span(out, a.t0, a.b0, a.t1, a.b1);
+            push_span(out, b.t0, B0, b.t1, B1);
+        } else if (a_first(a.t1, true, b.t1, true)) {
+            push_span(out, a.t0, a.b0, b.t1, B1);
+        } else {
+            push_span(out, a.t0, a.b0, a.t1, a.b1);
+        }
+    } else {
+        if (!a_first(a.t0, false, b.t1, true)) {
+            push_span(out, b.t0, B0, b.t1, B1);
+            push_span(out, a.t0, a.b0, a.t1, a.b1);
+        } else if (a_first(a.t1, true, b.t1, true)) {
+            push_span(out, b.t0, B0, b.t1, B1);
+        } else {
+            push_span(out, b.t0, B0, a.t1, a.b1);
+        }
+    }
+}
+
+// a - b for one span each, as the sweep of a against complement(b) = [-inf, b.t0] and
+// [b.t1, +inf] (b.t0 > -inf and b.t1 < +inf; the other cases leave at most one gap).
+void difference11(const Span& a, const Span& b, SpanList& out) {
+    out.clear();
+    const Boundary C0 = flipped(b.b0), C1 = flipped(b.b1);  // the gaps' inner ends
+    // Both inside, current span from (s, S), heads a.t1 and the first gap's exit b.t0.
+    auto inside_first_gap = [&](double s, const Boundary& S) {
+        if (a_first(a.t1, true, b.t0, true)) {
+            push_span(out, s, S, a.t1, a.b1);
+            return;
+        }
+        push_span(out, s, S, b.t0, C0);
+        if (a_first(a.t1, true, b.t1, false)) return;
+        double c0 = b.t1;
+        Boundary cb = C1;
+        if (!out.empty() && coincident(out.back().t1, b.t1)) {  // a gap of rounding size
+            c0 = out.back().t0;
+            cb = out.back().b0;
+            out.clear();
+        }
+        if (a_first(a.t1, true, kInf, true)) push_span(out, c0, cb, a.t1, a.b1);
+        else push_span(out, c0, cb, kInf, Boundary{});
+    };
+    if (a_first(a.t0, false, -kInf, false)) {
+        // a starts at -inf: the gap's entry at -inf then starts the result, with no surface
+        inside_first_gap(-kInf, Boundary{});
+        return;
+    }
+    if (a_first(a.t0, false, b.t0, true)) {
+        inside_first_gap(a.t0, a.b0);
+        return;
+    }
+    if (a_first(a.t0, false, b.t1, false)) {
+        // a enters inside b: the result starts where it leaves b
+        if (a_first(a.t1, true, b.t1, false)) return;
+        if (a_first(a.t1, true, kInf, true)) push_span(out, b.t1, C1, a.t1, a.b1);
+        else push_span(out, b.t1, C1, kInf, Boundary{});
+        return;
+    }
+    // a enters after b: in the second gap
+    if (!a_first(a.t0, false, kInf, true)) return;
+    if (a_first(a.t1, true, kInf, true)) push_span(out, a.t0, a.b0, a.t1, a.b1);
+    else push_span(out, a.t0, a.b0, kInf, Boundary{});
+}
+
+void sweep(const SpanList& a, const SpanList& b, bool intersect, bool hide_b, SpanList& out) {
+    if (a.size() == 1 && b.size() == 1) sweep11(a[0], b[0], intersect, hide_b, out);
+    else sweep(SpanEnds(a), SpanEnds(b), intersect, hide_b, out);
 }
 
 // Where t lies relative to a span list: 2 strictly inside a span (farther than the
@@ -187,6 +356,43 @@ void combine_union(Hits& a, const Hits& b, double lo, double hi) {
     a.sheets = std::move(out);
 }
 void combine_merge(Hits& a, const Hits& b) { combine(a, b, false, 1); }
+
+void combine_difference(Hits& a, const Hits& b) {
+    if (!a.sheets.empty()) {
+        // a's sheets are kept inside the complement's closed spans: build it
+        Hits c = b;
+        complement(c);
+        combine(a, c, true, 2);
+        return;
+    }
+    // As combine(a, complement(b), true, 2) with no sheets in a: b's plain sheets (the
+    // complement drops the inner ones) are kept inside a's volume.
+    if (!b.sheets.empty()) {
+        SheetList kept;
+        for (const Sheet& sh : b.sheets)
+            if (!sh.inner && in_spans(a.spans, sh.t)) kept.push_back(sh);
+        a.sheets = std::move(kept);
+    }
+    SpanList out;
+    if (a.spans.size() == 1 && b.spans.size() == 1) {
+        const Span& x = a.spans[0];
+        const Span& y = b.spans[0];
+        // complement(b) has a gap below y if y.t0 > -inf and one above it if y.t1 < inf
+        const bool below = y.t0 > -kInf, above = y.t1 < kInf;
+        if (below && above) difference11(x, y, out);
+        else if (below) sweep11(x, Span{-kInf, y.t0, Boundary{}, flipped(y.b0)}, true, false, out);
+        else if (above) sweep11(x, Span{y.t1, kInf, flipped(y.b1), Boundary{}}, true, false, out);
+    } else {
+        sweep(SpanEnds(a.spans), ComplementEnds(b.spans), true, false, out);
+    }
+    a.spans = std::move(out);
+}
+
+namespace detail {
+void sweep_general(const SpanList& a, const SpanList& b, bool intersect, bool hide_b, SpanList& out) {
+    sweep(SpanEnds(a), SpanEnds(b), intersect, hide_b, out);
+}
+}  // namespace detail
 void combine_intersection(Hits& a, const Hits& b) { combine(a, b, true, 2); }
 
 void apply_clip(Hits& a, const Hits& clip) {

@@ -85,9 +85,18 @@ void complement(Hits& h);
 void combine_union(Hits& a, const Hits& b, double lo = -kInf, double hi = kInf);
 void combine_merge(Hits& a, const Hits& b);
 void combine_intersection(Hits& a, const Hits& b);
+// a := a - b, i.e. a * complement(b) as complement() and combine_intersection() would
+// compute it (bit for bit), without building the complement.
+void combine_difference(Hits& a, const Hits& b);
 // clipped_by: the volume is cut by the clip volume, but the clip's own surfaces stay
 // invisible (the result is open); a's sheets survive only inside the clip volume (inner
 // crossings only strictly inside).
 void apply_clip(Hits& a, const Hits& clip);
+
+namespace detail {
+// The operators' span sweep without its closed forms for one span per operand (tests
+// check the closed forms against it). out must not alias a or b.
+void sweep_general(const SpanList& a, const SpanList& b, bool intersect, bool hide_b, SpanList& out);
+}  // namespace detail
 
 }  // namespace pov::trace
