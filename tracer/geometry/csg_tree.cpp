@@ -47,6 +47,10 @@ void CsgTree::evaluate(int index, const Ray& ray, const RaySlab& slab, double wl
     }
     case NodeKind::Union:
     case NodeKind::Merge: {
+        if (n.wide >= 0) {
+            evaluate_wide(n, ray, slab, wlo, whi, out);
+            break;
+        }
         Hits child;
         bool first = true;
         for (int c : n.children) {
@@ -56,6 +60,9 @@ void CsgTree::evaluate(int index, const Ray& ray, const RaySlab& slab, double wl
                 continue;
             }
             evaluate(c, ray, slab, wlo, whi, child);
+            // An empty operand leaves the spans as they are once the sweep would (no
+            // zero-length span, no rounding-size gap) and keeps every sheet.
+            if (child.spans.empty() && child.sheets.empty() && spans_settled(out.spans)) continue;
             if (n.kind == NodeKind::Union) combine_union(out, child, wlo, whi);
             else combine_merge(out, child);
         }
@@ -63,6 +70,10 @@ void CsgTree::evaluate(int index, const Ray& ray, const RaySlab& slab, double wl
     }
     case NodeKind::Intersection:
     case NodeKind::Difference: {
+        if (n.wide >= 0) {
+            evaluate_wide(n, ray, slab, wlo, whi, out);
+            break;
+        }
         // Early out: an empty first operand (or empty intersection operand) empties the node.
         Hits child;
         bool first = true;
@@ -122,6 +133,103 @@ void CsgTree::evaluate(int index, const Ray& ray, const RaySlab& slab, double wl
             apply_clip(out, clip);
         }
     }
+}
+
+// evaluate() of a wide union, merge or difference: the same operations in the same order as
+// the plain loop, but operands are taken from the node's BVH. An operand the BVH does not
+// offer has a box away from the line (union, merge) or from the spans so far (difference), so
+// the plain loop would combine the result with no spans of it; that leaves the result as it
+// is when it is settled (spans_settled), and then the operand is skipped. When it is not (a
+// rounding-thin span or gap the sweep would remove), the operands are taken one by one, as
+// in the plain loop, until it is settled again.
+void CsgTree::evaluate_wide(const Node& n, const Ray& ray, const RaySlab& slab, double wlo, double whi,
+                            Hits& out) const {
+    const WideNode& w = wide[std::size_t(n.wide)];
+    const bool diff = n.kind == NodeKind::Difference;
+    std::size_t k = 0;  // next position in n.children
+    if (diff) {
+        evaluate(n.children[0], ray, slab, wlo, whi, out);
+        if (out.spans.empty() && out.sheets.empty()) return;
+        k = 1;
+    } else {
+        out.clear();
+    }
+    // Window of the candidates: the whole line for a union; for a difference the extent of
+    // the minuend's crossings (later operands only shrink it), widened as the plain loop does.
+    double lo = -kInf, hi = kInf;
+    if (diff) {
+        lo = kInf;
+        hi = -kInf;
+        if (!out.spans.empty()) {
+            lo = out.spans[0].t0;
+            hi = out.spans[out.spans.size() - 1].t1;
+        }
+        if (!out.sheets.empty()) {
+            lo = std::min(lo, out.sheets[0].t);
+            hi = std::max(hi, out.sheets[out.sheets.size() - 1].t);
+        }
+        lo -= 2.0 * coincidence_tolerance(lo);
+        hi += 2.0 * coincidence_tolerance(hi);
+    }
+    thread_local std::vector<int> scratch;
+    std::vector<int> cand;
+    cand.swap(scratch);  // reuse the thread's buffer (evaluate_wide may nest)
+    cand.clear();
+    cand.insert(cand.end(), w.unbounded.begin(), w.unbounded.end());
+    double thi = hi;
+    w.bvh.traverse(slab, lo, thi, [&](int prim) {
+        cand.push_back(w.position[std::size_t(prim)]);
+        return true;
+    });
+    std::sort(cand.begin(), cand.end());
+    Hits child;
+    bool have_out = diff;  // a union's result starts with its first operand's hits
+    std::size_t ci = 0;
+    while (k < n.children.size()) {
+        if (spans_settled(out.spans)) {
+            while (ci < cand.size() && std::size_t(cand[ci]) < k) ++ci;
+            if (ci == cand.size()) break;
+            k = std::size_t(cand[ci]);
+        }
+        const int c = n.children[k];
+        ++k;
+        if (!have_out) {
+            have_out = true;
+            if (k == 1) {  // the first operand: its hits are the result so far
+                evaluate(c, ray, slab, wlo, whi, out);
+                continue;
+            }
+            // the operands before it were skipped: the plain loop's result is empty here
+        }
+        if (!diff) {
+            evaluate(c, ray, slab, wlo, whi, child);
+            if (n.kind == NodeKind::Union) combine_union(out, child, wlo, whi);
+            else combine_merge(out, child);
+            continue;
+        }
+        // The plain difference loop's step, unchanged.
+        const Node& cn = nodes[std::size_t(c)];
+        if (cn.finite && !cn.empty) {
+            double dlo = kInf, dhi = -kInf;
+            if (!out.spans.empty()) {
+                dlo = out.spans[0].t0;
+                dhi = out.spans[out.spans.size() - 1].t1;
+            }
+            if (!out.sheets.empty()) {
+                dlo = std::min(dlo, out.sheets[0].t);
+                dhi = std::max(dhi, out.sheets[out.sheets.size() - 1].t);
+            }
+            dlo -= 2.0 * coincidence_tolerance(dlo);
+            dhi += 2.0 * coincidence_tolerance(dhi);
+            if (slab.enter(cn.box, dlo, dhi) == kInf && spans_settled(out.spans)) continue;
+        }
+        evaluate(c, ray, slab, wlo, whi, child);
+        if (child.spans.empty() && child.sheets.empty()) continue;
+        complement(child);
+        combine_intersection(out, child);
+        if (out.spans.empty() && out.sheets.empty()) break;
+    }
+    cand.swap(scratch);
 }
 
 bool CsgTree::inside(int index, const Vec3& p) const {
@@ -206,6 +314,30 @@ void CsgTree::compute_bounds(int index) {
     }
     n.finite = !b.infinite();
     n.box = n.finite ? padded(b) : b;
+    build_wide(index);
+}
+
+void CsgTree::build_wide(int index) {
+    Node& n = nodes[std::size_t(index)];
+    n.wide = -1;
+    const bool diff = n.kind == NodeKind::Difference;
+    if (!(n.kind == NodeKind::Union || n.kind == NodeKind::Merge || diff)) return;
+    if (n.children.size() < kWideChildren) return;
+    WideNode w;
+    std::vector<AABB> boxes;
+    for (std::size_t k = diff ? 1 : 0; k < n.children.size(); ++k) {
+        const Node& c = nodes[std::size_t(n.children[k])];
+        if (c.empty) continue;  // no crossings: the plain loop combines nothing for it either
+        if (!c.finite) {
+            w.unbounded.push_back(int(k));
+            continue;
+        }
+        boxes.push_back(c.box);
+        w.position.push_back(int(k));
+    }
+    w.bvh.build(boxes, 2);
+    n.wide = int(wide.size());
+    wide.push_back(std::move(w));
 }
 
 AABB transform_box(const AABB& b, const Transform& t) {

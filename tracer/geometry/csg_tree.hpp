@@ -4,6 +4,7 @@
 #include <deque>
 #include <vector>
 
+#include "tracer/geometry/bvh.hpp"
 #include "tracer/geometry/ray.hpp"
 #include "tracer/geometry/shapes.hpp"
 
@@ -56,18 +57,34 @@ struct Node {
     AABB box = AABB::everything();  // world bounds of this node's crossings (padded)
     bool finite = false;
     bool empty = false;  // the bounds prove the node has no volume and no surface
+    int wide = -1;       // index into CsgTree::wide for unions, merges, differences of many children
+};
+
+// A BVH over the children of a wide union/merge (all children) or difference (the subtracted
+// ones), so that a ray meets only the children along it instead of testing every child's box
+// (a box minus 200 spheres: 200 box tests per ray before).
+struct WideNode {
+    Bvh bvh;                     // over the finite, non-empty operands
+    std::vector<int> position;   // bvh primitive -> position in Node::children
+    std::vector<int> unbounded;  // positions of infinite operands (always candidates)
 };
 
 class CsgTree {
 public:
     std::vector<Node> nodes;
     std::deque<Leaf> leaves;  // stable addresses: boundaries point at leaves
+    std::vector<WideNode> wide;
+    static constexpr std::size_t kWideChildren = 8;  // operands from which a node gets a WideNode
 
     // All spans/sheets of `node` along the whole line of `ray` (sheets restricted to [wlo, whi]).
     void evaluate(int node, const Ray& ray, const RaySlab& slab, double wlo, double whi, Hits& out) const;
     bool inside(int node, const Vec3& p) const;
     // World bounds, computed bottom-up with POV-Ray's rules (see csg_tree.cpp).
     void compute_bounds(int node);
+
+private:
+    void build_wide(int node);
+    void evaluate_wide(const Node& n, const Ray& ray, const RaySlab& slab, double wlo, double whi, Hits& out) const;
 };
 
 }  // namespace pov::trace
