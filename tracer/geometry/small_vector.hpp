@@ -78,11 +78,15 @@ private:
     // Invariant: heap_ is empty while the elements fit inline, else it holds all n_ of them.
     T* inline_data() { return std::launder(reinterpret_cast<T*>(raw_)); }
     const T* inline_data() const { return std::launder(reinterpret_cast<const T*>(raw_)); }
+    // The whole inline buffer: a copy of fixed size compiles to a few vector moves, where
+    // n_ * sizeof(T) bytes would be a call to memmove (it showed in CSG profiles). Bytes past
+    // n_ are indeterminate and stay unused.
+    void copy_inline(const SmallVec& o) { std::memcpy(raw_, o.raw_, sizeof raw_); }
     void copy_from(const SmallVec& o) {
         n_ = o.n_;
         if (o.heap_.empty()) {
             heap_.clear();
-            std::memcpy(raw_, o.raw_, n_ * sizeof(T));
+            copy_inline(o);
         } else {
             heap_ = o.heap_;
         }
@@ -91,7 +95,7 @@ private:
         n_ = o.n_;
         if (o.heap_.empty()) {
             heap_.clear();
-            std::memcpy(raw_, o.raw_, n_ * sizeof(T));
+            copy_inline(o);
         } else {
             heap_ = std::move(o.heap_);
             o.heap_.clear();

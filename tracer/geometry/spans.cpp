@@ -182,7 +182,7 @@ inline bool a_first(double x, bool x_exit, double y, bool y_exit) {
     return true;
 }
 
-void push_span(SpanList& out, double t0, const Boundary& b0, double t1, const Boundary& b1) {
+inline void push_span(SpanList& out, double t0, const Boundary& b0, double t1, const Boundary& b1) {
     if (!coincident(t0, t1)) out.push_back(Span{t0, t1, b0, b1});
 }
 
@@ -273,9 +273,16 @@ void difference11(const Span& a, const Span& b, SpanList& out) {
     else push_span(out, a.t0, a.b0, kInf, Boundary{});
 }
 
-void sweep(const SpanList& a, const SpanList& b, bool intersect, bool hide_b, SpanList& out) {
-    if (a.size() == 1 && b.size() == 1) sweep11(a[0], b[0], intersect, hide_b, out);
-    else sweep(SpanEnds(a), SpanEnds(b), intersect, hide_b, out);
+// a := a op b (spans only); one span each is written straight back into a.
+void sweep_into(SpanList& a, const SpanList& b, bool intersect, bool hide_b) {
+    if (a.size() == 1 && b.size() == 1) {
+        const Span x = a[0], y = b[0];  // copies: a is overwritten
+        sweep11(x, y, intersect, hide_b, a);
+        return;
+    }
+    SpanList out;
+    sweep(SpanEnds(a), SpanEnds(b), intersect, hide_b, out);
+    a = std::move(out);
 }
 
 // Where t lies relative to a span list: 2 strictly inside a span (farther than the
@@ -331,9 +338,7 @@ void combine(Hits& a, const Hits& b, bool intersect, int sheet_rule) {
     } else {
         merge_sorted(a.sheets, b.sheets);
     }
-    SpanList out;
-    sweep(a.spans, b.spans, intersect, false, out);
-    a.spans = std::move(out);
+    sweep_into(a.spans, b.spans, intersect, false);
 }
 
 }  // namespace
@@ -373,18 +378,18 @@ void combine_difference(Hits& a, const Hits& b) {
             if (!sh.inner && in_spans(a.spans, sh.t)) kept.push_back(sh);
         a.sheets = std::move(kept);
     }
-    SpanList out;
     if (a.spans.size() == 1 && b.spans.size() == 1) {
-        const Span& x = a.spans[0];
-        const Span& y = b.spans[0];
+        const Span x = a.spans[0], y = b.spans[0];  // copies: a.spans is overwritten
         // complement(b) has a gap below y if y.t0 > -inf and one above it if y.t1 < inf
         const bool below = y.t0 > -kInf, above = y.t1 < kInf;
-        if (below && above) difference11(x, y, out);
-        else if (below) sweep11(x, Span{-kInf, y.t0, Boundary{}, flipped(y.b0)}, true, false, out);
-        else if (above) sweep11(x, Span{y.t1, kInf, flipped(y.b1), Boundary{}}, true, false, out);
-    } else {
-        sweep(SpanEnds(a.spans), ComplementEnds(b.spans), true, false, out);
+        if (below && above) difference11(x, y, a.spans);
+        else if (below) sweep11(x, Span{-kInf, y.t0, Boundary{}, flipped(y.b0)}, true, false, a.spans);
+        else if (above) sweep11(x, Span{y.t1, kInf, flipped(y.b1), Boundary{}}, true, false, a.spans);
+        else a.spans.clear();
+        return;
     }
+    SpanList out;
+    sweep(SpanEnds(a.spans), ComplementEnds(b.spans), true, false, out);
     a.spans = std::move(out);
 }
 
@@ -401,9 +406,7 @@ void apply_clip(Hits& a, const Hits& clip) {
         keep_sheets(kept, a.sheets, clip.spans, true);
         a.sheets = std::move(kept);
     }
-    SpanList out;
-    sweep(a.spans, clip.spans, true, true, out);
-    a.spans = std::move(out);
+    sweep_into(a.spans, clip.spans, true, true);
 }
 
 }  // namespace pov::trace
