@@ -28,7 +28,11 @@ int Bvh::build_node(const std::vector<AABB>& boxes, const std::vector<Vec3>& cen
         box.extend(boxes[std::size_t(order_[std::size_t(i)])]);
         cbox.extend(centers[std::size_t(order_[std::size_t(i)])]);
     }
-    nodes_[std::size_t(me)].box = padded(box);
+    const AABB pb = padded(box);
+    for (int i = 0; i < 3; ++i) {
+        nodes_[std::size_t(me)].b[i] = pb.lo[i];
+        nodes_[std::size_t(me)].b[3 + i] = pb.hi[i];
+    }
     const int n = end - begin;
     auto make_leaf = [&] {
         nodes_[std::size_t(me)].index = begin;

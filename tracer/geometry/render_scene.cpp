@@ -20,6 +20,8 @@ struct SolidFast {
     // the shape's own, so CsgTree::evaluate and its box test (done by the BVH) are skipped.
     const Leaf* lone = nullptr;
     bool opaque = false;  // opaque for shadows (see RenderScene::shadow_hits)
+    bool casts = false;   // casts shadows: not empty, no no_shadow
+    BvhNode box;          // finite solids: the solid's box, for the shadow cache's test
 };
 
 struct RenderScene::Impl {
@@ -32,11 +34,11 @@ struct RenderScene::Impl {
     // test(si) for the unbounded solids, then for the BVH's solids along the ray, until one
     // returns false (then false).
     template <class F>
-    bool each_solid_along(const RaySlab& slab, double tmin, double tmax, F&& test) const {
+    bool each_solid_along(const RaySlab& ray, double tmin, double tmax, F&& test) const {
         for (int si : unbounded)
             if (!test(si)) return false;
         double thi = tmax;
-        return bvh.traverse(slab, tmin, thi, [&](int prim) { return test(bvh_solid[std::size_t(prim)]); });
+        return bvh.traverse(ray, tmin, thi, [&](int prim) { return test(bvh_solid[std::size_t(prim)]); });
     }
 };
 
@@ -102,6 +104,12 @@ RenderScene::RenderScene(const Scene& scene) : scene_(scene), impl_(std::make_un
         if (n.kind == NodeKind::Leaf && !n.inverse && n.clips.empty() && s.bounds.empty() && !n.empty)
             f.lone = n.leaf;
         f.opaque = node_opaque(tree, s.node);
+        f.casts = !s.empty && !s.info->flags.no_shadow;
+        if (s.finite)
+            for (int k = 0; k < 3; ++k) {
+                f.box.b[k] = s.box.lo[k];
+                f.box.b[3 + k] = s.box.hi[k];
+            }
         if (s.empty) continue;
         if (s.finite) {
             boxes.push_back(s.box);
@@ -175,44 +183,16 @@ bool emit_crossings(const Hits& h, int si, double tmin, double tmax, F& f) {
     return true;
 }
 
-// The crossings of one solid with tmin < t < tmax, in increasing t, passed to `f`
-// (which returns false to stop).
+// solid_crossings for every solid but the lone spheres, boxes and planes: kept out of line so
+// that the fast path below stays small enough to inline into the ray queries' loops (this
+// part's span lists made every call save and restore most registers). o, d: the ray in the
+// lone primitive's object space (unused for CSG).
 template <class F>
-bool solid_crossings(const BuiltScene& bs, const SolidFast& fast, int si, const Ray& ray, const RaySlab& slab,
-                     double tmin, double tmax, Want want, F&& f) {
+[[gnu::noinline]] bool general_crossings(const BuiltScene& bs, const SolidFast& fast, int si, const Ray& ray,
+                                         const RaySlab& slab, const Vec3& o, const Vec3& d, double tmin,
+                                         double tmax, Want want, F& f) {
     if (fast.lone != nullptr) {
-        // The shape's spans and sheets, read exactly as below (same order, same tests); the
-        // commonest shapes straight from their roots, without a span list.
         const Leaf& l = *fast.lone;
-        const Vec3 o = l.obj_point(ray.origin), d = l.obj_vector(ray.dir);
-        // One volume span [t0, t1]; a null boundary is an infinite end.
-        auto span = [&](double t0, const Leaf* l0, int p0, double t1, const Leaf* l1, int p1) {
-            if (t0 >= tmax) return true;
-            if (l0 && t0 > tmin && !f(Candidate{t0, Boundary{l0, p0, false}, si, true, false})) return false;
-            if (l1 && t1 > tmin && t1 < tmax && !f(Candidate{t1, Boundary{l1, p1, false}, si, false, false}))
-                return false;
-            return true;
-        };
-        switch (l.shape.index()) {
-        case 0: {  // SphereShape
-            double t0, t1;
-            if (!sphere_roots(*std::get_if<SphereShape>(&l.shape), o, d, t0, t1)) return true;
-            return span(t0, &l, 0, t1, &l, 0);
-        }
-        case 1: {  // BoxShape
-            double t0, t1;
-            int f0, f1;
-            if (!box_roots(*std::get_if<BoxShape>(&l.shape), o, d, t0, t1, f0, f1)) return true;
-            return span(t0, &l, f0, t1, &l, f1);
-        }
-        case 2: {  // PlaneShape
-            double t;
-            bool leaving, inside_parallel;
-            if (!plane_root(*std::get_if<PlaneShape>(&l.shape), o, d, t, leaving, inside_parallel)) return true;
-            return leaving ? span(-kInf, nullptr, 0, t, &l, 0) : span(t, &l, 0, kInf, nullptr, 0);
-        }
-        default: break;
-        }
         if (want != Want::All) {
             // Surface meshes: the mesh BVH shrinks to the nearest hit or stops at the first.
             const auto* ms = std::get_if<MeshShape>(&l.shape);
@@ -245,6 +225,46 @@ bool solid_crossings(const BuiltScene& bs, const SolidFast& fast, int si, const 
     Hits h;
     bs.tree.evaluate(s.node, ray, slab, tmin, tmax, h);
     return emit_crossings(h, si, tmin, tmax, f);
+}
+
+// The crossings of one solid with tmin < t < tmax, in increasing t, passed to `f`
+// (which returns false to stop).
+template <class F>
+inline bool solid_crossings(const BuiltScene& bs, const SolidFast& fast, int si, const Ray& ray,
+                            const RaySlab& slab, double tmin, double tmax, Want want, F&& f) {
+    if (fast.lone == nullptr) return general_crossings(bs, fast, si, ray, slab, ray.origin, ray.dir, tmin, tmax, want, f);
+    // The shape's spans and sheets, read exactly as shape_hits + emit_crossings would (same
+    // order, same tests); the commonest shapes straight from their roots, without a span list.
+    const Leaf& l = *fast.lone;
+    const Vec3 o = l.obj_point(ray.origin), d = l.obj_vector(ray.dir);
+    // One volume span [t0, t1]; a null boundary is an infinite end.
+    auto span = [&](double t0, const Leaf* l0, int p0, double t1, const Leaf* l1, int p1) {
+        if (t0 >= tmax) return true;
+        if (l0 && t0 > tmin && !f(Candidate{t0, Boundary{l0, p0, false}, si, true, false})) return false;
+        if (l1 && t1 > tmin && t1 < tmax && !f(Candidate{t1, Boundary{l1, p1, false}, si, false, false}))
+            return false;
+        return true;
+    };
+    switch (l.shape.index()) {
+    case 0: {  // SphereShape
+        double t0, t1;
+        if (!sphere_roots(*std::get_if<SphereShape>(&l.shape), o, d, t0, t1)) return true;
+        return span(t0, &l, 0, t1, &l, 0);
+    }
+    case 1: {  // BoxShape
+        double t0, t1;
+        int f0, f1;
+        if (!box_roots(*std::get_if<BoxShape>(&l.shape), o, d, t0, t1, f0, f1)) return true;
+        return span(t0, &l, f0, t1, &l, f1);
+    }
+    case 2: {  // PlaneShape
+        double t;
+        bool leaving, inside_parallel;
+        if (!plane_root(*std::get_if<PlaneShape>(&l.shape), o, d, t, leaving, inside_parallel)) return true;
+        return leaving ? span(-kInf, nullptr, 0, t, &l, 0) : span(t, &l, 0, kInf, nullptr, 0);
+    }
+    default: return general_crossings(bs, fast, si, ray, slab, o, d, tmin, tmax, want, f);
+    }
 }
 
 // Coincident crossings of two solids: a surface the ray enters (or a sheet) beats a surface
@@ -282,6 +302,39 @@ void fill_hit(const BuiltScene& bs, const Ray& ray, const Candidate& c, SurfaceH
     hit.solid_id = bs.solids[std::size_t(c.solid)].id;
     // A sheet has no inside; call it "entering" when the ray meets its front (normal) side.
     hit.entering = c.sheet ? glm::dot(ray.dir, g) < 0.0 : c.entering;
+    hit.surface_only = c.sheet;
+}
+
+// fill_hit's subset that shadow filtering reads (see RenderScene::shadow_hits): t, point,
+// the shading normal, info, solid_id, entering and surface_only, computed exactly as
+// fill_hit does; the geometric normal is the shading normal, no uv, no corner surfaces.
+void fill_shadow_hit(const BuiltScene& bs, const Ray& ray, const Candidate& c, SurfaceHit& hit) {
+    const Leaf& l = *c.b.leaf;
+    hit.t = c.t;
+    hit.point = ray.origin + c.t * ray.dir;
+    const Vec3 op = l.obj_point(hit.point);
+    Vec2 uv(0.0);
+    Vec3 n = l.normal3 * shape_normal(l.shape, op, c.b.part, uv);
+    const double nl = glm::length(n);
+    n = nl > 0.0 ? n / nl : Vec3(0.0, 1.0, 0.0);
+    if (c.b.flip) n = -n;
+    hit.normal = n;
+    hit.geometric_normal = n;
+    hit.info = l.info_for(c.b.part);
+    hit.solid_id = bs.solids[std::size_t(c.solid)].id;
+    if (c.sheet) {
+        // the geometric normal decides a sheet's side, as in fill_hit
+        Vec3 g = n;
+        if (std::holds_alternative<TriangleShape>(l.shape) || std::holds_alternative<MeshShape>(l.shape)) {
+            g = l.normal3 * shape_geometric_normal(l.shape, op, c.b.part);
+            const double gl = glm::length(g);
+            g = gl > 0.0 ? g / gl : (c.b.flip ? -n : n);
+            if (c.b.flip) g = -g;
+        }
+        hit.entering = glm::dot(ray.dir, g) < 0.0;
+    } else {
+        hit.entering = c.entering;
+    }
     hit.surface_only = c.sheet;
 }
 
@@ -355,30 +408,32 @@ bool RenderScene::shadow_hits(const Ray& ray, double tmin, double tmax, Function
                               int* last_blocker) const {
     const BuiltScene& bs = impl_->built;
     const RaySlab slab(ray.origin, ray.dir);
+    const BvhRay bray(slab);
     const auto& fast = impl_->fast;
-    auto casts = [&](int si) {
-        const Solid& s = bs.solids[std::size_t(si)];
-        return !s.empty && !s.info->flags.no_shadow;
-    };
     auto any = [](const Candidate&) { return false; };  // first crossing found: stop
     // The last blocker first: neighbouring shadow rays of one light mostly hit the same one.
     int cached = last_blocker ? *last_blocker : -1;
-    if (cached >= 0 && (std::size_t(cached) >= fast.size() || !fast[std::size_t(cached)].opaque || !casts(cached)))
+    if (cached >= 0 && (std::size_t(cached) >= fast.size() || !fast[std::size_t(cached)].opaque ||
+                        !fast[std::size_t(cached)].casts))
         cached = -1;
     if (cached >= 0) {
         const Solid& s = bs.solids[std::size_t(cached)];
-        if (!s.finite || slab.enter(s.box, tmin, tmax) != kInf)
+        if (!s.finite || bray.enter(fast[std::size_t(cached)].box, tmin, tmax) != kInf)
             if (!solid_crossings(bs, fast[std::size_t(cached)], cached, ray, slab, tmin, tmax, Want::Any, any)) return false;
     }
     return impl_->each_solid_along(slab, tmin, tmax, [&](int si) {
-        if (si == cached || !casts(si)) return true;
         const SolidFast& f = fast[std::size_t(si)];
+        if (si == cached || !f.casts) return true;
         if (f.opaque) {
             if (solid_crossings(bs, f, si, ray, slab, tmin, tmax, Want::Any, any)) return true;
             if (last_blocker) *last_blocker = si;
             return false;
         }
-        return visit_filled_crossings(bs, f, si, ray, slab, tmin, tmax, visit);
+        return solid_crossings(bs, f, si, ray, slab, tmin, tmax, Want::All, [&](const Candidate& c) {
+            SurfaceHit h;
+            fill_shadow_hit(bs, ray, c, h);
+            return visit(h);
+        });
     });
 }
 

@@ -36,6 +36,8 @@ public:
     // as an opaque solid that casts shadows crosses (tmin, tmax) - the light is blocked, no
     // SurfaceHit is made - or when `visit` returns false. Otherwise calls `visit` for every
     // crossing of the other shadow-casting solids (no particular order) and returns true.
+    // Those SurfaceHits carry what shadow filtering needs: t, point, normal, info,
+    // solid_id, entering, surface_only; geometric_normal is the normal, no uv or corners.
     // `last_blocker` (may be null; -1 = none) is a per-light, per-thread cache: the opaque
     // solid that blocked last time is tested first, and a new blocker is written back.
     bool shadow_hits(const Ray& ray, double tmin, double tmax, FunctionRef<bool(const SurfaceHit&)> visit,
