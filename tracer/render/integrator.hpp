@@ -34,7 +34,16 @@ struct PreparedLight {
     const Light* light = nullptr;
     Vec3 axis{0.0, 0.0, 1.0};  // normalize(point_at - location): spot axis, parallel direction
     double cos_radius = 0.0, cos_falloff = 0.0;
+    // Area lights without jitter or orient: the offset of every grid sample from the centre
+    // (index u * size2 + v), the same values area_shadow would compute for each point.
+    std::vector<Vec3> area_offsets;
 };
+
+// The offset from an area light's centre of grid sample (u, v) (POV-Ray's square grid, or
+// its disc mapping for circular lights); ctx's random stream jitters it (ctx may be null
+// without jitter).
+Vec3 area_offset(const AreaLight& al, int n1, int n2, const Vec3& axis1, const Vec3& axis2, int u, int v,
+                 TraceContext* ctx);
 
 class Integrator {
 public:

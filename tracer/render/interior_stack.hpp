@@ -32,11 +32,24 @@ inline uint64_t medium_key(int solid_id, const Interior* in) {
 
 class InteriorStack {
 public:
+    // No default member initializers: only the first size() entries are ever read, and
+    // stacks are copied for every shadow ray through glass and every refracted ray, so
+    // construction and copies touch just those (a full 24-entry copy was most of the cost).
     struct Entry {
-        uint64_t key = 0;
-        const Interior* interior = nullptr;
+        uint64_t key;
+        const Interior* interior;
     };
     static constexpr std::size_t kCapacity = 24;
+
+    InteriorStack() = default;
+    InteriorStack(const InteriorStack& o) : n_(o.n_) {
+        for (std::size_t i = 0; i < n_; ++i) e_[i] = o.e_[i];
+    }
+    InteriorStack& operator=(const InteriorStack& o) {
+        n_ = o.n_;
+        for (std::size_t i = 0; i < n_; ++i) e_[i] = o.e_[i];
+        return *this;
+    }
 
     std::size_t size() const { return n_; }
     bool empty() const { return n_ == 0; }

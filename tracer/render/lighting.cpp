@@ -19,7 +19,29 @@ bool is_black(const RGB& c) {
 
 }  // namespace
 
-void Integrator::light_ray(const PreparedLight& pl, const Vec3& point, const Vec3& offset,
+Vec3 area_offset(const AreaLight& al, int n1, int n2, const Vec3& axis1, const Vec3& axis2, int u, int v,
+                 TraceContext* ctx) {
+    double ju = u, jv = v;
+    if (al.jitter) {
+        ju += ctx->rng.next() - 0.5;
+        jv += ctx->rng.next() - 0.5;
+    }
+    Vec3 offset(0.0);
+    if (al.circular) {
+        // Map the square grid onto a disc (POV-Ray's shell mapping).
+        double cu = n1 > 1 ? ju / (n1 - 1) - 0.5 + 0.001 : 0.001;
+        double cv = n2 > 1 ? jv / (n2 - 1) - 0.5 + 0.001 : 0.001;
+        double scale = std::max(std::abs(cu), std::abs(cv)) / std::sqrt(cu * cu + cv * cv);
+        offset = axis1 * (cu * scale) + axis2 * (cv * scale);
+    } else {
+        if (n1 > 1) offset += axis1 * (ju / double(n1 - 1) - 0.5);
+        if (n2 > 1) offset += axis2 * (jv / double(n2 - 1) - 0.5);
+    }
+    return offset;
+}
+
+// Inlined into its callers (all in this file): it runs once per shadow ray.
+[[gnu::always_inline]] inline void Integrator::light_ray(const PreparedLight& pl, const Vec3& point, const Vec3& offset,
                            Vec3& dir, double& depth) const {
     const Light& l = *pl.light;
     const Vec3 centre = l.location + offset;
@@ -239,22 +261,9 @@ RGB Integrator::area_shadow(const PreparedLight& pl, const Vec3& point, const Ve
     auto sample = [&](int u, int v) -> RGB {
         RGB& cell = grid[size_t(u) * n2 + v];
         if (cell.r >= 0.0) return cell;
-        double ju = u, jv = v;
-        if (al.jitter) {
-            ju += ctx.rng.next() - 0.5;
-            jv += ctx.rng.next() - 0.5;
-        }
-        Vec3 offset(0.0);
-        if (al.circular) {
-            // Map the square grid onto a disc (POV-Ray's shell mapping).
-            double cu = n1 > 1 ? ju / (n1 - 1) - 0.5 + 0.001 : 0.001;
-            double cv = n2 > 1 ? jv / (n2 - 1) - 0.5 + 0.001 : 0.001;
-            double scale = std::max(std::abs(cu), std::abs(cv)) / std::sqrt(cu * cu + cv * cv);
-            offset = axis1 * (cu * scale) + axis2 * (cv * scale);
-        } else {
-            if (n1 > 1) offset += axis1 * (ju / double(n1 - 1) - 0.5);
-            if (n2 > 1) offset += axis2 * (jv / double(n2 - 1) - 0.5);
-        }
+        const Vec3 offset = pl.area_offsets.empty()
+                                ? area_offset(al, n1, n2, axis1, axis2, u, v, &ctx)
+                                : pl.area_offsets[size_t(u) * n2 + v];
         Vec3 dir;
         double depth;
         light_ray(pl, point, offset, dir, depth);

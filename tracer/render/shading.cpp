@@ -1,5 +1,6 @@
 // Tracing and surface shading: POV-Ray 3.7's TraceRay, ComputeLightedTexture,
 // ComputeRefraction and ComputeReflection (facts sections 2-4).
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <new>
@@ -26,6 +27,14 @@ Integrator::Integrator(const RenderScene& scene, const RenderSettings& settings)
         pl.axis = len > 0.0 ? axis / len : Vec3(0.0, 0.0, 1.0);
         pl.cos_radius = std::cos(glm::radians(l.radius));
         pl.cos_falloff = std::cos(glm::radians(l.falloff));
+        if (l.area && !l.area_light.jitter && !l.area_light.orient) {
+            const AreaLight& al = l.area_light;
+            const int n1 = std::max(1, al.size1), n2 = std::max(1, al.size2);
+            if (size_t(n1) * size_t(n2) <= 4096)
+                for (int u = 0; u < n1; ++u)
+                    for (int v = 0; v < n2; ++v)
+                        pl.area_offsets.push_back(area_offset(al, n1, n2, al.axis1, al.axis2, u, v, nullptr));
+        }
         lights_.push_back(pl);
     }
     // A solid that contains a point this far out along an axis is unbounded (a plane, an
