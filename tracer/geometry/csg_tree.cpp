@@ -35,10 +35,18 @@ void Leaf::corner_infos(int part, const Vec3& op, SurfaceHit& hit) const {
 }
 
 void CsgTree::evaluate(int index, const Ray& ray, const RaySlab& slab, double wlo, double whi, Hits& out) const {
+    evaluate_node(index, ray, slab, wlo, whi, false, out);
+}
+
+// box_met: the caller's slab test found the line meeting this node's box within some
+// [lo, hi]; the whole-line test (the same products and comparisons, with a wider window)
+// would then pass too, so it is skipped.
+void CsgTree::evaluate_node(int index, const Ray& ray, const RaySlab& slab, double wlo, double whi, bool box_met,
+                            Hits& out) const {
     const Node& n = nodes[std::size_t(index)];
     out.clear();
     // A whole-line box test: spans outside [wlo, whi] still matter for classification.
-    if (n.empty || (n.finite && slab.enter(n.box, -kInf, kInf) == kInf)) return;
+    if (n.empty || (n.finite && !box_met && slab.enter(n.box, -kInf, kInf) == kInf)) return;
     switch (n.kind) {
     case NodeKind::Leaf: {
         const Leaf& l = *n.leaf;
@@ -89,6 +97,7 @@ void CsgTree::evaluate(int index, const Ray& ray, const RaySlab& slab, double wl
             // then empty; a difference keeps its spans if the sweep would keep them as
             // they are (spans_settled) - its sheets are kept inside !child in any case.
             const Node& cn = nodes[std::size_t(c)];
+            bool met = false;  // the line meets c's box near the result so far
             if (cn.finite && !cn.empty) {
                 double lo = kInf, hi = -kInf;
                 if (!out.spans.empty()) {
@@ -101,7 +110,8 @@ void CsgTree::evaluate(int index, const Ray& ray, const RaySlab& slab, double wl
                 }
                 lo -= 2.0 * coincidence_tolerance(lo);
                 hi += 2.0 * coincidence_tolerance(hi);
-                if (slab.enter(cn.box, lo, hi) == kInf) {
+                met = slab.enter(cn.box, lo, hi) != kInf;
+                if (!met) {
                     if (n.kind == NodeKind::Intersection) {
                         out.clear();
                         break;
@@ -109,7 +119,7 @@ void CsgTree::evaluate(int index, const Ray& ray, const RaySlab& slab, double wl
                     if (spans_settled(out.spans)) continue;
                 }
             }
-            evaluate(c, ray, slab, wlo, whi, child);
+            evaluate_node(c, ray, slab, wlo, whi, met, child);
             if (n.kind == NodeKind::Difference) {
                 if (child.spans.empty() && child.sheets.empty()) continue;
                 combine_difference(out, child);

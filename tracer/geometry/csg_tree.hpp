@@ -83,6 +83,8 @@ public:
     void compute_bounds(int node);
 
 private:
+    void evaluate_node(int node, const Ray& ray, const RaySlab& slab, double wlo, double whi, bool box_met,
+                       Hits& out) const;
     void build_wide(int node);
     void evaluate_wide(const Node& n, const Ray& ray, const RaySlab& slab, double wlo, double whi, Hits& out) const;
 };
