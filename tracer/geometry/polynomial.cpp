@@ -110,6 +110,38 @@ static int roots_impl(const double* c, int degree, double lo, double hi, double*
     return n;
 }
 
+bool polynomial_has_root(const double* c, int degree, double lo, double hi) {
+    while (degree > 0 && c[degree] == 0.0) --degree;
+    if (degree <= 0 || !(lo <= hi)) return false;
+    if (degree <= 2 || degree > kMaxPolyDegree) {
+        double roots[kMaxPolyDegree];
+        return roots_impl(c, degree, lo, hi, roots, 2.0 * std::numeric_limits<double>::epsilon()) > 0;
+    }
+    double dc[kMaxPolyDegree];
+    for (int i = 0; i < degree; ++i) dc[i] = c[i + 1] * double(i + 1);
+    double crit[kMaxPolyDegree];
+    const int nc = roots_impl(dc, degree - 1, lo, hi, crit, 1e-9);
+    // the same piece ends as roots_impl: lo, the increasing critical points, hi
+    double prev = lo;
+    double fa = poly_eval(c, degree, lo);
+    if (fa == 0.0) return true;
+    for (int i = 0; i <= nc; ++i) {
+        double b;
+        if (i < nc) {
+            if (!(crit[i] > prev)) continue;
+            b = crit[i];
+        } else {
+            if (!(hi > prev)) break;
+            b = hi;
+        }
+        const double fb = poly_eval(c, degree, b);
+        if (fb == 0.0 || (fa < 0.0) != (fb < 0.0)) return true;
+        fa = fb;
+        prev = b;
+    }
+    return false;
+}
+
 int polynomial_roots(const double* c, int degree, double lo, double hi, double* roots) {
     return roots_impl(c, degree, lo, hi, roots, 2.0 * std::numeric_limits<double>::epsilon());
 }

@@ -15,4 +15,10 @@ double poly_eval(const double* c, int degree, double x);
 // only when p is exactly zero at a critical point. Returns the number of roots.
 int polynomial_roots(const double* c, int degree, double lo, double hi, double* roots);
 
+// Whether polynomial_roots(c, degree, lo, hi) would report a root, decided from the signs
+// of p at lo, hi and the derivative's roots between them (found as polynomial_roots finds
+// them): a sign change between neighbours, or p exactly 0 at one of them. Skips the Newton
+// search for the roots themselves (any-hit shadow tests need only their existence).
+bool polynomial_has_root(const double* c, int degree, double lo, double hi);
+
 }  // namespace pov::trace

@@ -11,6 +11,7 @@
 #include "tracer/geometry/csg_tree.hpp"
 #include "tracer/geometry/mesh.hpp"
 #include "tracer/geometry/scene_builder.hpp"
+#include "tracer/geometry/torus.hpp"
 
 namespace pov::trace {
 
@@ -160,7 +161,8 @@ bool visible_to(const ObjectFlags& f, RayKind kind) {
 
 static_assert(std::is_same_v<std::variant_alternative_t<0, Shape>, SphereShape> &&
                   std::is_same_v<std::variant_alternative_t<1, Shape>, BoxShape> &&
-                  std::is_same_v<std::variant_alternative_t<2, Shape>, PlaneShape>,
+                  std::is_same_v<std::variant_alternative_t<2, Shape>, PlaneShape> &&
+                  std::is_same_v<std::variant_alternative_t<4, Shape>, TorusShape>,
               "solid_crossings switches on these variant indices");
 
 // What the caller of solid_crossings needs: every crossing; the nearest one only (a lone
@@ -263,6 +265,10 @@ inline bool solid_crossings(const BuiltScene& bs, const SolidFast& fast, int si,
         if (!plane_root(*std::get_if<PlaneShape>(&l.shape), o, d, t, leaving, inside_parallel)) return true;
         return leaving ? span(-kInf, nullptr, 0, t, &l, 0) : span(t, &l, 0, kInf, nullptr, 0);
     }
+    case 4:  // TorusShape: an any-hit test needs no roots, only whether one lies in (tmin, tmax)
+        if (want == Want::Any)
+            return !torus_crosses(*std::get_if<TorusShape>(&l.shape), o, d, tmin, tmax) || f(Candidate{});
+        return general_crossings(bs, fast, si, ray, slab, o, d, tmin, tmax, want, f);
     default: return general_crossings(bs, fast, si, ray, slab, o, d, tmin, tmax, want, f);
     }
 }

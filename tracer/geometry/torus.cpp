@@ -3,6 +3,7 @@
 
 #include "tracer/geometry/polynomial.hpp"
 #include "tracer/geometry/shapes.hpp"
+#include "tracer/geometry/torus.hpp"
 
 namespace pov::trace {
 
@@ -15,9 +16,18 @@ namespace pov::trace {
 // on the line to within an ulp of its own size, and the chord is padded by the rounding of
 // bound^2 - |p|^2, which matters for rays grazing the outer equator (there the torus
 // touches its bounding sphere).
-void torus_hits(const TorusShape& s, const Leaf* leaf, const Vec3& o, const Vec3& d, Hits& out) {
+namespace {
+
+// The quartic of the torus along the line, re-centred at tc: p(s) = 0 at t = tc + s, with
+// every root inside [lo, hi] (the bounding sphere's chord clipped to the slab |y| <= r).
+struct TorusLine {
+    double tc, lo, hi;
+    double c[5];
+};
+
+bool torus_line(const TorusShape& s, const Vec3& o, const Vec3& d, TorusLine& q) {
     const double a = glm::dot(d, d);
-    if (!(a > 0.0)) return;
+    if (!(a > 0.0)) return false;
     auto along = [&](double t) {
         return Vec3(std::fma(t, d.x, o.x), std::fma(t, d.y, o.y), std::fma(t, d.z, o.z));
     };
@@ -30,20 +40,20 @@ void torus_hits(const TorusShape& s, const Leaf* leaf, const Vec3& o, const Vec3
     constexpr double eps = 2.220446049250313e-16;
     const double pad = 16.0 * eps * (bound * bound + pp);
     const double h2 = (bound * bound - pp + pad) / a;
-    if (!(h2 > 0.0)) return;
+    if (!(h2 > 0.0)) return false;
     const double h = std::sqrt(h2) * (1.0 + 1e-9) + 1e-12 * bound / std::sqrt(a);
     double lo = -h, hi = h;
     // the torus also lies in the slab |y| <= r: most rays near a torus miss it there
     const double ymargin = s.r * (1.0 + 1e-9) + 4.0 * eps * std::sqrt(pp);
     if (d.y == 0.0) {
-        if (std::abs(p.y) > ymargin) return;
+        if (std::abs(p.y) > ymargin) return false;
     } else {
         double s0 = (-ymargin - p.y) / d.y, s1 = (ymargin - p.y) / d.y;
         if (s0 > s1) std::swap(s0, s1);
         const double m = 1e-9 * bound / std::sqrt(a);
         lo = std::max(lo, s0 - m);
         hi = std::min(hi, s1 + m);
-        if (!(lo < hi)) return;
+        if (!(lo < hi)) return false;
     }
 
     // |p + s d|^2 = a s^2 + beta s + |p|^2, all divided by a^2 to make the quartic monic
@@ -52,23 +62,42 @@ void torus_hits(const TorusShape& s, const Leaf* leaf, const Vec3& o, const Vec3
     const double gamma = pp + R2 - s.r * s.r;
     const double dxz = d.x * d.x + d.z * d.z;
     const double ia = 1.0 / a, ia2 = ia * ia;
-    const double c[5] = {
-        (gamma * gamma - 4.0 * R2 * (p.x * p.x + p.z * p.z)) * ia2,
-        (2.0 * beta * gamma - 8.0 * R2 * (p.x * d.x + p.z * d.z)) * ia2,
-        (beta * beta + 2.0 * a * gamma - 4.0 * R2 * dxz) * ia2,
-        2.0 * beta * ia,
-        1.0,
-    };
+    q.c[0] = (gamma * gamma - 4.0 * R2 * (p.x * p.x + p.z * p.z)) * ia2;
+    q.c[1] = (2.0 * beta * gamma - 8.0 * R2 * (p.x * d.x + p.z * d.z)) * ia2;
+    q.c[2] = (beta * beta + 2.0 * a * gamma - 4.0 * R2 * dxz) * ia2;
+    q.c[3] = 2.0 * beta * ia;
+    q.c[4] = 1.0;
+    q.tc = tc;
+    q.lo = lo;
+    q.hi = hi;
+    return true;
+}
+
+}  // namespace
+
+void torus_hits(const TorusShape& s, const Leaf* leaf, const Vec3& o, const Vec3& d, Hits& out) {
+    TorusLine q;
+    if (!torus_line(s, o, d, q)) return;
     double roots[4];
-    const int n = polynomial_roots(c, 4, lo, hi, roots);
+    const int n = polynomial_roots(q.c, 4, q.lo, q.hi, roots);
     for (int i = 0; i + 1 < n; ++i) {
         const double mid = 0.5 * (roots[i] + roots[i + 1]);
-        if (!(poly_eval(c, 4, mid) < 0.0)) continue;
-        const double t0 = tc + roots[i], t1 = tc + roots[i + 1];
+        if (!(poly_eval(q.c, 4, mid) < 0.0)) continue;
+        const double t0 = q.tc + roots[i], t1 = q.tc + roots[i + 1];
         if (!(t0 < t1)) continue;
         out.spans.push_back(Span{t0, t1, Boundary{leaf, 0, false}, Boundary{leaf, 0, false}});
         ++i;
     }
+}
+
+// The quartic's real roots alternate between entries and exits along the chord (p > 0 at
+// both ends, outside the torus), so a crossing lies in (tmin, tmax) exactly when a root
+// does: found from signs at the critical points, without locating the roots.
+bool torus_crosses(const TorusShape& s, const Vec3& o, const Vec3& d, double tmin, double tmax) {
+    TorusLine q;
+    if (!torus_line(s, o, d, q)) return false;
+    const double lo = std::max(q.lo, tmin - q.tc), hi = std::min(q.hi, tmax - q.tc);
+    return lo < hi && polynomial_has_root(q.c, 4, lo, hi);
 }
 
 }  // namespace pov::trace
