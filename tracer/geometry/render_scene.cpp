@@ -263,7 +263,11 @@ inline bool solid_crossings(const BuiltScene& bs, const SolidFast& fast, int si,
         double t;
         bool leaving, inside_parallel;
         if (!plane_root(*std::get_if<PlaneShape>(&l.shape), o, d, t, leaving, inside_parallel)) return true;
-        return leaving ? span(-kInf, nullptr, 0, t, &l, 0) : span(t, &l, 0, kInf, nullptr, 0);
+        // span(-inf, t) when leaving, span(t, inf) when entering: either way the one crossing
+        // is t, passed when tmin < t < tmax (without a branch on the ray's side, which shadow
+        // rays of different lights flip unpredictably)
+        if (!(t > tmin && t < tmax)) return true;
+        return f(Candidate{t, Boundary{&l, 0, false}, si, !leaving, false});
     }
     case 4:  // TorusShape: an any-hit test needs no roots, only whether one lies in (tmin, tmax)
         if (want == Want::Any)
