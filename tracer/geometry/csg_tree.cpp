@@ -34,15 +34,11 @@ void Leaf::corner_infos(int part, const Vec3& op, SurfaceHit& hit) const {
     hit.corner_count = 3;
 }
 
-void CsgTree::evaluate(int index, const Ray& ray, const RaySlab& slab, double wlo, double whi, Hits& out) const {
-    evaluate_node(index, ray, slab, wlo, whi, false, out);
-}
-
 // box_met: the caller's slab test found the line meeting this node's box within some
 // [lo, hi]; the whole-line test (the same products and comparisons, with a wider window)
 // would then pass too, so it is skipped.
-void CsgTree::evaluate_node(int index, const Ray& ray, const RaySlab& slab, double wlo, double whi, bool box_met,
-                            Hits& out) const {
+void CsgTree::evaluate(int index, const Ray& ray, const RaySlab& slab, double wlo, double whi, Hits& out,
+                       bool box_met) const {
     const Node& n = nodes[std::size_t(index)];
     out.clear();
     // A whole-line box test: spans outside [wlo, whi] still matter for classification.
@@ -71,6 +67,11 @@ void CsgTree::evaluate_node(int index, const Ray& ray, const RaySlab& slab, doub
             // An empty operand leaves the spans as they are once the sweep would (no
             // zero-length span, no rounding-size gap) and keeps every sheet.
             if (child.spans.empty() && child.sheets.empty() && spans_settled(out.spans)) continue;
+            // Likewise an empty result so far: the operand's spans and sheets are the result.
+            if (out.spans.empty() && out.sheets.empty() && spans_settled(child.spans)) {
+                std::swap(out, child);
+                continue;
+            }
             if (n.kind == NodeKind::Union) combine_union(out, child, wlo, whi);
             else combine_merge(out, child);
         }
@@ -119,7 +120,7 @@ void CsgTree::evaluate_node(int index, const Ray& ray, const RaySlab& slab, doub
                     if (spans_settled(out.spans)) continue;
                 }
             }
-            evaluate_node(c, ray, slab, wlo, whi, met, child);
+            evaluate(c, ray, slab, wlo, whi, child, met);
             if (n.kind == NodeKind::Difference) {
                 if (child.spans.empty() && child.sheets.empty()) continue;
                 combine_difference(out, child);

@@ -77,14 +77,16 @@ public:
     static constexpr std::size_t kWideChildren = 8;  // operands from which a node gets a WideNode
 
     // All spans/sheets of `node` along the whole line of `ray` (sheets restricted to [wlo, whi]).
-    void evaluate(int node, const Ray& ray, const RaySlab& slab, double wlo, double whi, Hits& out) const;
+    // box_met: the caller has already found the line meeting nodes[node].box (this very box,
+    // by RaySlab::enter or a bit-identical test such as BvhRay::enter) within some window; the
+    // node's own whole-line box test is then skipped (it cannot fail).
+    void evaluate(int node, const Ray& ray, const RaySlab& slab, double wlo, double whi, Hits& out,
+                  bool box_met = false) const;
     bool inside(int node, const Vec3& p) const;
     // World bounds, computed bottom-up with POV-Ray's rules (see csg_tree.cpp).
     void compute_bounds(int node);
 
 private:
-    void evaluate_node(int node, const Ray& ray, const RaySlab& slab, double wlo, double whi, bool box_met,
-                       Hits& out) const;
     void build_wide(int node);
     void evaluate_wide(const Node& n, const Ray& ray, const RaySlab& slab, double wlo, double whi, Hits& out) const;
 };
