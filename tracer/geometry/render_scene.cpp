@@ -285,21 +285,30 @@ bool tie_wins(const Candidate& c, const Candidate& best) {
     return c.solid < best.solid;
 }
 
+// The shape's unit shading normal in world space at object point op (before any flip).
+Vec3 unit_normal(const Leaf& l, const Vec3& op, int part, Vec2& uv) {
+    const Vec3 n = l.normal3 * shape_normal(l.shape, op, part, uv);
+    const double nl = glm::length(n);
+    return nl > 0.0 ? n / nl : Vec3(0.0, 1.0, 0.0);
+}
+
+// The unit geometric normal (before any flip): shape_geometric_normal differs from
+// shape_normal only for (smooth) triangles and meshes; `n` is unit_normal's result.
+Vec3 unit_geometric_normal(const Leaf& l, const Vec3& op, int part, const Vec3& n) {
+    if (!std::holds_alternative<TriangleShape>(l.shape) && !std::holds_alternative<MeshShape>(l.shape)) return n;
+    const Vec3 g = l.normal3 * shape_geometric_normal(l.shape, op, part);
+    const double gl = glm::length(g);
+    return gl > 0.0 ? g / gl : n;
+}
+
 void fill_hit(const BuiltScene& bs, const Ray& ray, const Candidate& c, SurfaceHit& hit) {
     const Leaf& l = *c.b.leaf;
     hit.t = c.t;
     hit.point = ray.origin + c.t * ray.dir;
     const Vec3 op = l.obj_point(hit.point);
     Vec2 uv(0.0);
-    Vec3 n = l.normal3 * shape_normal(l.shape, op, c.b.part, uv);
-    const double nl = glm::length(n);
-    n = nl > 0.0 ? n / nl : Vec3(0.0, 1.0, 0.0);
-    Vec3 g = n;  // shape_geometric_normal is shape_normal except for (smooth) triangles and meshes
-    if (std::holds_alternative<TriangleShape>(l.shape) || std::holds_alternative<MeshShape>(l.shape)) {
-        g = l.normal3 * shape_geometric_normal(l.shape, op, c.b.part);
-        const double gl = glm::length(g);
-        g = gl > 0.0 ? g / gl : n;
-    }
+    Vec3 n = unit_normal(l, op, c.b.part, uv);
+    Vec3 g = unit_geometric_normal(l, op, c.b.part, n);
     if (c.b.flip) {
         n = -n;
         g = -g;
@@ -324,24 +333,15 @@ void fill_shadow_hit(const BuiltScene& bs, const Ray& ray, const Candidate& c, S
     hit.point = ray.origin + c.t * ray.dir;
     const Vec3 op = l.obj_point(hit.point);
     Vec2 uv(0.0);
-    Vec3 n = l.normal3 * shape_normal(l.shape, op, c.b.part, uv);
-    const double nl = glm::length(n);
-    n = nl > 0.0 ? n / nl : Vec3(0.0, 1.0, 0.0);
-    if (c.b.flip) n = -n;
-    hit.normal = n;
-    hit.geometric_normal = n;
+    const Vec3 n = unit_normal(l, op, c.b.part, uv);
+    hit.normal = c.b.flip ? -n : n;
+    hit.geometric_normal = hit.normal;
     hit.info = l.info_for(c.b.part);
     hit.solid_id = bs.solids[std::size_t(c.solid)].id;
     if (c.sheet) {
         // the geometric normal decides a sheet's side, as in fill_hit
-        Vec3 g = n;
-        if (std::holds_alternative<TriangleShape>(l.shape) || std::holds_alternative<MeshShape>(l.shape)) {
-            g = l.normal3 * shape_geometric_normal(l.shape, op, c.b.part);
-            const double gl = glm::length(g);
-            g = gl > 0.0 ? g / gl : (c.b.flip ? -n : n);
-            if (c.b.flip) g = -g;
-        }
-        hit.entering = glm::dot(ray.dir, g) < 0.0;
+        const Vec3 g = unit_geometric_normal(l, op, c.b.part, n);
+        hit.entering = glm::dot(ray.dir, c.b.flip ? -g : g) < 0.0;
     } else {
         hit.entering = c.entering;
     }
