@@ -34,6 +34,26 @@ void Leaf::corner_infos(int part, const Vec3& op, SurfaceHit& hit) const {
     hit.corner_count = 3;
 }
 
+namespace {
+// The extent of a node's crossings so far (spans and sheets), widened by twice the
+// coincidence tolerance at each end: an operand whose box the line meets only outside it
+// cannot change them (see the operators' loops in CsgTree::evaluate).
+void crossing_window(const Hits& h, double& lo, double& hi) {
+    lo = kInf;
+    hi = -kInf;
+    if (!h.spans.empty()) {
+        lo = h.spans[0].t0;
+        hi = h.spans[h.spans.size() - 1].t1;
+    }
+    if (!h.sheets.empty()) {
+        lo = std::min(lo, h.sheets[0].t);
+        hi = std::max(hi, h.sheets[h.sheets.size() - 1].t);
+    }
+    lo -= 2.0 * coincidence_tolerance(lo);
+    hi += 2.0 * coincidence_tolerance(hi);
+}
+}  // namespace
+
 // box_met: the caller's slab test found the line meeting this node's box within some
 // [lo, hi]; the whole-line test (the same products and comparisons, with a wider window)
 // would then pass too, so it is skipped.
@@ -100,17 +120,8 @@ void CsgTree::evaluate(int index, const Ray& ray, const RaySlab& slab, double wl
             const Node& cn = nodes[std::size_t(c)];
             bool met = false;  // the line meets c's box near the result so far
             if (cn.finite && !cn.empty) {
-                double lo = kInf, hi = -kInf;
-                if (!out.spans.empty()) {
-                    lo = out.spans[0].t0;
-                    hi = out.spans[out.spans.size() - 1].t1;
-                }
-                if (!out.sheets.empty()) {
-                    lo = std::min(lo, out.sheets[0].t);
-                    hi = std::max(hi, out.sheets[out.sheets.size() - 1].t);
-                }
-                lo -= 2.0 * coincidence_tolerance(lo);
-                hi += 2.0 * coincidence_tolerance(hi);
+                double lo, hi;
+                crossing_window(out, lo, hi);
                 met = slab.enter(cn.box, lo, hi) != kInf;
                 if (!met) {
                     if (n.kind == NodeKind::Intersection) {
@@ -168,20 +179,7 @@ void CsgTree::evaluate_wide(const Node& n, const Ray& ray, const RaySlab& slab, 
     // Window of the candidates: the whole line for a union; for a difference the extent of
     // the minuend's crossings (later operands only shrink it), widened as the plain loop does.
     double lo = -kInf, hi = kInf;
-    if (diff) {
-        lo = kInf;
-        hi = -kInf;
-        if (!out.spans.empty()) {
-            lo = out.spans[0].t0;
-            hi = out.spans[out.spans.size() - 1].t1;
-        }
-        if (!out.sheets.empty()) {
-            lo = std::min(lo, out.sheets[0].t);
-            hi = std::max(hi, out.sheets[out.sheets.size() - 1].t);
-        }
-        lo -= 2.0 * coincidence_tolerance(lo);
-        hi += 2.0 * coincidence_tolerance(hi);
-    }
+    if (diff) crossing_window(out, lo, hi);
     thread_local std::vector<int> scratch;
     std::vector<int> cand;
     cand.swap(scratch);  // reuse the thread's buffer (evaluate_wide may nest)
@@ -220,24 +218,16 @@ void CsgTree::evaluate_wide(const Node& n, const Ray& ray, const RaySlab& slab, 
         }
         // The plain difference loop's step, unchanged.
         const Node& cn = nodes[std::size_t(c)];
+        bool met = false;
         if (cn.finite && !cn.empty) {
-            double dlo = kInf, dhi = -kInf;
-            if (!out.spans.empty()) {
-                dlo = out.spans[0].t0;
-                dhi = out.spans[out.spans.size() - 1].t1;
-            }
-            if (!out.sheets.empty()) {
-                dlo = std::min(dlo, out.sheets[0].t);
-                dhi = std::max(dhi, out.sheets[out.sheets.size() - 1].t);
-            }
-            dlo -= 2.0 * coincidence_tolerance(dlo);
-            dhi += 2.0 * coincidence_tolerance(dhi);
-            if (slab.enter(cn.box, dlo, dhi) == kInf && spans_settled(out.spans)) continue;
+            double dlo, dhi;
+            crossing_window(out, dlo, dhi);
+            met = slab.enter(cn.box, dlo, dhi) != kInf;
+            if (!met && spans_settled(out.spans)) continue;
         }
-        evaluate(c, ray, slab, wlo, whi, child);
+        evaluate(c, ray, slab, wlo, whi, child, met);
         if (child.spans.empty() && child.sheets.empty()) continue;
-        complement(child);
-        combine_intersection(out, child);
+        combine_difference(out, child);
         if (out.spans.empty() && out.sheets.empty()) break;
     }
     cand.swap(scratch);
