@@ -292,29 +292,29 @@ EncodedPixels encode(const trace::Image& image, std::optional<double> working_ga
     auto int_code = [&](double v) {
         return code8 ? (*code8)(v) : encode_channel(v, working_gamma, max_code);
     };
-    // Rows in parallel: each pixel is independent (~35 ms on one core at 1280x960).
+    // Pixels in parallel ranges: each is independent (~35 ms on one core at 1280x960).
     tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 16384), [&](const tbb::blocked_range<size_t>& range) {
-    for (size_t i = range.begin(); i < range.end(); ++i) {
-        // With alpha the renderer's colours are associated (premultiplied). POV-Ray 3.7 stores
-        // integer files unassociated, encode(colour / alpha) (measured in its PNG bytes:
-        // rgbt <0.5,0,0,0.5> at ambient 1 over the default background -> 188, 0, 0, 128);
-        // float files (EXR) stay associated, as that format expects.
-        const double a = alpha && i < image.alpha.size() ? std::clamp(image.alpha[i], 0.0, 1.0) : 1.0;
-        const size_t base = i * size_t(px.channels);
-        for (int c = 0; c < 3; ++c) {
-            const double v = image.color[i][c];
-            if (is_float) px.floats[base + size_t(c)] = linear_channel(v, working_gamma);
-            else if (alpha) {
-                px.ints[base + size_t(c)] = a > 0.0 ? int_code(v / a) : 0;
-            } else {
-                px.ints[base + size_t(c)] = int_code(v);
+        for (size_t i = range.begin(); i < range.end(); ++i) {
+            // With alpha the renderer's colours are associated (premultiplied). POV-Ray 3.7 stores
+            // integer files unassociated, encode(colour / alpha) (measured in its PNG bytes:
+            // rgbt <0.5,0,0,0.5> at ambient 1 over the default background -> 188, 0, 0, 128);
+            // float files (EXR) stay associated, as that format expects.
+            const double a = alpha && i < image.alpha.size() ? std::clamp(image.alpha[i], 0.0, 1.0) : 1.0;
+            const size_t base = i * size_t(px.channels);
+            for (int c = 0; c < 3; ++c) {
+                const double v = image.color[i][c];
+                if (is_float) px.floats[base + size_t(c)] = linear_channel(v, working_gamma);
+                else if (alpha) {
+                    px.ints[base + size_t(c)] = a > 0.0 ? int_code(v / a) : 0;
+                } else {
+                    px.ints[base + size_t(c)] = int_code(v);
+                }
+            }
+            if (alpha) {
+                if (is_float) px.floats[base + 3] = static_cast<float>(a);
+                else px.ints[base + 3] = static_cast<uint16_t>(std::floor(a * max_code + 0.5));
             }
         }
-        if (alpha) {
-            if (is_float) px.floats[base + 3] = static_cast<float>(a);
-            else px.ints[base + 3] = static_cast<uint16_t>(std::floor(a * max_code + 0.5));
-        }
-    }
     });
     return px;
 }

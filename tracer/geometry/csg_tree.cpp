@@ -52,6 +52,20 @@ void crossing_window(const Hits& h, double& lo, double& hi) {
     lo -= 2.0 * coincidence_tolerance(lo);
     hi += 2.0 * coincidence_tolerance(hi);
 }
+
+// out := out op child for a union or merge node (the plain and the wide loop). An empty
+// operand leaves the spans as they are once the sweep would (no zero-length span, no
+// rounding-size gap) and keeps every sheet; likewise an empty result so far: the operand's
+// spans and sheets are the result.
+void combine_union_operand(NodeKind kind, Hits& out, Hits& child, double wlo, double whi) {
+    if (child.spans.empty() && child.sheets.empty() && spans_settled(out.spans)) return;
+    if (out.spans.empty() && out.sheets.empty() && spans_settled(child.spans)) {
+        std::swap(out, child);
+        return;
+    }
+    if (kind == NodeKind::Union) combine_union(out, child, wlo, whi);
+    else combine_merge(out, child);
+}
 }  // namespace
 
 // box_met: the caller's slab test found the line meeting this node's box within some
@@ -84,16 +98,7 @@ void CsgTree::evaluate(int index, const Ray& ray, const RaySlab& slab, double wl
                 continue;
             }
             evaluate(c, ray, slab, wlo, whi, child);
-            // An empty operand leaves the spans as they are once the sweep would (no
-            // zero-length span, no rounding-size gap) and keeps every sheet.
-            if (child.spans.empty() && child.sheets.empty() && spans_settled(out.spans)) continue;
-            // Likewise an empty result so far: the operand's spans and sheets are the result.
-            if (out.spans.empty() && out.sheets.empty() && spans_settled(child.spans)) {
-                std::swap(out, child);
-                continue;
-            }
-            if (n.kind == NodeKind::Union) combine_union(out, child, wlo, whi);
-            else combine_merge(out, child);
+            combine_union_operand(n.kind, out, child, wlo, whi);
         }
         break;
     }
@@ -212,8 +217,7 @@ void CsgTree::evaluate_wide(const Node& n, const Ray& ray, const RaySlab& slab, 
         }
         if (!diff) {
             evaluate(c, ray, slab, wlo, whi, child);
-            if (n.kind == NodeKind::Union) combine_union(out, child, wlo, whi);
-            else combine_merge(out, child);
+            combine_union_operand(n.kind, out, child, wlo, whi);
             continue;
         }
         // The plain difference loop's step, unchanged.

@@ -161,9 +161,8 @@ private:
         const double js = jitter_scale(n);
         const int bs = std::max(1, s_.aa_block_size);
         const int block_rows = (h + bs - 1) / bs, block_cols = (w + bs - 1) / bs;
-        // frame_row[r]: image row r*bs - 1 at x = -1 .. w-1; frame_col[c]: column c*bs - 1 at
-        // y = -1 .. h-1 (index + 1).
-        // y = -1 .. h-1 (index + 1). One buffer, so that it gets 2 MiB pages at 1280x960.
+        // row_at(r, x): image row r*bs - 1 at x = -1 .. w-1; col_at(c, y): column c*bs - 1 at
+        // y = -1 .. h-1. One buffer, so that it gets 2 MiB pages at 1280x960.
         const size_t rows_size = size_t(block_rows) * size_t(w + 1);
         std::vector<TraceColour, HugePageAllocator<TraceColour>> frames(rows_size + size_t(block_cols) * size_t(h + 1));
         auto row_at = [&](int r, int x) -> TraceColour& { return frames[size_t(r) * size_t(w + 1) + size_t(x + 1)]; };
