@@ -275,6 +275,41 @@ bool CsgTree::inside(int index, const Vec3& p) const {
     return in;
 }
 
+// Half-spaces (world space) that contain the volume of node `index` (of its complement if
+// `complemented`): a plane's, and through intersections, differences and the complement of a
+// union those of the operands. Any subset of the true constraints is safe: their polytope
+// holds the volume.
+void CsgTree::collect_halfspaces(int index, bool complemented, std::vector<HalfSpace>& out) const {
+    const Node& n = nodes[std::size_t(index)];
+    // the volume is (inverse ? !X : X) * clips: its complement is convex only without clips
+    if (complemented && !n.clips.empty()) return;
+    for (int c : n.clips) collect_halfspaces(c, false, out);
+    const bool flip = complemented != n.inverse;  // wanted: the complement of X
+    switch (n.kind) {
+    case NodeKind::Leaf:
+        if (const auto* pl = std::get_if<PlaneShape>(&n.leaf->shape)) {
+            // n.p_obj <= d with p_obj = inv3 p + inv_t
+            const Vec3 nw = n.leaf->normal3 * pl->n;
+            const double dw = pl->d - glm::dot(pl->n, n.leaf->inv_t);
+            out.push_back(flip ? HalfSpace{-nw, -dw} : HalfSpace{nw, dw});
+        }
+        break;
+    case NodeKind::Intersection:
+        if (!flip)
+            for (int c : n.children) collect_halfspaces(c, false, out);
+        break;
+    case NodeKind::Difference:
+        if (!flip)
+            for (std::size_t k = 0; k < n.children.size(); ++k) collect_halfspaces(n.children[k], k > 0, out);
+        break;
+    case NodeKind::Union:
+    case NodeKind::Merge:
+        if (flip)  // !(A + B) = !A * !B
+            for (int c : n.children) collect_halfspaces(c, true, out);
+        break;
+    }
+}
+
 // Bounds (facts §1/§8): union/merge = union of child boxes; intersection = intersection of
 // the non-inverted children's boxes; difference = the first operand's box; inverse = infinite;
 // clipped_by intersects with the clip objects' boxes.
@@ -310,6 +345,13 @@ void CsgTree::compute_bounds(int index) {
     for (int c : n.clips) {
         compute_bounds(c);
         b = intersect(b, nodes[std::size_t(c)].box);
+    }
+    // Better than POV-Ray: planes among the operands cut the box down to their polytope's
+    // (an intersection of planes alone, a prism, is bounded instead of infinite).
+    if (n.kind != NodeKind::Leaf || !n.clips.empty()) {
+        std::vector<HalfSpace> hs;
+        collect_halfspaces(index, false, hs);
+        if (!hs.empty()) b = halfspace_bounds(hs, b);
     }
     if (b.empty()) {
         n.box = b;

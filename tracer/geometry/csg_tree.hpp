@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "tracer/geometry/bvh.hpp"
+#include "tracer/geometry/halfspace_bounds.hpp"
 #include "tracer/geometry/ray.hpp"
 #include "tracer/geometry/shapes.hpp"
 
@@ -88,6 +89,7 @@ public:
 
 private:
     void build_wide(int node);
+    void collect_halfspaces(int node, bool complemented, std::vector<HalfSpace>& out) const;
     void evaluate_wide(const Node& n, const Ray& ray, const RaySlab& slab, double wlo, double whi, Hits& out) const;
 };
 
