@@ -230,6 +230,11 @@ def pareto(points):
     return front
 
 
+# Relative RMSE difference below which two errors count as equal in the `below` check
+# (0.1%, i.e. 0.009 dB of PSNR; e.g. mesh2 at +A0.03 +R4: POV-Ray 0.006506, povtrace 0.006507).
+EQUAL_RMSE = 1e-3
+
+
 def time_at_error(points, target):
     """Time at which a renderer's front reaches error <= target (log-log interpolation).
     Returns (time, how): how = 'interp', 'cheapest' (its cheapest setting is already at or
@@ -443,9 +448,11 @@ def equal_error_table(rows, scenes):
         tc_eq, _ = time_at_error([(r.get("cpu_s", float("nan")), r["rmse"]) for r in pt], s["rmse"])
         pv_cpu = s.get("cpu_s", float("nan"))
         # is povtrace's curve at or below POV-Ray's everywhere? check every POV-Ray point
-        below = all(time_at_error([(r["wall_s"], r["rmse"]) for r in pt], p["rmse"])[0] <= p["wall_s"]
-                    and time_at_error([(r["wall_s"], r["rmse"]) for r in pt], p["rmse"])[1] != "not reached"
-                    for p in pv)
+        # (errors within EQUAL_RMSE of each other count as equal: at a POV-Ray point whose
+        # RMSE povtrace matches to 1e-6 with the same settings, 'not reached' would be noise)
+        def at(p):
+            return time_at_error([(r["wall_s"], r["rmse"]) for r in pt], p["rmse"] * (1.0 + EQUAL_RMSE))
+        below = all(at(p)[0] <= p["wall_s"] and at(p)[1] != "not reached" for p in pv)
         table.append(dict(scene=sc.name, group=sc.group, pv_wall=s["wall_s"], pv_render=s["render_s"],
                           pv_rmse=s["rmse"], pv_flip=s["flip"], pt_wall=t_eq, pt_render=tr_eq, how=how,
                           ratio=t_eq / s["wall_s"], cpu_ratio=tc_eq / pv_cpu if pv_cpu == pv_cpu and pv_cpu > 0 else float("nan"), render_ratio=tr_eq / s["render_s"] if s["render_s"] else float("nan"),
@@ -511,7 +518,7 @@ def write_md(args, rows, scenes, extra, runs, w, h):
              "`how`: interp = between two povtrace settings; cheapest = povtrace's cheapest setting already "
              "has lower error (an upper bound on its time); not reached = povtrace never gets that low "
              "(time of its most accurate setting). `same opts` = povtrace at POV-Ray's exact options. "
-             "`below` = povtrace's front is at or below every POV-Ray point. CPU time = user + system of the "
+             "`below` = povtrace's front is at or below every POV-Ray point (errors within 0.1% count as equal). CPU time = user + system of the "
              "process (less sensitive than wall time to a loaded machine).\n")
     L.append("| scene | POV-Ray s | POV-Ray RMSE | povtrace s at equal RMSE | ratio | render-time ratio | "
              "CPU-time ratio | how | same opts: povtrace s / RMSE / ratio | FLIP POV-Ray / povtrace | below |")
