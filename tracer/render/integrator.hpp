@@ -34,6 +34,9 @@ struct PreparedLight {
     const Light* light = nullptr;
     Vec3 axis{0.0, 0.0, 1.0};  // normalize(point_at - location): spot axis, parallel direction
     double cos_radius = 0.0, cos_falloff = 0.0;
+    // Neither a spotlight nor faded: its attenuation is exactly 1, so the shading point
+    // sees l.color unchanged (decided once instead of per light and shading point).
+    bool unattenuated = false;
     // Area lights without jitter or orient: the offset of every grid sample from the centre
     // (index u * size2 + v), the same values area_shadow would compute for each point.
     std::vector<Vec3> area_offsets;

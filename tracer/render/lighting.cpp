@@ -78,6 +78,19 @@ RGB Integrator::lights_for_layer(const Finish& fin, const Vec3& point, const Vec
                                  const Vec3& normal, const RGB& pigment, double attenuation,
                                  const SurfaceInfo& info, const InteriorStack& media,
                                  TraceContext& ctx, RGB* shadow_cache) const {
+    // What does not depend on the light, computed once for all of them (the same
+    // expressions as per light before, so the results are identical): the mirror
+    // direction for phong, -D for specular's half vector, the specular exponent and the
+    // diffuse factors of both sides.
+    const bool phong = fin.phong > 0.0, specular = fin.specular > 0.0;
+    Vec3 mirror(0.0), minus_d(0.0);
+    if (phong) mirror = d - 2.0 * glm::dot(d, normal) * normal;
+    if (specular) minus_d = -d;
+    const double specular_exponent = specular ? 1.0 / fin.roughness : 0.0;
+    const bool phong_cutoff = !(fin.phong_size < 60.0);  // POV-Ray drops c <= 0.0008 then
+    const bool double_illuminate = info.flags.double_illuminate;
+    const double front_diffuse = fin.diffuse * attenuation;
+    const double back_diffuse = fin.diffuse_back * attenuation;
     RGB out(0.0);
     for (size_t i = 0; i < lights_.size(); ++i) {
         const PreparedLight& pl = lights_[i];
@@ -85,12 +98,14 @@ RGB Integrator::lights_for_layer(const Finish& fin, const Vec3& point, const Vec
         Vec3 ldir;
         double depth;
         light_ray(pl, point, Vec3(0.0), ldir, depth);
-        RGB lc = l.color * light_attenuation(pl, ldir, depth);
+        // An unattenuated light's factor is exactly 1 (l.color * 1.0 == l.color).
+        RGB lc = pl.unattenuated ? l.color : l.color * light_attenuation(pl, ldir, depth);
         if (is_black(lc)) continue;  // outside a spotlight cone: no shadow ray either
 
+        const double n_dot_l = glm::dot(normal, ldir);
         bool backside = false;
-        if (!info.flags.double_illuminate) {
-            if (glm::dot(normal, ldir) < kEpsilon) {
+        if (!double_illuminate) {
+            if (n_dot_l < kEpsilon) {
                 if (fin.diffuse_back == 0.0) continue;
                 backside = true;
             }
@@ -105,19 +120,17 @@ RGB Integrator::lights_for_layer(const Finish& fin, const Vec3& point, const Vec
 
         const double diffuse = backside ? fin.diffuse_back : fin.diffuse;
         if (diffuse > 0.0) {
-            const double cos_in = std::abs(glm::dot(normal, ldir));
+            const double cos_in = std::abs(n_dot_l);
             double intensity = fin.brilliance != 1.0 ? std::pow(cos_in, fin.brilliance) : cos_in;
-            intensity *= diffuse * attenuation;
+            intensity *= backside ? back_diffuse : front_diffuse;
             out += intensity * pigment * lc;
         }
         // Highlights: not for shadowless (fill) lights nor for back-side illumination.
         if (l.shadowless || backside) continue;
-        const double n_dot_l = glm::dot(normal, ldir);
-        if (fin.phong > 0.0) {
-            const Vec3 r = d - 2.0 * glm::dot(d, normal) * normal;
-            const double c = glm::dot(r, ldir);
+        if (phong) {
+            const double c = glm::dot(mirror, ldir);
             if (c > 0.0) {
-                const double intensity = (fin.phong_size < 60.0 || c > 0.0008)
+                const double intensity = (!phong_cutoff || c > 0.0008)
                                              ? fin.phong * std::pow(c, fin.phong_size)
                                              : 0.0;
                 const RGB cs = fin.metallic > 0.0
@@ -126,13 +139,13 @@ RGB Integrator::lights_for_layer(const Finish& fin, const Vec3& point, const Vec
                 out += intensity * cs;
             }
         }
-        if (fin.specular > 0.0) {
-            const Vec3 h = 0.5 * (-d + ldir);
+        if (specular) {
+            const Vec3 h = 0.5 * (minus_d + ldir);
             const double hl = glm::length(h);
             if (hl > 0.0) {
                 const double c = glm::dot(h, normal) / hl;
                 if (c > 0.0) {
-                    const double intensity = fin.specular * std::pow(c, 1.0 / fin.roughness);
+                    const double intensity = fin.specular * std::pow(c, specular_exponent);
                     const RGB cs = fin.metallic > 0.0
                                        ? lc * metallic_tint(fin.metallic, n_dot_l, pigment)
                                        : lc;
@@ -212,8 +225,16 @@ RGB Integrator::point_shadow(const Vec3& point, const Vec3& dir, double depth,
     // Fade needs the blockers in ray order, with the medium bookkeeping of POV-Ray's
     // shadow rays (start with the lit ray's media; toggle each blocker's medium).
     std::sort(bs, bs + count, [](const Blocker& a, const Blocker& b) { return a.t < b.t; });
-    InteriorStack inside = media;
     RGB c = colour;
+    // Without a fading blocker the medium bookkeeping below only multiplies the filters
+    // in ray order: do just that, without copying the media.
+    bool fading = false;
+    for (size_t i = 0; i < count; ++i) fading = fading || bs[i].interior->fade_power > 0.0;
+    if (!fading) {
+        for (size_t i = 0; i < count; ++i) c *= bs[i].filter;
+        return c;
+    }
+    InteriorStack inside = media;
     double prev_t = 0.0;
     for (size_t i = 0; i < count; ++i) {
         const Blocker& b = bs[i];

@@ -27,6 +27,8 @@ Integrator::Integrator(const RenderScene& scene, const RenderSettings& settings)
         pl.axis = len > 0.0 ? axis / len : Vec3(0.0, 0.0, 1.0);
         pl.cos_radius = std::cos(glm::radians(l.radius));
         pl.cos_falloff = std::cos(glm::radians(l.falloff));
+        // light_attenuation's own tests: no cone factor, and light_fade returns 1.
+        pl.unattenuated = !l.spotlight && !(l.fade_power > 0.0 && std::abs(l.fade_distance) > kEpsilon);
         if (l.area && !l.area_light.jitter && !l.area_light.orient) {
             const AreaLight& al = l.area_light;
             const int n1 = std::max(1, al.size1), n2 = std::max(1, al.size2);
@@ -163,12 +165,20 @@ TraceColour Integrator::shade_surface(const Ray& ray, const SurfaceHit& hit, con
         LayerReflection& lr = *new (&refl[layer_count++]) LayerReflection;
         lr.weight = weight * trans;
         lr.finish = &fin;
-        lr.exponent_inv = fin.reflection.exponent != 0.0 ? 1.0 / fin.reflection.exponent : 1.0;
-        double ior_ratio = 1.0;
-        if (fin.reflection.fresnel) ior_ratio = media.fresnel_ratio(key, info.interior);
-        lr.reflectivity = reflectivity(fin.reflection, cos_incidence, ior_ratio, lr.weight);
-        if (fin.reflection.metallic != 0.0)
-            lr.reflectivity *= metallic_tint(fin.reflection.metallic, cos_incidence, c.rgb);
+        const Reflection& rf = fin.reflection;
+        if (!rf.fresnel && rf.min == RGB(0.0) && rf.max == RGB(0.0) && rf.falloff == 1.0) {
+            // No reflection: reflectivity() would give frac * 0 + (1 - frac) * 0 = 0 (or
+            // min/max themselves, zero too), skipped below; conserve_energy's factor
+            // min(1, 1 - 0) is 1 either way. The weight is never read then.
+            lr.reflectivity = RGB(0.0);
+        } else {
+            lr.exponent_inv = rf.exponent != 0.0 ? 1.0 / rf.exponent : 1.0;
+            double ior_ratio = 1.0;
+            if (rf.fresnel) ior_ratio = media.fresnel_ratio(key, info.interior);
+            lr.reflectivity = reflectivity(rf, cos_incidence, ior_ratio, lr.weight);
+            if (rf.metallic != 0.0)
+                lr.reflectivity *= metallic_tint(rf.metallic, cos_incidence, c.rgb);
+        }
 
         // A transparent layer shows less of itself.
         const double att = legacy_opacity_ ? 1.0 - (c.filter * max3(c.rgb) + c.transmit)
