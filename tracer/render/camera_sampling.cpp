@@ -11,6 +11,16 @@ namespace {
 constexpr uint64_t kAreaLightSalt = 0x61726561ull;   // "area"
 }  // namespace
 
+Vec2 blur_cell_offset(int dxi, int dyi) {
+    double dx = double(2 * dxi + 1) / double(2 * kBlurSubGrid) - 0.5;
+    double dy = double(2 * dyi + 1) / double(2 * kBlurSubGrid) - 0.5;
+    double rx, ry;
+    povrand::jitter2d(dx, dy, rx, ry);
+    dx += (rx - 0.5) / kBlurSubGrid;
+    dy += (ry - 0.5) / kBlurSubGrid;
+    return {dx, dy};
+}
+
 TraceColour Integrator::sample(double x, double y, RayCounts& counts) const {
     TraceContext ctx;
     ctx.counts = &counts;
@@ -45,16 +55,10 @@ TraceColour Integrator::sample_focal_blur(double x, double y, TraceContext& ctx)
             // Each sample also moves to a cell of a 16 x 16 sub-pixel grid, picked from the
             // permutation, plus a jitter looked up from the cell (POV-Ray subtracts 0.5
             // from a value already in [-0.5, 0.5]: the offset is in [-1, 0] cells).
-            constexpr int kSubGrid = 16;
-            const int dxi = povrand::permutation(seed + n) % kSubGrid;
-            const int dyi = povrand::permutation(seed + n + 1) % kSubGrid;
-            double dx = double(2 * dxi + 1) / double(2 * kSubGrid) - 0.5;
-            double dy = double(2 * dyi + 1) / double(2 * kSubGrid) - 0.5;
-            double rx, ry;
-            povrand::jitter2d(dx, dy, rx, ry);
-            dx += (rx - 0.5) / kSubGrid;
-            dy += (ry - 0.5) / kSubGrid;
-            const double sx = x + dx, sy = y + dy;
+            const int dxi = povrand::permutation(seed + n) % kBlurSubGrid;
+            const int dyi = povrand::permutation(seed + n + 1) % kBlurSubGrid;
+            const Vec2 cell = blur_cell_offset_[size_t(dyi * kBlurSubGrid + dxi)];
+            const double sx = x + cell.x, sy = y + cell.y;
             // The aperture jitter is looked up at POV-Ray's shifted position (its camera
             // ray code moves x by +1/2 and y by -1/2 before jittering).
             double jx, jy;

@@ -2,6 +2,7 @@
 // The Whitted integrator: POV-Ray 3.7's trace / texture / lighting rules (facts sections
 // 2-4). Immutable after construction and shared by all threads; per-sample state lives in
 // a TraceContext owned by the caller.
+#include <array>
 #include <vector>
 
 #include "tracer/geometry/render_scene.hpp"
@@ -47,6 +48,12 @@ struct PreparedLight {
 // without jitter).
 Vec3 area_offset(const AreaLight& al, int n1, int n2, const Vec3& axis1, const Vec3& axis2, int u, int v,
                  TraceContext* ctx);
+
+// Focal blur's sub-pixel grid (POV-Ray's TraceRayWithFocalBlur): the offset of sample cell
+// (dxi, dyi), 0 <= dxi, dyi < kBlurSubGrid, from the pixel position: the cell centre plus
+// POV-Ray's Jitter2d at that centre, minus half a cell.
+inline constexpr int kBlurSubGrid = 16;
+Vec2 blur_cell_offset(int dxi, int dyi);
 
 class Integrator {
 public:
@@ -121,6 +128,10 @@ private:
     // Solids reaching infinity (planes, unbounded CSG): POV-Ray lists their interiors
     // before every finite one when it finds the media around a ray origin.
     std::vector<char> unbounded_;
+    // Focal blur: the sub-pixel offset of each cell of POV-Ray's 16 x 16 grid (index
+    // dyi * 16 + dxi), its cell centre plus the jitter looked up there - a pure function of
+    // the cell, so looked up once here instead of for every sample.
+    std::array<Vec2, 256> blur_cell_offset_{};
     int max_trace_level_ = 5;
     double adc_bailout_ = 1.0 / 255.0;
     bool legacy_opacity_ = false;  // #version < 3.7 opacity formula

@@ -11,7 +11,7 @@ namespace {
 // The permutation: identity, then for i = 4095 down to 0 swap entry i with entry j, where j
 // is bits 16..27 of the next state of POV-Ray's generator state = state * 1812433253 + 12345
 // (32-bit, starting from 0).
-std::array<uint16_t, 4096> make_permutation() {
+constexpr std::array<uint16_t, 4096> make_permutation() {
     std::array<uint16_t, 4096> t{};
     for (int i = 0; i < 4096; ++i) t[i] = uint16_t(i);
     uint32_t state = 0;
@@ -23,10 +23,11 @@ std::array<uint16_t, 4096> make_permutation() {
     return t;
 }
 
-const std::array<uint16_t, 4096>& table() {
-    static const std::array<uint16_t, 4096> t = make_permutation();
-    return t;
-}
+// Built at compile time: no initialisation guard on every lookup (focal blur does four
+// per sample).
+constexpr std::array<uint16_t, 4096> kPermutation = make_permutation();
+
+constexpr const std::array<uint16_t, 4096>& table() { return kPermutation; }
 
 // POV-Ray's jitter values (single precision, as POV-Ray stores them).
 constexpr float kJitter[256] = {

@@ -53,6 +53,10 @@ Integrator::Integrator(const RenderScene& scene, const RenderSettings& settings)
             }
         }
     camera_media_ = media_at(pov_.camera.location);
+    if (camera_.focal_blur())
+        for (int dyi = 0; dyi < kBlurSubGrid; ++dyi)
+            for (int dxi = 0; dxi < kBlurSubGrid; ++dxi)
+                blur_cell_offset_[size_t(dyi * kBlurSubGrid + dxi)] = blur_cell_offset(dxi, dyi);
 }
 
 InteriorStack Integrator::media_at(const Vec3& p) const {
