@@ -38,6 +38,9 @@ struct PreparedLight {
     // Neither a spotlight nor faded: its attenuation is exactly 1, so the shading point
     // sees l.color unchanged (decided once instead of per light and shading point).
     bool unattenuated = false;
+    // Jittered area lights draw from the sample's random stream for every shadow test:
+    // skipping a test would shift the later draws, so they are always tested.
+    bool shadow_uses_rng = false;
     // Area lights without jitter or orient: the offset of every grid sample from the centre
     // (index u * size2 + v), the same values area_shadow would compute for each point.
     std::vector<Vec3> area_offsets;

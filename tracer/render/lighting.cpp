@@ -17,6 +17,24 @@ bool is_black(const RGB& c) {
     return std::abs(c.r) < kEpsilon && std::abs(c.g) < kEpsilon && std::abs(c.b) < kEpsilon;
 }
 
+// Whether phong or specular can add anything for this light (the tests of
+// lights_for_layer's highlight terms, on the same values): phong's c = R.L > 0 (and above
+// 0.0008 for phong_size >= 60, where POV-Ray adds 0 otherwise), specular's H.N / |H| > 0.
+bool highlight_may_add(const Finish& fin, const Vec3& mirror, const Vec3& minus_d,
+                       const Vec3& normal, const Vec3& ldir, bool highlights) {
+    if (!highlights) return false;
+    if (fin.phong > 0.0) {
+        const double c = glm::dot(mirror, ldir);
+        if (c > 0.0 && (fin.phong_size < 60.0 || c > 0.0008)) return true;
+    }
+    if (fin.specular > 0.0) {
+        const Vec3 h = 0.5 * (minus_d + ldir);
+        const double hl = glm::length(h);
+        if (hl > 0.0 && glm::dot(h, normal) / hl > 0.0) return true;
+    }
+    return false;
+}
+
 }  // namespace
 
 Vec3 area_offset(const AreaLight& al, int n1, int n2, const Vec3& axis1, const Vec3& axis2, int u, int v,
@@ -91,6 +109,11 @@ RGB Integrator::lights_for_layer(const Finish& fin, const Vec3& point, const Vec
     const bool double_illuminate = info.flags.double_illuminate;
     const double front_diffuse = fin.diffuse * attenuation;
     const double back_diffuse = fin.diffuse_back * attenuation;
+    // Whether the diffuse term can be non-zero (intensity * pigment * light is exactly 0
+    // when the finish's diffuse, the opacity or the pigment is).
+    const bool colour_adds = attenuation != 0.0 && pigment != RGB(0.0);
+    const bool front_diffuse_adds = fin.diffuse > 0.0 && colour_adds;
+    const bool back_diffuse_adds = fin.diffuse_back > 0.0 && colour_adds;
     RGB out(0.0);
     for (size_t i = 0; i < lights_.size(); ++i) {
         const PreparedLight& pl = lights_[i];
@@ -110,7 +133,16 @@ RGB Integrator::lights_for_layer(const Finish& fin, const Vec3& point, const Vec
                 backside = true;
             }
         }
+        const double diffuse = backside ? fin.diffuse_back : fin.diffuse;
+        // Highlights: not for shadowless (fill) lights nor for back-side illumination.
+        const bool highlights = !(l.shadowless || backside);
         if (!l.shadowless) {
+            // A light that adds exactly nothing here needs no shadow ray: no diffuse term
+            // (finish, opacity or pigment zero: mirrors, clear glass) and highlights that
+            // miss (the c values tested are the ones the terms below compute).
+            if (!(backside ? back_diffuse_adds : front_diffuse_adds) && !pl.shadow_uses_rng &&
+                !highlight_may_add(fin, mirror, minus_d, normal, ldir, highlights))
+                continue;
             // One shadow test per light and shading point, shared by all layers.
             if (shadow_cache[i].r < 0.0)
                 shadow_cache[i] = shadow_colour(pl, point, ldir, depth, lc, media, ctx);
@@ -118,15 +150,13 @@ RGB Integrator::lights_for_layer(const Finish& fin, const Vec3& point, const Vec
         }
         if (is_black(lc)) continue;
 
-        const double diffuse = backside ? fin.diffuse_back : fin.diffuse;
         if (diffuse > 0.0) {
             const double cos_in = std::abs(n_dot_l);
             double intensity = fin.brilliance != 1.0 ? std::pow(cos_in, fin.brilliance) : cos_in;
             intensity *= backside ? back_diffuse : front_diffuse;
             out += intensity * pigment * lc;
         }
-        // Highlights: not for shadowless (fill) lights nor for back-side illumination.
-        if (l.shadowless || backside) continue;
+        if (!highlights) continue;
         if (phong) {
             const double c = glm::dot(mirror, ldir);
             if (c > 0.0) {
