@@ -62,13 +62,13 @@ file(GLOB_RECURSE RENDER_SOURCES CONFIGURE_DEPENDS tracer/render/*.cpp)
 add_library(povtrace_render STATIC ${RENDER_SOURCES})
 target_link_libraries(povtrace_render PUBLIC povtrace_geometry TBB::tbb)
 
-# tracer/cli/: the command-line program and image output (PNG through libpng; PPM, TGA and
-# HDR written directly; EXR through OpenImageIO in a module loaded only when needed).
-find_package(PNG REQUIRED)
+# tracer/cli/: the command-line program and image output (PNG, PPM, TGA and HDR written
+# directly, PNG deflated with zlib; EXR through OpenImageIO in a module loaded only when needed).
+find_package(ZLIB REQUIRED)
 file(GLOB CLI_LIB_SOURCES CONFIGURE_DEPENDS tracer/cli/*.cpp)
 list(FILTER CLI_LIB_SOURCES EXCLUDE REGEX ".*/main\\.cpp$")
 add_library(povtrace_cli STATIC ${CLI_LIB_SOURCES})
-target_link_libraries(povtrace_cli PUBLIC povtrace_parser povtrace_render PNG::PNG ${CMAKE_DL_LIBS})
+target_link_libraries(povtrace_cli PUBLIC povtrace_parser povtrace_render ZLIB::ZLIB ${CMAKE_DL_LIBS})
 target_compile_definitions(povtrace_cli PRIVATE POVTRACE_PLUGIN_DIR="${CMAKE_BINARY_DIR}")
 
 add_library(povtrace_oiio MODULE tracer/cli/oiio/oiio_writer.cpp)

@@ -1,4 +1,5 @@
 #include "tracer/cli/image_output.hpp"
+#include "tracer/cli/png_writer.hpp"
 
 #include "tracer/render/huge_pages.hpp"
 
@@ -8,7 +9,6 @@
 #include <unistd.h>
 
 #include <dlfcn.h>
-#include <png.h>
 
 #include <algorithm>
 #include <cmath>
@@ -80,47 +80,11 @@ void write_all(FILE* f, const void* data, size_t n) {
     if (n && std::fwrite(data, 1, n, f) != n) throw std::runtime_error(std::strerror(errno));
 }
 
-// PNG through libpng, as POV-Ray itself writes it.
+// PNG: Sub-filtered rows, deflated in parallel (png_writer.hpp).
 void write_png(const std::string& path, const EncodedPixels& px, int bits) {
     FilePtr f(std::fopen(path.c_str(), "wb"), &std::fclose);
     if (!f) throw std::runtime_error(std::strerror(errno));
-    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
-    if (!png) throw std::runtime_error("libpng: out of memory");
-    png_infop info = png_create_info_struct(png);
-    if (!info) {
-        png_destroy_write_struct(&png, nullptr);
-        throw std::runtime_error("libpng: out of memory");
-    }
-    const size_t row_bytes = size_t(px.width) * size_t(px.channels) * (bits == 16 ? 2 : 1);
-    std::vector<unsigned char> row(row_bytes);
-    if (setjmp(png_jmpbuf(png))) {
-        png_destroy_write_struct(&png, &info);
-        throw std::runtime_error("libpng failed to write the image");
-    }
-    png_init_io(png, f.get());
-    png_set_IHDR(png, info, png_uint_32(px.width), png_uint_32(px.height), bits,
-                 px.channels == 4 ? PNG_COLOR_TYPE_RGB_ALPHA : PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
-                 PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-    png_set_sRGB(png, info, PNG_sRGB_INTENT_PERCEPTUAL);
-    // One row filter (Sub) instead of libpng's per-row trial of all five: rendered images
-    // come out as small or smaller, and writing takes ~60 ms less at 1280x960.
-    png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
-    png_write_info(png, info);
-    for (int y = 0; y < px.height; ++y) {
-        const uint16_t* src = px.ints.data() + size_t(y) * size_t(px.width) * size_t(px.channels);
-        const size_t n = size_t(px.width) * size_t(px.channels);
-        for (size_t i = 0; i < n; ++i) {
-            if (bits == 16) {  // PNG is big-endian
-                row[2 * i] = static_cast<unsigned char>(src[i] >> 8);
-                row[2 * i + 1] = static_cast<unsigned char>(src[i] & 0xff);
-            } else {
-                row[i] = static_cast<unsigned char>(src[i]);
-            }
-        }
-        png_write_row(png, row.data());
-    }
-    png_write_end(png, nullptr);
-    png_destroy_write_struct(&png, &info);
+    write_png_stream(f.get(), px.width, px.height, px.channels, bits, px.ints.data());
     if (std::fflush(f.get()) != 0) throw std::runtime_error(std::strerror(errno));
 }
 

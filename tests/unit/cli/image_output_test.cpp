@@ -116,3 +116,65 @@ TEST_CASE("8-bit files carry exactly encode_channel's codes (table lookup, no po
     }
     std::filesystem::remove_all(dir);
 }
+
+#include <tbb/task_arena.h>
+
+#include <random>
+
+#include "tracer/cli/png_writer.hpp"
+
+TEST_CASE("PNG deflated in pieces reads back exactly (8/16 bit, RGB/RGBA, 1 to 7 pieces)", "[cli][png]") {
+    namespace fs = std::filesystem;
+    const fs::path dir = fs::temp_directory_path() / "povtrace_png_pieces";
+    fs::create_directories(dir);
+    std::mt19937 rng(3);
+    // noise in half of each row and smooth ramps in the other half (long matches across the
+    // piece boundaries only when the dictionary is primed), at sizes from one pixel up
+    const int sizes[][2] = {{1, 1}, {3, 2}, {640, 480}, {1001, 613}};
+    for (int threads : {1, 3, 7}) {
+        for (const auto& wh : sizes) {
+            for (int bits : {8, 16}) {
+                for (int channels : {3, 4}) {
+                    const int w = wh[0], h = wh[1];
+                    const int max_code = bits == 16 ? 65535 : 255;
+                    std::vector<uint16_t> codes(std::size_t(w) * std::size_t(h) * std::size_t(channels));
+                    for (std::size_t i = 0; i < codes.size(); ++i) {
+                        const std::size_t x = (i / std::size_t(channels)) % std::size_t(w);
+                        codes[i] = x < std::size_t(w) / 2 ? uint16_t(rng() % (max_code + 1))
+                                                          : uint16_t((i * 37) % std::size_t(max_code + 1));
+                    }
+                    const fs::path path = dir / ("p" + std::to_string(threads) + "_" + std::to_string(w) + "_" +
+                                                 std::to_string(bits) + "_" + std::to_string(channels) + ".png");
+                    tbb::task_arena arena(threads);
+                    arena.execute([&] {
+                        std::FILE* f = std::fopen(path.c_str(), "wb");
+                        REQUIRE(f);
+                        pov::cli::write_png_stream(f, w, h, channels, bits, codes.data());
+                        std::fclose(f);
+                    });
+                    OIIO::ImageSpec config;  // the stored values, not premultiplied by alpha
+                    config.attribute("oiio:UnassociatedAlpha", 1);
+                    auto in = OIIO::ImageInput::open(path.string(), &config);
+                    REQUIRE(in);
+                    const OIIO::ImageSpec& spec = in->spec();
+                    REQUIRE(spec.width == w);
+                    REQUIRE(spec.height == h);
+                    REQUIRE(spec.nchannels == channels);
+                    std::vector<uint16_t> back(codes.size());
+                    if (bits == 16) {
+                        REQUIRE(in->read_image(0, 0, 0, channels, OIIO::TypeDesc::UINT16, back.data()));
+                    } else {
+                        std::vector<unsigned char> b8(codes.size());
+                        REQUIRE(in->read_image(0, 0, 0, channels, OIIO::TypeDesc::UINT8, b8.data()));
+                        std::copy(b8.begin(), b8.end(), back.begin());
+                    }
+                    std::size_t wrong = 0;
+                    for (std::size_t i = 0; i < codes.size(); ++i) wrong += back[i] != codes[i];
+                    INFO(path.string());
+                    CHECK(wrong == 0);
+                }
+            }
+        }
+    }
+    fs::remove_all(dir);
+}

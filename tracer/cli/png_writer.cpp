@@ -1,0 +1,129 @@
+#include "tracer/cli/png_writer.hpp"
+
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+#include <zlib.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace pov::cli {
+
+namespace {
+
+constexpr std::size_t kWindow = 32768;           // deflate's history: the dictionary of a piece
+constexpr std::size_t kMinPiece = 256 * 1024;    // smaller pieces would cost more than they save
+constexpr std::size_t kMaxIdat = 1u << 20;       // IDAT chunk size (any is valid)
+
+void put32(std::vector<unsigned char>& out, uint32_t v) {
+    out.push_back(static_cast<unsigned char>(v >> 24));
+    out.push_back(static_cast<unsigned char>(v >> 16));
+    out.push_back(static_cast<unsigned char>(v >> 8));
+    out.push_back(static_cast<unsigned char>(v));
+}
+
+// A chunk: length, type, data, CRC-32 of type and data.
+void write_chunk(std::FILE* f, const char* type, const unsigned char* data, std::size_t n) {
+    std::vector<unsigned char> head;
+    put32(head, static_cast<uint32_t>(n));
+    head.insert(head.end(), type, type + 4);
+    uLong crc = crc32(0L, reinterpret_cast<const Bytef*>(type), 4);
+    if (n) crc = crc32_z(crc, data, n);
+    std::vector<unsigned char> tail;
+    put32(tail, static_cast<uint32_t>(crc));
+    if (std::fwrite(head.data(), 1, head.size(), f) != head.size() || (n && std::fwrite(data, 1, n, f) != n) ||
+        std::fwrite(tail.data(), 1, tail.size(), f) != tail.size())
+        throw std::runtime_error(std::strerror(errno));
+}
+
+// Raw deflate of in[begin, end) primed with the window before `begin`; the last piece ends
+// the stream (Z_FINISH), the others end on a byte boundary (Z_SYNC_FLUSH) so that pieces
+// can be joined as they are.
+std::vector<unsigned char> deflate_piece(const std::vector<unsigned char>& in, std::size_t begin, std::size_t end,
+                                         bool last) {
+    z_stream z{};
+    if (deflateInit2(&z, 6, Z_DEFLATED, -15, 8, Z_FILTERED) != Z_OK) throw std::runtime_error("zlib: deflateInit2 failed");
+    if (begin > 0) {
+        const std::size_t d = std::min(begin, kWindow);
+        deflateSetDictionary(&z, in.data() + begin - d, static_cast<uInt>(d));
+    }
+    std::vector<unsigned char> out(deflateBound(&z, static_cast<uLong>(end - begin)) + 64);
+    z.next_in = const_cast<Bytef*>(in.data() + begin);
+    z.avail_in = static_cast<uInt>(end - begin);
+    z.next_out = out.data();
+    z.avail_out = static_cast<uInt>(out.size());
+    const int rc = deflate(&z, last ? Z_FINISH : Z_SYNC_FLUSH);
+    const bool ok = last ? rc == Z_STREAM_END : (rc == Z_OK && z.avail_in == 0);
+    out.resize(out.size() - z.avail_out);
+    deflateEnd(&z);
+    if (!ok) throw std::runtime_error("zlib: deflate failed");
+    return out;
+}
+
+}  // namespace
+
+void write_png_stream(std::FILE* f, int width, int height, int channels, int bits, const uint16_t* codes) {
+    const std::size_t bps = bits == 16 ? 2 : 1, bpp = std::size_t(channels) * bps;
+    const std::size_t samples = std::size_t(width) * std::size_t(channels), row_bytes = std::size_t(width) * bpp;
+    const std::size_t stride = row_bytes + 1;  // filter type byte + row
+    // Sub filter (type 1): each byte minus the byte one pixel to its left.
+    std::vector<unsigned char> filtered(std::size_t(height) * stride);
+    tbb::parallel_for(0, height, [&](int y) {
+        const uint16_t* src = codes + std::size_t(y) * samples;
+        unsigned char* row = filtered.data() + std::size_t(y) * stride;
+        row[0] = 1;
+        unsigned char* raw = row + 1;
+        for (std::size_t i = 0; i < samples; ++i) {
+            if (bps == 2) {  // PNG is big-endian
+                raw[2 * i] = static_cast<unsigned char>(src[i] >> 8);
+                raw[2 * i + 1] = static_cast<unsigned char>(src[i] & 0xff);
+            } else {
+                raw[i] = static_cast<unsigned char>(src[i]);
+            }
+        }
+        for (std::size_t i = row_bytes; i-- > bpp;) raw[i] = static_cast<unsigned char>(raw[i] - raw[i - bpp]);
+    });
+
+    // Pieces of whole rows, one per core (fewer for small images).
+    const std::size_t total = filtered.size();
+    const std::size_t cores = std::size_t(std::max(1, tbb::this_task_arena::max_concurrency()));
+    const std::size_t pieces = std::clamp<std::size_t>(total / kMinPiece, 1, std::max<std::size_t>(1, cores));
+    std::vector<std::size_t> cut(pieces + 1);
+    for (std::size_t k = 0; k <= pieces; ++k) cut[k] = (std::size_t(height) * k / pieces) * stride;
+    std::vector<std::vector<unsigned char>> deflated(pieces);
+    std::vector<uLong> adler(pieces);
+    tbb::parallel_for(std::size_t(0), pieces, [&](std::size_t k) {
+        deflated[k] = deflate_piece(filtered, cut[k], cut[k + 1], k + 1 == pieces);
+        adler[k] = adler32_z(1L, filtered.data() + cut[k], cut[k + 1] - cut[k]);
+    });
+    uLong sum = adler[0];
+    for (std::size_t k = 1; k < pieces; ++k) sum = adler32_combine(sum, adler[k], z_off_t(cut[k + 1] - cut[k]));
+
+    // The zlib stream: header (deflate, 32 KiB window, default level), pieces, Adler-32.
+    std::vector<unsigned char> stream{0x78, 0x9c};
+    for (const auto& d : deflated) stream.insert(stream.end(), d.begin(), d.end());
+    put32(stream, static_cast<uint32_t>(sum));
+
+    static const unsigned char signature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+    if (std::fwrite(signature, 1, 8, f) != 8) throw std::runtime_error(std::strerror(errno));
+    std::vector<unsigned char> ihdr;
+    put32(ihdr, static_cast<uint32_t>(width));
+    put32(ihdr, static_cast<uint32_t>(height));
+    ihdr.push_back(static_cast<unsigned char>(bits));
+    ihdr.push_back(channels == 4 ? 6 : 2);  // colour type: RGBA or RGB
+    ihdr.push_back(0);                      // compression: deflate
+    ihdr.push_back(0);                      // filter method 0
+    ihdr.push_back(0);                      // no interlace
+    write_chunk(f, "IHDR", ihdr.data(), ihdr.size());
+    const unsigned char intent = 0;  // sRGB, perceptual rendering intent
+    write_chunk(f, "sRGB", &intent, 1);
+    for (std::size_t at = 0; at < stream.size(); at += kMaxIdat)
+        write_chunk(f, "IDAT", stream.data() + at, std::min(kMaxIdat, stream.size() - at));
+    write_chunk(f, "IEND", nullptr, 0);
+}
+
+}  // namespace pov::cli
