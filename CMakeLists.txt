@@ -12,8 +12,23 @@ option(POVTRACE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanit
 option(POVTRACE_WERROR "Treat warnings as errors" OFF)
 option(POVTRACE_TESTS "Build the test suite" ON)
 option(POVTRACE_FUZZ "Build the libFuzzer parser target (clang only)" OFF)
+option(POVTRACE_X86_64_V3 "Compile for x86-64-v3 (AVX2, FMA, BMI2) when the build machine runs it" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+# No contraction of a * b + c into FMA: results are the same at every instruction-set level.
+add_compile_options(-ffp-contract=off)
+if(POVTRACE_X86_64_V3 AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  # ~5% less CPU time (csg_nested_glass), images bit-identical. Only if a program built so
+  # runs here and the CPU reports the features: the build machine is the one that renders.
+  include(CheckCXXSourceRuns)
+  set(CMAKE_REQUIRED_FLAGS -march=x86-64-v3)
+  check_cxx_source_runs("int main() { __builtin_cpu_init(); return __builtin_cpu_supports(\"avx2\") && __builtin_cpu_supports(\"fma\") && __builtin_cpu_supports(\"bmi2\") ? 0 : 1; }"
+                        POVTRACE_HAVE_X86_64_V3)
+  unset(CMAKE_REQUIRED_FLAGS)
+  if(POVTRACE_HAVE_X86_64_V3)
+    add_compile_options(-march=x86-64-v3)
+  endif()
+endif()
 if(POVTRACE_WERROR)
   add_compile_options(-Werror)
 endif()

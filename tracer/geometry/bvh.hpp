@@ -108,6 +108,27 @@ public:
         }
     }
 
+    // Calls visit(prim) for every primitive in a leaf whose node boxes all hold p (the boxes
+    // of the primitives themselves are not tested), in no particular order.
+    template <class F>
+    void visit_containing(const Vec3& p, F&& visit) const {
+        if (nodes_.empty()) return;
+        int stack[64];
+        int sp = 0;
+        stack[sp++] = 0;
+        while (sp > 0) {
+            const BvhNode& n = nodes_[std::size_t(stack[--sp])];
+            const double* b = n.b;
+            if (!(p.x >= b[0] && p.y >= b[1] && p.z >= b[2] && p.x <= b[3] && p.y <= b[4] && p.z <= b[5])) continue;
+            if (n.count > 0) {
+                for (int i = 0; i < n.count; ++i) visit(order_[std::size_t(n.index + i)]);
+            } else {
+                stack[sp++] = n.index;
+                stack[sp++] = int(&n - nodes_.data()) + 1;
+            }
+        }
+    }
+
 private:
     int build_node(const std::vector<AABB>& boxes, const std::vector<Vec3>& centers, int begin, int end,
                    int max_leaf, int depth);

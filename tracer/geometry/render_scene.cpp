@@ -448,9 +448,16 @@ bool RenderScene::shadow_hits(const Ray& ray, double tmin, double tmax, Function
 }
 
 std::vector<RenderScene::Containing> RenderScene::containing(const Vec3& p) const {
-    std::vector<Containing> out;
+    // Candidates: the unbounded solids and the bounded ones in BVH leaves holding p (an
+    // orthographic or focal-blur camera asks this for every camera ray), in solid order.
     const BuiltScene& bs = impl_->built;
-    for (const Solid& s : bs.solids) {
+    SmallVec<int, 16> cand;
+    for (int si : impl_->unbounded) cand.push_back(si);
+    impl_->bvh.visit_containing(p, [&](int prim) { cand.push_back(impl_->bvh_solid[std::size_t(prim)]); });
+    std::sort(cand.begin(), cand.end());
+    std::vector<Containing> out;
+    for (int si : cand) {
+        const Solid& s = bs.solids[std::size_t(si)];
         if (s.empty) continue;
         if (s.finite && !(p.x >= s.box.lo.x && p.x <= s.box.hi.x && p.y >= s.box.lo.y && p.y <= s.box.hi.y &&
                           p.z >= s.box.lo.z && p.z <= s.box.hi.z))
