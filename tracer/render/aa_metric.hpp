@@ -6,6 +6,7 @@
 // The encoding costs two pow() per channel, so callers encode each sample once
 // (AaMetric::Encoded) and compare the encoded values.
 #include <cmath>
+#include <limits>
 #include <optional>
 
 #include "tracer/render/integrator.hpp"
@@ -32,7 +33,7 @@ public:
         return v;
     }
     Encoded encode(const TraceColour& c) const {
-        return {encode(c.rgb.r), encode(c.rgb.g), encode(c.rgb.b), use_transmit_ ? c.transmit : 0.0};
+        return {remembered(0, c.rgb.r), remembered(1, c.rgb.g), remembered(2, c.rgb.b), use_transmit_ ? c.transmit : 0.0};
     }
     double distance(const Encoded& a, const Encoded& b) const {
         return std::abs(a.r - b.r) + std::abs(a.g - b.g) + std::abs(a.b - b.b) + std::abs(a.t - b.t);
@@ -44,6 +45,28 @@ public:
     double threshold() const { return threshold_; }
 
 private:
+    // encode(v) of channel k, remembered per thread: neighbouring pixels of a background or a
+    // flat colour repeat their values, and the pow() then is skipped (same value and
+    // exponents, so the same result; on an empty 1280x960 frame the pow() calls were 30% of
+    // the CPU time).
+    double remembered(int k, double v) const {
+        static constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+        struct Memo {
+            double in[3] = {kNaN, kNaN, kNaN}, out[3] = {0.0, 0.0, 0.0}, decode = 0.0, encode = 0.0;
+        };
+        thread_local Memo m;
+        if (m.decode != decode_ || m.encode != encode_) {
+            m = Memo{};
+            m.decode = decode_;
+            m.encode = encode_;
+        }
+        if (!(v == m.in[k])) {  // (NaN, the initial value, never compares equal)
+            m.in[k] = v;
+            m.out[k] = encode(v);
+        }
+        return m.out[k];
+    }
+
     double threshold_, decode_, encode_;
     bool use_transmit_;
 };
