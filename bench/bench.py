@@ -40,6 +40,10 @@ AA_QUICK = [("noaa", "-A", {}), ("a0.3r3", "+AM1 +A0.3 +R3", {}), ("a0.1r3", "+A
 # anti-aliasing sweep; the "+AM3 vs +AM1/+AM2" table compares it with povtrace's other modes
 AM3 = [("am3a0.3r3", "+AM3 +A0.3 +R3", {}), ("am3a0.15r3", "+AM3 +A0.15 +R3", {}),
        ("am3a0.07r3", "+AM3 +A0.07 +R3", {})]
+# One setting finer than any POV-Ray runs, for povtrace only: without it povtrace's front ends
+# at POV-Ray's finest setting, and where its error there is a hair above POV-Ray's (arealit2:
+# 0.2%) the front could not be compared at POV-Ray's finest point at all.
+FINE = [("a0.01r5", "+AM1 +A0.01 +R5", {})]
 # examples/ and sample scenes get three settings (cheap, standard, fine) to keep the full run
 # near an hour on 2 cores; the bench/ scenes get the whole sweep
 AA_SHORT = [("noaa", "-A", {}), ("a0.3r3", "+AM1 +A0.3 +R3", {}), ("a0.03r4", "+AM1 +A0.03 +R4", {})]
@@ -53,7 +57,7 @@ REF_AA = "+AM1 +A0.0 +R5"  # --ref-aa replaces it (e.g. "+AM1 +A0.0 +R9 +J": clo
 
 
 def povtrace_only(opts):
-    return "+AM3" in opts.split()
+    return "+AM3" in opts.split() or opts in [o for _, o, _ in FINE]
 
 
 def area_sweep(quick):
@@ -80,8 +84,8 @@ class Scene:
 
 
 def scene_list(args):
-    aa = (AA_QUICK if args.quick else AA_FULL) + AM3
-    short = (AA_QUICK if args.quick else AA_SHORT) + AM3
+    aa = (AA_QUICK if args.quick else AA_FULL + FINE) + AM3
+    short = (AA_QUICK if args.quick else AA_SHORT + FINE) + AM3
     scenes = []
     ex = sorted(f[:-4] for f in os.listdir(os.path.join(ROOT, "examples")) if f.endswith(".pov"))
     if args.quick:
@@ -470,8 +474,8 @@ def am3_table(rows, scenes):
     for sc in scenes:
         pt = [r for r in rows if r["scene"] == sc.name and r["group"] == sc.group and
               r["renderer"] == "povtrace" and r.get("status") == "ok"]
-        mine = [r for r in pt if povtrace_only(r["options"])]
-        other = [r for r in pt if not povtrace_only(r["options"]) and ("+AM1" in r["options"] or "+AM2" in r["options"])]
+        mine = [r for r in pt if "+AM3" in r["options"].split()]
+        other = [r for r in pt if "+AM1" in r["options"] or "+AM2" in r["options"]]
         if not mine or not other:
             continue
         front = [(r["wall_s"], r["rmse"]) for r in other]
