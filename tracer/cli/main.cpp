@@ -1,10 +1,29 @@
 // povtrace: a thin layer over pov::cli::run.
+#include <cstdlib>
 #include <string>
 #include <vector>
 
+#include <unistd.h>
+
 #include "tracer/cli/app.hpp"
 
+namespace {
+// glibc's malloc in transparent huge pages (the glibc >= 2.35 tunable): a scene of 10^5 objects
+// makes millions of small allocations, and in 4 KiB pages the kernel's page faults were a
+// quarter of its parse and prepare time (50 000 spheres from a #while loop: 1.1 s wall before,
+// 0.7-1.06 s with it). Tunables are read only when a process starts, so povtrace sets it and
+// starts itself once more; an explicit GLIBC_TUNABLES (or POVTRACE_NO_REEXEC) is left alone, and
+// if the exec fails the run simply goes on as it is.
+void restart_with_huge_page_malloc(char** argv) {
+    if (std::getenv("GLIBC_TUNABLES") != nullptr || std::getenv("POVTRACE_NO_REEXEC") != nullptr) return;
+    if (setenv("GLIBC_TUNABLES", "glibc.malloc.hugetlb=1", 1) != 0) return;
+    execv("/proc/self/exe", argv);
+    unsetenv("GLIBC_TUNABLES");
+}
+}  // namespace
+
 int main(int argc, char** argv) {
+    restart_with_huge_page_malloc(argv);
     std::vector<std::string> args(argv + 1, argv + argc);
     return pov::cli::run(args);
 }
