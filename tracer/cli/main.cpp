@@ -16,8 +16,13 @@ namespace {
 // if the exec fails the run simply goes on as it is.
 void restart_with_huge_page_malloc(char** argv) {
     if (std::getenv("GLIBC_TUNABLES") != nullptr || std::getenv("POVTRACE_NO_REEXEC") != nullptr) return;
+    // the executable's own path, so that the process keeps its name (not "exe")
+    char self[4096];
+    const ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);
+    if (n <= 0) return;
+    self[n] = '\0';
     if (setenv("GLIBC_TUNABLES", "glibc.malloc.hugetlb=1", 1) != 0) return;
-    execv("/proc/self/exe", argv);
+    execv(self, argv);
     unsetenv("GLIBC_TUNABLES");
 }
 }  // namespace
