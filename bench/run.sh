@@ -22,7 +22,7 @@ command -v povray >/dev/null || need+=(povray)
 command -v gnuplot >/dev/null || need+=(gnuplot-nox)
 command -v cmake >/dev/null || need+=(cmake build-essential pkg-config)
 command -v python3 >/dev/null || need+=(python3)
-for p in tao-pegtl-dev libglm-dev libopenimageio-dev libtbb-dev; do
+for p in tao-pegtl-dev libglm-dev libopenimageio-dev libtbb-dev zlib1g-dev; do
   dpkg -s "$p" >/dev/null 2>&1 || need+=("$p")
 done
 if [ ${#need[@]} -gt 0 ]; then
