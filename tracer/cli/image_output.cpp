@@ -84,7 +84,8 @@ void write_all(FILE* f, const void* data, size_t n) {
 void write_png(const std::string& path, const EncodedPixels& px, int bits) {
     FilePtr f(std::fopen(path.c_str(), "wb"), &std::fclose);
     if (!f) throw std::runtime_error(std::strerror(errno));
-    write_png_stream(f.get(), px.width, px.height, px.channels, bits, px.ints.data());
+    const std::vector<unsigned char> bytes = png_file(px.width, px.height, px.channels, bits, px.ints.data());
+    write_all(f.get(), bytes.data(), bytes.size());
     if (std::fflush(f.get()) != 0) throw std::runtime_error(std::strerror(errno));
 }
 

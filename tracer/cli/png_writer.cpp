@@ -5,8 +5,6 @@
 #include <zlib.h>
 
 #include <algorithm>
-#include <cerrno>
-#include <cstring>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -27,17 +25,13 @@ void put32(std::vector<unsigned char>& out, uint32_t v) {
 }
 
 // A chunk: length, type, data, CRC-32 of type and data.
-void write_chunk(std::FILE* f, const char* type, const unsigned char* data, std::size_t n) {
-    std::vector<unsigned char> head;
-    put32(head, static_cast<uint32_t>(n));
-    head.insert(head.end(), type, type + 4);
+void put_chunk(std::vector<unsigned char>& out, const char* type, const unsigned char* data, std::size_t n) {
+    put32(out, static_cast<uint32_t>(n));
+    out.insert(out.end(), type, type + 4);
+    if (n) out.insert(out.end(), data, data + n);
     uLong crc = crc32(0L, reinterpret_cast<const Bytef*>(type), 4);
     if (n) crc = crc32_z(crc, data, n);
-    std::vector<unsigned char> tail;
-    put32(tail, static_cast<uint32_t>(crc));
-    if (std::fwrite(head.data(), 1, head.size(), f) != head.size() || (n && std::fwrite(data, 1, n, f) != n) ||
-        std::fwrite(tail.data(), 1, tail.size(), f) != tail.size())
-        throw std::runtime_error(std::strerror(errno));
+    put32(out, static_cast<uint32_t>(crc));
 }
 
 // Raw deflate of in[begin, end) primed with the window before `begin`; the last piece ends
@@ -66,7 +60,7 @@ std::vector<unsigned char> deflate_piece(const std::vector<unsigned char>& in, s
 
 }  // namespace
 
-void write_png_stream(std::FILE* f, int width, int height, int channels, int bits, const uint16_t* codes) {
+std::vector<unsigned char> png_file(int width, int height, int channels, int bits, const uint16_t* codes) {
     const std::size_t bps = bits == 16 ? 2 : 1, bpp = std::size_t(channels) * bps;
     const std::size_t samples = std::size_t(width) * std::size_t(channels), row_bytes = std::size_t(width) * bpp;
     const std::size_t stride = row_bytes + 1;  // filter type byte + row
@@ -108,8 +102,8 @@ void write_png_stream(std::FILE* f, int width, int height, int channels, int bit
     for (const auto& d : deflated) stream.insert(stream.end(), d.begin(), d.end());
     put32(stream, static_cast<uint32_t>(sum));
 
-    static const unsigned char signature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
-    if (std::fwrite(signature, 1, 8, f) != 8) throw std::runtime_error(std::strerror(errno));
+    std::vector<unsigned char> out{0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+    out.reserve(stream.size() + 12 * (stream.size() / kMaxIdat + 1) + 64);
     std::vector<unsigned char> ihdr;
     put32(ihdr, static_cast<uint32_t>(width));
     put32(ihdr, static_cast<uint32_t>(height));
@@ -118,12 +112,13 @@ void write_png_stream(std::FILE* f, int width, int height, int channels, int bit
     ihdr.push_back(0);                      // compression: deflate
     ihdr.push_back(0);                      // filter method 0
     ihdr.push_back(0);                      // no interlace
-    write_chunk(f, "IHDR", ihdr.data(), ihdr.size());
+    put_chunk(out, "IHDR", ihdr.data(), ihdr.size());
     const unsigned char intent = 0;  // sRGB, perceptual rendering intent
-    write_chunk(f, "sRGB", &intent, 1);
+    put_chunk(out, "sRGB", &intent, 1);
     for (std::size_t at = 0; at < stream.size(); at += kMaxIdat)
-        write_chunk(f, "IDAT", stream.data() + at, std::min(kMaxIdat, stream.size() - at));
-    write_chunk(f, "IEND", nullptr, 0);
+        put_chunk(out, "IDAT", stream.data() + at, std::min(kMaxIdat, stream.size() - at));
+    put_chunk(out, "IEND", nullptr, 0);
+    return out;
 }
 
 }  // namespace pov::cli

@@ -146,12 +146,13 @@ TEST_CASE("PNG deflated in pieces reads back exactly (8/16 bit, RGB/RGBA, 1 to 7
                     const fs::path path = dir / ("p" + std::to_string(threads) + "_" + std::to_string(w) + "_" +
                                                  std::to_string(bits) + "_" + std::to_string(channels) + ".png");
                     tbb::task_arena arena(threads);
-                    arena.execute([&] {
-                        std::FILE* f = std::fopen(path.c_str(), "wb");
-                        REQUIRE(f);
-                        pov::cli::write_png_stream(f, w, h, channels, bits, codes.data());
-                        std::fclose(f);
-                    });
+                    std::vector<unsigned char> bytes;
+                    arena.execute([&] { bytes = pov::cli::png_file(w, h, channels, bits, codes.data()); });
+                    {
+                        std::ofstream f(path, std::ios::binary);
+                        f.write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
+                        REQUIRE(f.good());
+                    }
                     OIIO::ImageSpec config;  // the stored values, not premultiplied by alpha
                     config.attribute("oiio:UnassociatedAlpha", 1);
                     auto in = OIIO::ImageInput::open(path.string(), &config);
