@@ -19,14 +19,13 @@ AABB halfspace_bounds(const std::vector<HalfSpace>& input, const AABB& within) {
         hs.push_back(HalfSpace{h.n / len, h.d / len});
     }
     // The box's six faces, an infinite side replaced by the stand-in.
-    Vec3 lo(0.0), hi(0.0);
     for (int i = 0; i < 3; ++i) {
-        lo[i] = std::isinf(within.lo[i]) ? -kHuge : within.lo[i];
-        hi[i] = std::isinf(within.hi[i]) ? kHuge : within.hi[i];
+        const double lo = std::isinf(within.lo[i]) ? -kHuge : within.lo[i];
+        const double hi = std::isinf(within.hi[i]) ? kHuge : within.hi[i];
         Vec3 e(0.0);
         e[i] = 1.0;
-        hs.push_back(HalfSpace{e, hi[i]});
-        hs.push_back(HalfSpace{-e, -lo[i]});
+        hs.push_back(HalfSpace{e, hi});
+        hs.push_back(HalfSpace{-e, -lo});
     }
     if (hs.size() > kMaxPlanes) return within;
     // A vertex is where three planes with independent normals meet (Cramer's rule); it

@@ -32,8 +32,26 @@ public:
         if (encode_ != 1.0) v = std::pow(std::max(v, 0.0), encode_);
         return v;
     }
+    // Each channel's encoding is remembered per thread: neighbouring pixels of a background
+    // or a flat colour repeat their values, and the pow() is then skipped (same value and
+    // exponents, so the same result; on an empty 1280x960 frame the pow() calls were 30% of
+    // the CPU time).
     Encoded encode(const TraceColour& c) const {
-        return {remembered(0, c.rgb.r), remembered(1, c.rgb.g), remembered(2, c.rgb.b), use_transmit_ ? c.transmit : 0.0};
+        static constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+        struct Memo {
+            double decode, encode;
+            double in[3] = {kNaN, kNaN, kNaN}, out[3] = {0.0, 0.0, 0.0};  // NaN never compares equal
+        };
+        thread_local Memo m{0.0, 0.0};
+        if (m.decode != decode_ || m.encode != encode_) m = Memo{decode_, encode_};
+        auto channel = [&](int k, double v) {
+            if (!(v == m.in[k])) {
+                m.in[k] = v;
+                m.out[k] = encode(v);
+            }
+            return m.out[k];
+        };
+        return {channel(0, c.rgb.r), channel(1, c.rgb.g), channel(2, c.rgb.b), use_transmit_ ? c.transmit : 0.0};
     }
     double distance(const Encoded& a, const Encoded& b) const {
         return std::abs(a.r - b.r) + std::abs(a.g - b.g) + std::abs(a.b - b.b) + std::abs(a.t - b.t);
@@ -45,28 +63,6 @@ public:
     double threshold() const { return threshold_; }
 
 private:
-    // encode(v) of channel k, remembered per thread: neighbouring pixels of a background or a
-    // flat colour repeat their values, and the pow() then is skipped (same value and
-    // exponents, so the same result; on an empty 1280x960 frame the pow() calls were 30% of
-    // the CPU time).
-    double remembered(int k, double v) const {
-        static constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-        struct Memo {
-            double in[3] = {kNaN, kNaN, kNaN}, out[3] = {0.0, 0.0, 0.0}, decode = 0.0, encode = 0.0;
-        };
-        thread_local Memo m;
-        if (m.decode != decode_ || m.encode != encode_) {
-            m = Memo{};
-            m.decode = decode_;
-            m.encode = encode_;
-        }
-        if (!(v == m.in[k])) {  // (NaN, the initial value, never compares equal)
-            m.in[k] = v;
-            m.out[k] = encode(v);
-        }
-        return m.out[k];
-    }
-
     double threshold_, decode_, encode_;
     bool use_transmit_;
 };
