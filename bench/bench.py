@@ -68,7 +68,7 @@ def area_sweep(quick):
     if not quick:
         sweep += [("a0.1r3_al9", "+AM1 +A0.1 +R3", {"AL": 9, "ALAD": 2})]
     # reference: the full 17x17 grid (adaptive 4 = 17x17 from the start); it costs POV-Ray
-    # ~9 minutes at 320x240 on 2 busy cores, once (references are kept in bench/work/)
+    # ~9 minutes at 320x240 on 2 busy cores, once (references are kept in bench/renders/)
     return sweep, "al5", (REF_AA, {"AL": 17, "ALAD": 4})
 
 
@@ -284,7 +284,7 @@ def main():
     ap.add_argument("--ref-aa", default="", help="anti-aliasing options of the POV-Ray references "
                     "(default %s)" % REF_AA)
     ap.add_argument("--out", default=os.path.join(HERE, "results"))
-    ap.add_argument("--work", default=os.path.join(HERE, "work"))
+    ap.add_argument("--work", default=os.path.join(HERE, "renders"))
     ap.add_argument("--report-only", action="store_true",
                     help="rewrite results.md and the plots from an existing results.csv")
     args = ap.parse_args()

@@ -29,7 +29,7 @@ def main():
     args = ap.parse_args()
     w, h = (int(x) for x in args.size.split("x"))
     bins = {"povray": args.povray, "povtrace": os.path.abspath(args.povtrace)}
-    work = os.path.join(bench.HERE, "work", "paired")
+    work = os.path.join(bench.HERE, "renders", "paired")
     os.makedirs(work, exist_ok=True)
     lines = ["# Paired timing: %dx%d `%s -J`, all cores, %d alternated runs each (medians)\n" % (w, h, args.opts, args.runs),
              "| scene | POV-Ray wall s | povtrace wall s | wall ratio | POV-Ray CPU s | povtrace CPU s | CPU ratio | "

@@ -39,7 +39,7 @@ def main():
     ap.add_argument("--povtrace", required=True)
     ap.add_argument("--image-error", required=True)
     ap.add_argument("--timeout", type=float, default=30)
-    ap.add_argument("--work", default=os.path.join(HERE, "work", "probe"))
+    ap.add_argument("--work", default=os.path.join(HERE, "renders", "probe"))
     args = ap.parse_args()
     os.makedirs(args.work, exist_ok=True)
     files = []

@@ -9,7 +9,7 @@
 # scenes (bench/gen_scenes.py), then runs bench/bench.py, which writes
 # bench/results/{results.csv,results.md,error_vs_time.png,growth.png}.
 # --quick: 2 runs per point, 3 quality settings, a few scenes (for development).
-# Renders and references are kept in bench/work/ (delete it to re-render references).
+# Renders and references are kept in bench/renders/ (delete it to re-render references).
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(dirname "$here")

@@ -6,7 +6,7 @@ namespace pov {
 
 // POV-Ray 3.7 evaluates the camera in a fixed order whatever the order written:
 // right, direction, angle, up, sky, location, look_at, (orthographic sizing),
-// focal_point, then the transforms (facts section 5).
+// focal_point, then the transforms (docs/povray-3.7.md §5).
 Camera camera_from_spec(const CameraSpec& s) {
     constexpr double kEpsilon = 1e-10;
     constexpr double kPi = 3.14159265358979323846;

@@ -6,11 +6,11 @@
 # quick overview while working.
 #
 # usage: tests/image/image_report.sh [BUILD_DIR [name ...]]
-#   BUILD_DIR holds povtrace and tests/image/compare_images (default /work/build-image);
+#   BUILD_DIR holds povtrace and tests/image/compare_images (default: build/ under the repository);
 #   renders and failure images go to BUILD_DIR/image-report/<name>/.
 set -u
 root=$(cd "$(dirname "$0")/../.." && pwd)
-build=${1:-/work/build-image}; shift || true
+build=${1:-$root/build}; shift || true
 povtrace=${POVTRACE:-$build/povtrace}
 compare=$build/tests/image/compare_images
 inc=/usr/share/povray-3.7/include

@@ -101,9 +101,6 @@ int main(int argc, char** argv) {
         }
     }
     if (threads < 1) threads = 1;
-    // this build folder may not hold the executable (built by the lead): try the lead's
-    if (!std::filesystem::exists(povtrace) && std::filesystem::exists("/work/build-lead/povtrace"))
-        povtrace = "/work/build-lead/povtrace";
     auto want = [&](const char* s) { return only.empty() || only == s; };
 
     if (want("leaks")) {

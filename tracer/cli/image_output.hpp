@@ -1,6 +1,6 @@
 #pragma once
 // Turning the renderer's working-space pixels into a file: gamma encoding as POV-Ray 3.7
-// does it (facts §6), then OpenImageIO, written to a temporary file and renamed.
+// does it (docs/povray-3.7.md §6), then OpenImageIO, written to a temporary file and renamed.
 #include <cstdint>
 #include <optional>
 #include <string>

@@ -310,7 +310,7 @@ void CsgTree::collect_halfspaces(int index, bool complemented, std::vector<HalfS
     }
 }
 
-// Bounds (facts §1/§8): union/merge = union of child boxes; intersection = intersection of
+// Bounds (docs/povray-3.7.md §1, §8): union/merge = union of child boxes; intersection = intersection of
 // the non-inverted children's boxes; difference = the first operand's box; inverse = infinite;
 // clipped_by intersects with the clip objects' boxes.
 void CsgTree::compute_bounds(int index) {

@@ -1,5 +1,5 @@
 #pragma once
-// POV-Ray's anti-aliasing test (facts sections 5, 6): both colours are decoded from the
+// POV-Ray's anti-aliasing test (docs/povray-3.7.md §5, §6): both colours are decoded from the
 // scene's working gamma, encoded with Antialias_Gamma (default 2.5), and compared by
 // |dr| + |dg| + |db| + |dt| >= threshold. The transmit term only counts when an alpha
 // channel is rendered (without one POV-Ray's transmit is always 0).

@@ -1,5 +1,5 @@
 #pragma once
-// Camera rays exactly as POV-Ray 3.7 maps pixels (facts section 5), plus the focal-blur
+// Camera rays exactly as POV-Ray 3.7 maps pixels (docs/povray-3.7.md §5), plus the focal-blur
 // aperture sample set and its confidence thresholds.
 #include <vector>
 

@@ -1,6 +1,6 @@
 #pragma once
 // POV-Ray 3.7 numeric constants the integrator must share to match its images
-// (see /work/shared/design/povray-3.7-facts.md section 4).
+// (docs/povray-3.7.md §4; POV-Ray source/backend/frame.h).
 namespace pov::trace {
 
 inline constexpr double kEpsilon = 1e-10;          // EPSILON

@@ -1,6 +1,6 @@
 #pragma once
-// The Whitted integrator: POV-Ray 3.7's trace / texture / lighting rules (facts sections
-// 2-4). Immutable after construction and shared by all threads; per-sample state lives in
+// The Whitted integrator: POV-Ray 3.7's trace / texture / lighting rules (docs/povray-3.7.md
+// §2-§4). Immutable after construction and shared by all threads; per-sample state lives in
 // a TraceContext owned by the caller.
 #include <array>
 #include <vector>

@@ -1,6 +1,6 @@
 #pragma once
-// The media a ray is inside, innermost last, with POV-Ray 3.7's bookkeeping (facts
-// sections 1 and 2): a medium is identified by its Interior object, which CSG children
+// The media a ray is inside, innermost last, with POV-Ray 3.7's bookkeeping (docs/povray-3.7.md
+// §1, §2): a medium is identified by its Interior object, which CSG children
 // without their own interior share with their parent. Crossing a surface toggles that
 // medium on the list; eta is the ior before the surface over the ior after it.
 // Matching POV-Ray here matters: a union of overlapping glass spheres shows its inner

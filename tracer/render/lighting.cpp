@@ -1,5 +1,5 @@
 // Light sources and shadows: POV-Ray 3.7's ComputeDiffuseLight, ComputeOneWhiteLightRay,
-// Attenuate_Light, TraceShadowRay and the adaptive area-light recursion (facts section 3).
+// Attenuate_Light, TraceShadowRay and the adaptive area-light recursion (docs/povray-3.7.md §3).
 #include <algorithm>
 #include <array>
 #include <cmath>

@@ -1,5 +1,5 @@
 #pragma once
-// Pure formulas of POV-Ray 3.7's shading (facts sections 2-5), kept apart from the
+// Pure formulas of POV-Ray 3.7's shading (docs/povray-3.7.md §2-§5), kept apart from the
 // integrator so that tests can check them against hand-derived values.
 #include <cmath>
 

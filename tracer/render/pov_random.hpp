@@ -1,7 +1,7 @@
 #pragma once
 // POV-Ray 3.7's deterministic "random" numbers for sampling, reproduced value for value so
 // that focal blur and jittered anti-aliasing pick the same sample positions as POV-Ray
-// (facts section 5): a 4096-entry permutation (the noise hash table, shuffled by POV-Ray's
+// (docs/povray-3.7.md §5): a 4096-entry permutation (the noise hash table, shuffled by POV-Ray's
 // linear congruential generator from seed 0) and a 256-entry jitter table indexed through
 // it. Everything is a pure function of its arguments: no state, thread-safe.
 

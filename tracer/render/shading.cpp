@@ -1,5 +1,5 @@
 // Tracing and surface shading: POV-Ray 3.7's TraceRay, ComputeLightedTexture,
-// ComputeRefraction and ComputeReflection (facts sections 2-4).
+// ComputeRefraction and ComputeReflection (docs/povray-3.7.md §2-§4).
 #include <algorithm>
 #include <array>
 #include <cmath>

@@ -76,7 +76,7 @@ TEST_CASE("an unknown option and a missing output folder are errors", "[cli][e2e
 }
 
 TEST_CASE("a background-only scene encodes as POV-Ray 3.7 does", "[cli][e2e]") {
-    // facts §6: working value 0.5 -> 188 with assumed_gamma 1 (3.7), 128 for #version 3.6.
+    // docs/povray-3.7.md §6: working value 0.5 -> 188 with assumed_gamma 1 (3.7), 128 for #version 3.6.
     const fs::path dir = scratch();
     struct Case { const char* scene; int expected; };
     for (const Case c : {Case{"#version 3.7; global_settings { assumed_gamma 1.0 } background { rgb 0.5 }\n", 188},

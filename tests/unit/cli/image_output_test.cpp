@@ -10,7 +10,7 @@
 using namespace pov;
 using namespace pov::cli;
 
-// POV-Ray 3.7 figures (facts §6): rgb 0.5 at ambient 1 with no lights.
+// POV-Ray 3.7 figures (docs/povray-3.7.md §6): rgb 0.5 at ambient 1 with no lights.
 TEST_CASE("gamma encoding matches POV-Ray's checks", "[cli]") {
     CHECK(encode_channel(0.5, 1.0, 255) == 188);          // #version 3.7, assumed_gamma 1
     CHECK(encode_channel(0.5, std::nullopt, 255) == 128); // #version 3.6, no assumed_gamma

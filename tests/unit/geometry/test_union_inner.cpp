@@ -1,5 +1,5 @@
 // Nested unions keep the surfaces of one child that lie inside another (POV-Ray's union keeps
-// every child crossing; facts section 1) as inner crossings, which the enclosing operators keep
+// every child crossing; docs/povray-3.7.md §1) as inner crossings, which the enclosing operators keep
 // or drop by the sheet inside rules. Span lists written by hand; expected crossings worked out
 // from the definitions: union A = [0, 2], B = [1, 3] has inner surfaces at t = 1 (B's entry,
 // inside A) and t = 2 (A's exit, inside B).

@@ -4,7 +4,8 @@
 
 using namespace test_parser;
 
-// The forms Blender's POV-Ray exporter writes (shared/design/blender-export.md).
+// The forms Blender 3.4's POV-Ray exporter (io_scene_pov) writes: its global_settings, radiosity and
+// photons blocks, the camera with negative right, and declared default textures.
 TEST_CASE("a Blender export parses", "[blender]") {
     auto p = parse(R"(#version 3.7;
 #declare Default_texture = texture{pigment {rgb 0.8}}

@@ -1,4 +1,4 @@
-// Camera ray directions for known pixels, derived by hand from facts section 5.
+// Camera ray directions for known pixels, derived by hand from docs/povray-3.7.md §5.
 #include <catch2/catch.hpp>
 
 #include "tracer/render/camera_rays.hpp"
