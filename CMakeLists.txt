@@ -84,7 +84,8 @@ file(GLOB CLI_LIB_SOURCES CONFIGURE_DEPENDS tracer/cli/*.cpp)
 list(FILTER CLI_LIB_SOURCES EXCLUDE REGEX ".*/main\\.cpp$")
 add_library(povtrace_cli STATIC ${CLI_LIB_SOURCES})
 target_link_libraries(povtrace_cli PUBLIC povtrace_parser povtrace_render ZLIB::ZLIB ${CMAKE_DL_LIBS})
-target_compile_definitions(povtrace_cli PRIVATE POVTRACE_PLUGIN_DIR="${CMAKE_BINARY_DIR}")
+target_compile_definitions(povtrace_cli PRIVATE POVTRACE_PLUGIN_DIR="${CMAKE_BINARY_DIR}"
+                                          POVTRACE_VERSION="${PROJECT_VERSION}")
 
 add_library(povtrace_oiio MODULE tracer/cli/oiio/oiio_writer.cpp)
 target_link_libraries(povtrace_oiio PRIVATE PkgConfig::OIIO)

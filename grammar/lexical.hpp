@@ -9,7 +9,29 @@
 namespace pov::grammar {
 
 namespace pegtl = tao::pegtl;
-using namespace pegtl;
+// The PEGTL rules this grammar is written with, by name (no using-directive in a header).
+using pegtl::any;
+using pegtl::at;
+using pegtl::blank;
+using pegtl::digit;
+using pegtl::empty_list;
+using pegtl::eof;
+using pegtl::eolf;
+using pegtl::if_must;
+using pegtl::must;
+using pegtl::must_if;
+using pegtl::not_one;
+using pegtl::one;
+using pegtl::opt;
+using pegtl::plus;
+using pegtl::raise;
+using pegtl::seq;
+using pegtl::sor;
+using pegtl::space;
+using pegtl::star;
+using pegtl::string;
+using pegtl::two;
+using pegtl::until;
 
 // ---- whitespace and comments -------------------------------------------------
 struct line_comment : seq<two<'/'>, until<eolf>> {};
@@ -51,7 +73,7 @@ struct skips : star<skip> {};
 
 // For analyze<>(): block_comment_closed consumes input whenever it succeeds.
 template <typename Name>
-struct tao::pegtl::analyze_traits<Name, pov::grammar::block_comment_closed> : analyze_any_traits<> {};
+struct tao::pegtl::analyze_traits<Name, pov::grammar::block_comment_closed> : tao::pegtl::analyze_any_traits<> {};
 
 namespace pov::grammar {
 

@@ -130,14 +130,14 @@ void Parser::process_directive(const Token& t) {
             accept(';');
             break;
         }
-        case Kw::k_default: directive_default(t); break;
+        case Kw::k_default: directive_default(); break;
         case Kw::k_debug: message(parse_string()); break;
         case Kw::k_warning: message(format_diagnostic(loc_of(t), "warning", parse_string(), source_line_of(t))); break;
         case Kw::k_error: error(t, parse_string());
-        case Kw::k_fopen: directive_fopen(t); break;
-        case Kw::k_fclose: directive_fclose(t); break;
+        case Kw::k_fopen: directive_fopen(); break;
+        case Kw::k_fclose: directive_fclose(); break;
         case Kw::k_read: directive_read(t); break;
-        case Kw::k_write: directive_write(t); break;
+        case Kw::k_write: directive_write(); break;
         case Kw::k_statistics:
         case Kw::k_render: parse_string(); break;
         default: error(t, "#" + t.text + " is not supported yet");
@@ -436,7 +436,7 @@ void Parser::directive_include(const Token& t) {
     }
 }
 
-void Parser::directive_default(const Token& t) {
+void Parser::directive_default() {
     expect('{', "after #default");
     BarrierScope blocks(*this, false);
     auto tex = std::make_shared<Texture>(*default_texture_);
@@ -456,7 +456,6 @@ void Parser::directive_default(const Token& t) {
             error(k, "expected texture, pigment, finish or normal in #default");
         }
     }
-    (void)t;
     default_texture_ = tex;
 }
 

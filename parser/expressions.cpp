@@ -1,7 +1,7 @@
-#include <cstdio>
 // Expressions: floats, vectors, colours, strings and identifiers, with POV-Ray's
 // operator precedence (lowest first): ?:  |  &  relations  + -  * /  unary  postfix.
 #include <cmath>
+#include <cstdio>
 
 #include "parser/parser.hpp"
 
@@ -34,27 +34,39 @@ std::string with_article(const char* noun) {
     return std::string(vowel ? "an " : "a ") + noun;
 }
 
+// The name of each kind of value, for messages. Chosen by type, not by variant position: a new
+// alternative of Val that is not named here fails to compile.
+template <typename T>
+constexpr bool kUnnamed = true;
+template <typename T>
+constexpr const char* val_name() {
+    if constexpr (std::is_same_v<T, double>) return "float";
+    else if constexpr (std::is_same_v<T, std::string>) return "string";
+    else if constexpr (std::is_same_v<T, std::shared_ptr<ArrayVal>>) return "array";
+    else if constexpr (std::is_same_v<T, std::shared_ptr<const Pigment>>) return "pigment";
+    else if constexpr (std::is_same_v<T, std::shared_ptr<const Finish>>) return "finish";
+    else if constexpr (std::is_same_v<T, std::shared_ptr<const NormalPerturbation>>) return "normal";
+    else if constexpr (std::is_same_v<T, std::shared_ptr<const Texture>>) return "texture";
+    else if constexpr (std::is_same_v<T, std::shared_ptr<const Interior>>) return "interior";
+    else if constexpr (std::is_same_v<T, std::shared_ptr<const MaterialVal>>) return "material";
+    else if constexpr (std::is_same_v<T, std::shared_ptr<const ObjectVal>>) return "object";
+    else if constexpr (std::is_same_v<T, std::shared_ptr<const Transform>>) return "transform";
+    else if constexpr (std::is_same_v<T, std::shared_ptr<const CameraSpec>>) return "camera";
+    else if constexpr (std::is_same_v<T, std::shared_ptr<const MacroDef>>) return "macro";
+    else if constexpr (std::is_same_v<T, std::shared_ptr<const ColorMap>>) return "color_map";
+    else if constexpr (std::is_same_v<T, std::shared_ptr<FileVal>>) return "file identifier";
+    else static_assert(!kUnnamed<T>, "give this kind of value a name");
+}
+
 const char* type_name(const Val& v) {
-    switch (v.index()) {
-        case 0: return "float";
-        case 1: return std::get<VecVal>(v).color ? "color" : "vector";
-        case 2: return "string";
-        case 3: return "array";
-        case 4: return "pigment";
-        case 5: return "finish";
-        case 6: return "normal";
-        case 7: return "texture";
-        case 8: return "interior";
-        case 9: return "material";
-        case 10: return "object";
-        case 11: return "transform";
-        case 12: return "camera";
-        case 13: return "macro";
-        case 14: return "color_map";
-        case 15: return std::get<std::shared_ptr<const UnsupportedVal>>(v)->what.c_str();
-        case 16: return "file identifier";
-    }
-    return "value";
+    return std::visit(
+        [](const auto& x) -> const char* {
+            using T = std::decay_t<decltype(x)>;
+            if constexpr (std::is_same_v<T, VecVal>) return x.color ? "color" : "vector";
+            else if constexpr (std::is_same_v<T, std::shared_ptr<const UnsupportedVal>>) return x->what.c_str();
+            else return val_name<T>();
+        },
+        v);
 }
 
 double Parser::to_float(const Val& v, const Token& where) const {
@@ -255,16 +267,6 @@ Val Parser::parse_relation() {
         a = r ? 1.0 : 0.0;
     }
 }
-
-namespace {
-template <typename F>
-Val combine(const Val& a, const Val& b, F f) {
-    const double* x = std::get_if<double>(&a);
-    const double* y = std::get_if<double>(&b);
-    if (x && y) return f(*x, *y);
-    return {};
-}
-}  // namespace
 
 Val Parser::parse_additive() {
     Val a = parse_multiplicative();

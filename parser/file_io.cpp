@@ -81,7 +81,7 @@ void Parser::close_file(const std::string& id) {
     }
 }
 
-void Parser::directive_fopen(const Token& t) {
+void Parser::directive_fopen() {
     const Token id = raw_next();
     if (id.kind != TokKind::Ident) {
         if (id.kind == TokKind::Keyword) error(id, "'" + id.text + "' is a reserved word and cannot name a file");
@@ -111,14 +111,12 @@ void Parser::directive_fopen(const Token& t) {
             name, mode.is(Kw::k_append) ? std::ios::binary | std::ios::app : std::ios::binary | std::ios::trunc);
         if (!*file->out) error(name_tok, "cannot open file \"" + name + "\" for writing");
     }
-    (void)t;
     auto v = std::make_shared<Value>();
     v->data = file;
     assign(id.text, v, false);
 }
 
-void Parser::directive_fclose(const Token& t) {
-    (void)t;
+void Parser::directive_fclose() {
     const Token id = raw_next();
     file_of(id);
     close_file(id.text);
@@ -206,8 +204,7 @@ void Parser::directive_read(const Token& t) {
     if (f->pos >= d.tokens.size() || d.tokens[f->pos].kind == TokKind::End) close_file(id.text);
 }
 
-void Parser::directive_write(const Token& t) {
-    (void)t;
+void Parser::directive_write() {
     expect('(', "after #write");
     const Token id = raw_next();
     const std::shared_ptr<FileVal> f = file_of(id);

@@ -31,8 +31,7 @@ struct LexState {
 };
 
 template <typename Input>
-RawToken make_token(const Input& in, LexState& st, TokKind kind) {
-    (void)st;
+RawToken make_token(const Input& in, TokKind kind) {
     RawToken t;
     t.kind = kind;
     // the iterator, not position(): position() copies the source name every time
@@ -73,7 +72,7 @@ template <>
 struct action<grammar::number> {
     template <typename Input>
     static void apply(const Input& in, LexState& st) {
-        RawToken t = make_token(in, st, TokKind::Number);
+        RawToken t = make_token(in, TokKind::Number);
         const auto r = std::from_chars(in.begin(), in.end(), t.number);  // exactly the matched text
         if (r.ec == std::errc::result_out_of_range) {
             // 1e400 does not fit a double; 1e-400 underflows. POV-Ray would silently use inf/0.
@@ -91,7 +90,7 @@ template <>
 struct action<grammar::string_literal> {
     template <typename Input>
     static void apply(const Input& in, LexState& st) {
-        RawToken t = make_token(in, st, TokKind::String);
+        RawToken t = make_token(in, TokKind::String);
         const std::string s = in.string();
         t.text = static_cast<std::uint32_t>(st.file->strings.size());
         st.file->strings.push_back(decode_escapes(s.substr(1, s.size() - 2)));
@@ -106,7 +105,7 @@ struct action<grammar::word> {
     static void apply(const Input& in, LexState& st) {
         const std::string_view w(in.begin(), in.size());
         const Kw kw = keyword_from_text(w);
-        RawToken t = make_token(in, st, kw == Kw::none ? TokKind::Ident : TokKind::Keyword);
+        RawToken t = make_token(in, kw == Kw::none ? TokKind::Ident : TokKind::Keyword);
         if (kw != Kw::none) {
             t.kw = kw;
         } else {
@@ -121,7 +120,7 @@ template <>
 struct action<grammar::directive> {
     template <typename Input>
     static void apply(const Input& in, LexState& st) {
-        RawToken t = make_token(in, st, TokKind::Directive);
+        RawToken t = make_token(in, TokKind::Directive);
         std::string s = in.string();
         std::size_t p = 1;
         while (p < s.size() && (s[p] == ' ' || s[p] == '\t')) ++p;
@@ -142,7 +141,7 @@ template <>
 struct action<grammar::punctuation> {
     template <typename Input>
     static void apply(const Input& in, LexState& st) {
-        RawToken t = make_token(in, st, TokKind::Punct);
+        RawToken t = make_token(in, TokKind::Punct);
         const std::string s = in.string();
         t.op = s[0];
         if (s.size() == 2) t.op = s[0] == '<' ? 'l' : s[0] == '>' ? 'g' : 'n';

@@ -78,31 +78,29 @@ bool Parser::is_object_keyword(Kw k) const {
         // recognised so that they are reported as not supported, at their location
         case Kw::k_blob: case Kw::k_lathe: case Kw::k_sor: case Kw::k_prism: case Kw::k_text: case Kw::k_height_field:
         case Kw::k_superellipsoid: case Kw::k_julia_fractal: case Kw::k_isosurface: case Kw::k_parametric:
-        case Kw::k_bicubic_patch: case Kw::k_sphere_sweep: case Kw::k_quadric: case Kw::k_cubic: case Kw::k_quartic:
+        case Kw::k_quadric:
+        case Kw::k_bicubic_patch: case Kw::k_sphere_sweep: case Kw::k_cubic: case Kw::k_quartic:
         case Kw::k_poly: case Kw::k_polynomial: case Kw::k_light_group:
             return true;
         default: return false;
     }
 }
 
-void Parser::set_object_pigment(Object& o, const Token& t) {
+void Parser::set_object_pigment(Object& o) {
     auto tex = std::make_shared<Texture>(o.texture ? *o.texture : *default_texture_);
     tex->layers.front().pigment = parse_pigment_block(*tex->layers.front().pigment);
-    (void)t;
     o.texture = tex;
 }
 
-void Parser::set_object_finish(Object& o, const Token& t) {
+void Parser::set_object_finish(Object& o) {
     auto tex = std::make_shared<Texture>(o.texture ? *o.texture : *default_texture_);
     tex->layers.front().finish = parse_finish_block(*tex->layers.front().finish);
-    (void)t;
     o.texture = tex;
 }
 
-void Parser::set_object_normal(Object& o, const Token& t) {
+void Parser::set_object_normal(Object& o) {
     auto tex = std::make_shared<Texture>(o.texture ? *o.texture : *default_texture_);
     tex->layers.front().normal = parse_normal_block(tex->layers.front().normal.get());
-    (void)t;
     o.texture = tex;
 }
 
@@ -115,7 +113,7 @@ std::shared_ptr<const ObjectVal> Parser::parse_object(const Token& kw) {
         case Kw::k_sphere: case Kw::k_box: case Kw::k_cylinder: case Kw::k_cone: case Kw::k_plane:
         case Kw::k_torus: case Kw::k_disc: case Kw::k_triangle: case Kw::k_smooth_triangle: case Kw::k_polygon:
         case Kw::k_mesh: case Kw::k_mesh2: case Kw::k_union: case Kw::k_merge: case Kw::k_intersection:
-        case Kw::k_difference: case Kw::k_object:
+        case Kw::k_difference: case Kw::k_object: case Kw::k_quadric:
             break;
         default: {
             // parsed over and kept as a placeholder: an error only if it reaches the scene
@@ -176,6 +174,19 @@ std::shared_ptr<const ObjectVal> Parser::parse_object(const Token& kw) {
             p.distance = parse_float();
             if (p.normal == Vec3(0.0)) error(kw, "plane with a zero normal");
             ov.obj.geometry = p;
+            break;
+        }
+        case Kw::k_quadric: {
+            // quadric { <A,B,C>, <D,E,F>, <G,H,I>, J }
+            Quadric q;
+            q.squares = parse_vector3();
+            optional_comma();
+            q.mixed = parse_vector3();
+            optional_comma();
+            q.linear = parse_vector3();
+            optional_comma();
+            q.constant = parse_float();
+            ov.obj.geometry = q;
             break;
         }
         case Kw::k_torus: {
@@ -289,9 +300,9 @@ bool Parser::parse_object_modifier(const Token& t, ObjectVal& ov, Kw shape) {
     }
     switch (t.kw) {
         case Kw::k_texture: o.texture = layer_on_top(o.texture, parse_layered_texture()); return true;
-        case Kw::k_pigment: set_object_pigment(o, t); return true;
-        case Kw::k_finish: set_object_finish(o, t); return true;
-        case Kw::k_normal: set_object_normal(o, t); return true;
+        case Kw::k_pigment: set_object_pigment(o); return true;
+        case Kw::k_finish: set_object_finish(o); return true;
+        case Kw::k_normal: set_object_normal(o); return true;
         case Kw::k_interior: o.interior = parse_interior_block(); return true;
         case Kw::k_interior_texture: o.interior_texture = parse_layered_texture(); return true;
         case Kw::k_material: {
@@ -322,7 +333,7 @@ bool Parser::parse_object_modifier(const Token& t, ObjectVal& ov, Kw shape) {
         }
         case Kw::k_clipped_by:
         case Kw::k_bounded_by: {
-            const Token open = expect('{', ("after " + t.text).c_str());
+            expect('{', ("after " + t.text).c_str());
             std::vector<Object> list;
             for (;;) {
                 Token c = next();
@@ -348,7 +359,6 @@ bool Parser::parse_object_modifier(const Token& t, ObjectVal& ov, Kw shape) {
                 co.transform = co.transform.then(o.transform.inverse());
                 list.push_back(std::move(co));
             }
-            (void)open;
             // Several clipped_by / bounded_by blocks add up, as in POV-Ray.
             auto& target = t.is(Kw::k_clipped_by) ? o.clipped_by : o.bounded_by;
             target.insert(target.end(), std::make_move_iterator(list.begin()), std::make_move_iterator(list.end()));
@@ -662,12 +672,7 @@ std::shared_ptr<const ObjectVal> Parser::parse_light(const Token& kw) {
             default: error(t, "unexpected '" + t.text + "' in light_source");
         }
     }
-    if (!tr.identity) {
-        l.location = tr.point(l.location);
-        l.point_at = tr.point(l.point_at);
-        l.area_light.axis1 = tr.vector(l.area_light.axis1);
-        l.area_light.axis2 = tr.vector(l.area_light.axis2);
-    }
+    if (!tr.identity) transform_light(l, tr);
     ov.lights.push_back(l);
     return std::make_shared<ObjectVal>(std::move(ov));
 }

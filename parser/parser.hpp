@@ -105,16 +105,16 @@ private:
     void directive_macro(const Token& t);
     void directive_include(const Token& t);
     void directive_end(const Token& t);
-    void directive_default(const Token& t);
+    void directive_default();
     bool switch_matches(const Token& t, Kw kind, double value);
     // `with_inc`: also try `name.inc`, as #include does
     std::string find_include(const std::string& name, const SourceFile* from, bool with_inc = true) const;
 
     // file I/O (file_io.cpp)
-    void directive_fopen(const Token& t);
-    void directive_fclose(const Token& t);
+    void directive_fopen();
+    void directive_fclose();
     void directive_read(const Token& t);
-    void directive_write(const Token& t);
+    void directive_write();
     bool may_write(const std::string& name) const;
     std::string find_data_file(const std::string& name, const SourceFile* from) const;
     std::shared_ptr<FileVal> file_of(const Token& id);
@@ -177,18 +177,18 @@ private:
     void parse_mesh2(ObjectVal& ov, const Token& kw);
     void parse_csg(ObjectVal& ov, const Token& kw, CsgOp op);
     std::shared_ptr<const ObjectVal> parse_light(const Token& kw);
-    void set_object_pigment(Object& o, const Token& t);
-    void set_object_finish(Object& o, const Token& t);
-    void set_object_normal(Object& o, const Token& t);
+    void set_object_pigment(Object& o);
+    void set_object_finish(Object& o);
+    void set_object_normal(Object& o);
     void check_supported(const Object& o) const;
     void check_texture(const Texture* t) const;
     std::string line_at(const SourceLoc& where) const;
 
     // scene items (scene_items.cpp)
     void parse_camera(const Token& kw);
-    std::shared_ptr<const CameraSpec> parse_camera_block(const Token& kw);
-    void parse_background(const Token& kw);
-    void parse_global_settings(const Token& kw);
+    std::shared_ptr<const CameraSpec> parse_camera_block();
+    void parse_background();
+    void parse_global_settings();
     void add_top_level(std::shared_ptr<const ObjectVal> ov);
     void parse_top_level();
 

@@ -6,7 +6,7 @@
 
 namespace pov::parse {
 
-std::shared_ptr<const CameraSpec> Parser::parse_camera_block(const Token& kw) {
+std::shared_ptr<const CameraSpec> Parser::parse_camera_block() {
     const Token open = expect('{', "after camera");
     BarrierScope blocks(*this, false);
     DepthGuard guard(*this, open);
@@ -82,21 +82,19 @@ std::shared_ptr<const CameraSpec> Parser::parse_camera_block(const Token& kw) {
             default: error(t, "unexpected '" + t.text + "' in camera");
         }
     }
-    (void)kw;
     return std::make_shared<CameraSpec>(spec);
 }
 
-void Parser::parse_background(const Token& kw) {
+void Parser::parse_background() {
     expect('{', "after background");
     BarrierScope blocks(*this, false);
     const Token& p = peek();
     if (p.is('}')) error(p, "expected a color in background");
     scene_.background = parse_color();
     expect('}', "after the background color");
-    (void)kw;
 }
 
-void Parser::parse_global_settings(const Token& kw) {
+void Parser::parse_global_settings() {
     expect('{', "after global_settings");
     BarrierScope blocks(*this, false);
     for (;;) {
@@ -142,7 +140,6 @@ void Parser::parse_global_settings(const Token& kw) {
             default: error(t, "unexpected '" + t.text + "' in global_settings");
         }
     }
-    (void)kw;
 }
 
 std::string Parser::line_at(const SourceLoc& w) const {
@@ -206,14 +203,14 @@ void Parser::parse_top_level() {
             }
             switch (t.kw) {
                 case Kw::k_camera: {
-                    const auto spec = parse_camera_block(t);
+                    const auto spec = parse_camera_block();
                     scene_.camera = camera_from_spec(*spec);
                     have_camera_ = true;
                     continue;
                 }
-                case Kw::k_background: parse_background(t); continue;
-                case Kw::k_default: directive_default(t); continue;  // old `default { }` without '#'
-                case Kw::k_global_settings: parse_global_settings(t); continue;
+                case Kw::k_background: parse_background(); continue;
+                case Kw::k_default: directive_default(); continue;  // old `default { }` without '#'
+                case Kw::k_global_settings: parse_global_settings(); continue;
                 case Kw::k_sky_sphere: case Kw::k_fog: case Kw::k_rainbow: case Kw::k_media:
                     error(t, t.text + " is not supported yet");
                 default: break;
@@ -295,7 +292,7 @@ Val Parser::parse_rvalue() {
                 parse_transform_item(t, tr);
                 return std::make_shared<const Transform>(tr);
             }
-            case Kw::k_camera: return parse_camera_block(t);
+            case Kw::k_camera: return parse_camera_block();
             case Kw::k_function: {
                 // kept as a placeholder: using it is the error
                 if (peek().is('(')) {

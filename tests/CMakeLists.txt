@@ -4,6 +4,15 @@ include(Catch)
 add_library(povtrace_catch_main OBJECT catch_main.cpp)
 target_link_libraries(povtrace_catch_main PUBLIC Catch2::Catch2)
 
+# A test whose prerequisite is missing is still listed, and ctest counts it as skipped (not
+# passed, not vanished): it prints POVTRACE_SKIPPED and the reason. Unit tests that find a
+# prerequisite missing at run time print the same marker (see tests/skip.hpp).
+set(POVTRACE_SKIP_MARKER "POVTRACE_SKIPPED:")
+function(povtrace_skipped_test name reason)
+  add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} -E echo "${POVTRACE_SKIP_MARKER} ${reason}")
+  set_tests_properties(${name} PROPERTIES SKIP_REGULAR_EXPRESSION "${POVTRACE_SKIP_MARKER}")
+endfunction()
+
 # Unit tests: one executable per area, tests/unit/<area>/*.cpp, linked against that
 # area's library (parser, geometry, render, cli).
 function(povtrace_unit_tests area lib)
@@ -13,9 +22,11 @@ function(povtrace_unit_tests area lib)
   endif()
   add_executable(povtrace_${area}_tests ${sources} $<TARGET_OBJECTS:povtrace_catch_main>)
   target_link_libraries(povtrace_${area}_tests PRIVATE ${lib} Catch2::Catch2)
+  target_include_directories(povtrace_${area}_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(povtrace_${area}_tests PRIVATE
     POVTRACE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" POVTRACE_BINARY_DIR="${PROJECT_BINARY_DIR}")
-  catch_discover_tests(povtrace_${area}_tests TEST_PREFIX "${area}: ")
+  catch_discover_tests(povtrace_${area}_tests TEST_PREFIX "${area}: "
+                       PROPERTIES SKIP_REGULAR_EXPRESSION "${POVTRACE_SKIP_MARKER}" LABELS "unit;${area}")
 endfunction()
 
 povtrace_unit_tests(parser povtrace_parser)
@@ -26,6 +37,8 @@ povtrace_unit_tests(cli "povtrace_cli;PkgConfig::OIIO")
 find_package(CGAL QUIET)
 if(CGAL_FOUND)
   povtrace_unit_tests(stress "povtrace_render;CGAL::CGAL")
+else()
+  povtrace_skipped_test("stress: (all)" "CGAL not found (Debian package libcgal-dev)")
 endif()
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/stress/CMakeLists.txt)

@@ -14,7 +14,7 @@
 #include "tracer/render/renderer.hpp"
 
 #ifndef POVTRACE_VERSION
-#define POVTRACE_VERSION "0.1.0"
+#error "POVTRACE_VERSION comes from project(VERSION) in CMakeLists.txt"
 #endif
 
 namespace pov::cli {
@@ -39,7 +39,7 @@ void print_summary(const std::string& input, const std::string& output, const tr
                  "  render       %.3f s on %d threads\n"
                  "  rays         camera %llu, reflected %llu, refracted %llu, shadow %llu\n",
                  input.c_str(), written ? output.c_str() : "(not written)", rs.width, rs.height,
-                 rs.antialias ? (rs.aa_method == 3 ? "+AM3" : rs.aa_method == 2 ? "+AM2" : "+AM1") : "off", parse_s, prepare_s, solids,
+                 rs.antialias ? (rs.aa_method == trace::AaMethod::ErrorDriven ? "+AM3" : rs.aa_method == trace::AaMethod::Recursive ? "+AM2" : "+AM1") : "off", parse_s, prepare_s, solids,
                  result.seconds, result.threads, static_cast<unsigned long long>(r.camera),
                  static_cast<unsigned long long>(r.reflected), static_cast<unsigned long long>(r.refracted),
                  static_cast<unsigned long long>(r.shadow));

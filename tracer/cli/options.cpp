@@ -89,7 +89,7 @@ bool apply_switch(Options& o, bool plus, const std::string& body, const std::str
 
     // Longer prefixes first.
     if (starts("wt")) { r.threads = parse_int(value_after(2), arg, 1, 512); return true; }
-    if (starts("am")) { r.aa_method = parse_int(value_after(2), arg, 1, 3); return true; }
+    if (starts("am")) { r.aa_method = trace::AaMethod(parse_int(value_after(2), arg, 1, 3)); return true; }
     if (starts("ag")) { r.aa_gamma = parse_number(value_after(2), arg); return true; }
     if (starts("ua")) { o.output_alpha = o.render.alpha = plus; return true; }
     if (starts("bs") || starts("b")) return true;                       // render block size / buffer: no effect
@@ -157,7 +157,7 @@ void apply_ini_setting(Options& o, const std::string& raw_key, const std::string
     else if (key == "antialias") r.antialias = parse_bool(value, what);
     else if (key == "antialias_threshold") r.aa_threshold = parse_number(value, what);
     else if (key == "antialias_depth") r.aa_depth = parse_int(value, what, 1, 9);
-    else if (key == "sampling_method") r.aa_method = parse_int(value, what, 1, 3);
+    else if (key == "sampling_method") r.aa_method = trace::AaMethod(parse_int(value, what, 1, 3));
     else if (key == "antialias_gamma") r.aa_gamma = parse_number(value, what);
     else if (key == "jitter") r.jitter = parse_bool(value, what);
     else if (key == "jitter_amount") r.jitter_amount = parse_number(value, what);

@@ -1,4 +1,5 @@
 #include "tracer/geometry/mesh.hpp"
+#include "tracer/geometry/spans.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -89,7 +90,7 @@ bool MeshAccel::nearest(const Vec3& o, const Vec3& d, double tmin, double tmax, 
             (tri < 0 || tk < t || (tk == t && k < tri))) {
             t = tk;
             tri = k;
-            thi = std::min(tmax, tk + 1e-9 * std::max(1.0, std::abs(tk)));
+            thi = std::min(tmax, tk + coincidence_tolerance(tk));
         }
         return true;
     });

@@ -11,6 +11,7 @@
 #include "tracer/geometry/csg_tree.hpp"
 #include "tracer/geometry/mesh.hpp"
 #include "tracer/geometry/scene_builder.hpp"
+#include "tracer/geometry/spans.hpp"
 #include "tracer/geometry/torus.hpp"
 
 namespace pov::trace {
@@ -370,17 +371,16 @@ bool RenderScene::closest_hit(const Ray& ray, double tmin, double tmax, RayKind 
     // order, so a face shared by two objects shows one of them, not noise.
     Candidate best;
     best.t = tmax;
-    auto tol = [](double t) { return 1e-9 * std::max(1.0, std::abs(t)); };
-    auto limit = [&] { return best.solid < 0 ? tmax : std::min(tmax, best.t + tol(best.t)); };
+    auto limit = [&] { return best.solid < 0 ? tmax : std::min(tmax, best.t + coincidence_tolerance(best.t)); };
     auto test = [&](int si) {
         const Solid& s = bs.solids[std::size_t(si)];
         if (!visible_to(s.info->flags, kind)) return true;
         solid_crossings(bs, impl_->fast[std::size_t(si)], si, ray, slab, tmin, limit(), Want::Nearest, [&](const Candidate& c) {
             if (best.solid < 0) {
                 if (c.t < best.t) best = c;
-            } else if (c.t < best.t - tol(best.t)) {
+            } else if (c.t < best.t - coincidence_tolerance(best.t)) {
                 best = c;
-            } else if (c.t <= best.t + tol(best.t) && tie_wins(c, best)) {
+            } else if (c.t <= best.t + coincidence_tolerance(best.t) && tie_wins(c, best)) {
                 best = c;
             }
             return true;

@@ -40,10 +40,6 @@ void complement(Hits& h) {
 
 namespace {
 
-// Span ends closer than this (relative to |t|, at least 1) are one surface position: faces
-// that coincide in the scene but went through different transforms differ by a few ulps.
-constexpr double kCoincide = 1e-9;
-
 // Equal ends (this also matches an infinity with itself), or finite ends within
 // kCoincide * max(1, |a|, |b|); an infinite end never coincides with another value. The
 // same answers as an isinf guard plus std::max({...}) with fewer branches: the sweep

@@ -70,8 +70,11 @@ bool in_spans(const SpanList& s, double t);
 // touch it).
 bool spans_settled(const SpanList& s);
 
-// The coincidence tolerance at t (see above): 1e-9 * max(1, |t|).
-inline double coincidence_tolerance(double t) { return 1e-9 * std::max(1.0, std::abs(t)); }
+// Span ends closer than kCoincide * max(1, |t|) are one surface position: faces that
+// coincide in the scene but went through different transforms differ by a few ulps. The one
+// tolerance of every coincidence decision (CSG sweeps, ties between solids, mesh triangles).
+inline constexpr double kCoincide = 1e-9;
+inline double coincidence_tolerance(double t) { return kCoincide * std::max(1.0, std::abs(t)); }
 
 // Volume complement (ends keep their surfaces with the normal flipped); thin sheets
 // unchanged, inner crossings dropped.

@@ -3,13 +3,20 @@
 
 namespace pov::trace {
 
+// Anti-aliasing methods, numbered as on the command line (+AM1, +AM2, +AM3).
+enum class AaMethod : int {
+    Grid = 1,         // +AM1: POV-Ray's non-recursive supersampling
+    Recursive = 2,    // +AM2: POV-Ray's adaptive corner recursion
+    ErrorDriven = 3,  // +AM3: povtrace's own error-driven Halton sampling (renderer.cpp)
+};
+
 // Options from the command line / INI that shape the render (not the output file).
 struct RenderSettings {
     int width = 800;
     int height = 600;
     bool antialias = false;
     double aa_threshold = 0.3;
-    int aa_method = 1;      // +AM1 / +AM2 (POV-Ray's), +AM3 (povtrace's error-driven, renderer.cpp)
+    AaMethod aa_method = AaMethod::Grid;
     int aa_depth = 3;       // +R
     bool jitter = true;     // +J / -J (only matters when antialiasing)
     double jitter_amount = 1.0;

@@ -1,5 +1,5 @@
 // The image loop: tiles traced in parallel with oneTBB, then POV-Ray's anti-aliasing
-// (facts section 5). Every sample is a pure function of its image position, and the AA
+// (docs/povray-3.7.md §5). Every sample is a pure function of its image position, and the AA
 // decisions are taken on fixed POV-Ray render blocks (RenderSettings::aa_block_size) from
 // a first pass over all pixel centres, so neither the thread count nor the tile size can
 // change the image.
@@ -97,8 +97,8 @@ public:
 
     void run(Image& img) {
         if (!s_.antialias) plain(img);
-        else if (s_.aa_method == 2) adaptive_m2(img);
-        else if (s_.aa_method == 3) adaptive_m3(img);
+        else if (s_.aa_method == AaMethod::Recursive) adaptive_m2(img);
+        else if (s_.aa_method == AaMethod::ErrorDriven) adaptive_m3(img);
         else grid_m1(img);
     }
 

@@ -16,7 +16,7 @@ TEST_CASE("POV-Ray switches set the render options", "[cli]") {
     CHECK(o.render.height == 240);
     CHECK(o.render.antialias);
     CHECK(o.render.aa_threshold == Approx(0.2));
-    CHECK(o.render.aa_method == 2);
+    CHECK(o.render.aa_method == pov::trace::AaMethod::Recursive);
     CHECK(o.render.aa_depth == 4);
     CHECK_FALSE(o.render.jitter);
     CHECK(o.library_paths == std::vector<std::string>{"/tmp/a", "/tmp/b"});
@@ -100,8 +100,8 @@ TEST_CASE("unknown and bad options are errors that name them", "[cli]") {
 }
 
 TEST_CASE("+AM3 selects povtrace's adaptive antialiasing, also from an INI file", "[cli]") {
-    CHECK(parse_command_line({"+Iscene.pov", "+A0.1", "+AM3"}).render.aa_method == 3);
-    CHECK(parse_command_line({"+Iscene.pov", "Sampling_Method=3"}).render.aa_method == 3);
+    CHECK(parse_command_line({"+Iscene.pov", "+A0.1", "+AM3"}).render.aa_method == pov::trace::AaMethod::ErrorDriven);
+    CHECK(parse_command_line({"+Iscene.pov", "Sampling_Method=3"}).render.aa_method == pov::trace::AaMethod::ErrorDriven);
 }
 
 TEST_CASE("display, pause and verbose switches are accepted and ignored", "[cli]") {

@@ -4,6 +4,7 @@
 #include <fstream>
 
 #include "helpers.hpp"
+#include "skip.hpp"
 
 using namespace test_parser;
 
@@ -17,7 +18,7 @@ bool have_povray_includes() {
 
 TEST_CASE("POV-Ray's standard include files load", "[includes]") {
     if (!have_povray_includes()) {
-        WARN("POV-Ray include files not installed; skipped");
+        test_support::skip_test("POV-Ray include files not installed (Debian package povray-includes)");
         return;
     }
     for (const char* f : {"colors.inc", "finish.inc", "textures.inc", "glass.inc", "metals.inc", "golds.inc",

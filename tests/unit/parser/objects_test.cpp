@@ -245,8 +245,8 @@ TEST_CASE("unsupported patterns are errors only when used", "[objects][textures]
     CHECK(parse_error("sphere { 0, 1 finish { irid { 0.3 } } }").find("finish 'irid' is not supported yet") != std::string::npos);
     CHECK(parse("sphere { 0, 1 normal { } }").scene.objects[0].texture->layers[0].normal == nullptr);
     // shapes not supported yet: declaring is fine, using is the error
-    CHECK_NOTHROW(parse("#declare Q = quadric { <1, 1, 1>, <0, 0, 0>, <0, 0, 0>, -1 }\nsphere { 0, 1 }"));
-    CHECK(parse_error("#declare Q = quadric { <1, 1, 1>, <0, 0, 0>, <0, 0, 0>, -1 }\nunion { object { Q } sphere { 0, 1 } }").find("test.pov:1:14: error: quadric is not supported yet") != std::string::npos);
+    CHECK_NOTHROW(parse("#declare Q = blob { sphere { 0, 1, 1 } }\nsphere { 0, 1 }"));
+    CHECK(parse_error("#declare Q = blob { sphere { 0, 1, 1 } }\nunion { object { Q } sphere { 0, 1 } }").find("test.pov:1:14: error: blob is not supported yet") != std::string::npos);
     CHECK(parse_error("sky_sphere { pigment { rgb 1 } }").find("test.pov:1:1: error: sky_sphere is not supported yet") != std::string::npos);
     // photons and radiosity are ignored with one warning
     auto p = parse("global_settings { radiosity { brightness 1 } photons { count 100 } } sphere { 0, 1 photons { target } no_radiosity radiosity { importance 1 } }");
@@ -316,4 +316,19 @@ TEST_CASE("finish { F } shares F; anything after F in the block makes a changed 
     CHECK(fin(2)->phong == 0.5);
     CHECK(fin(3)->phong == 0.5);  // F itself was not changed by the second sphere
     CHECK(fin(0) == fin(3));      // one shared finish, not a copy per object
+}
+
+TEST_CASE("quadric: the four coefficient groups in POV-Ray's order, commas optional", "[objects]") {
+    auto p = parse("quadric { <1, 2, 3>, <4, 5, 6>, <7, 8, 9>, -10 }\nquadric { <1,1,0> <0,0,0> <0,0,0>, -1 translate x }");
+    REQUIRE(p.scene.objects.size() == 2);
+    const auto* q = std::get_if<pov::Quadric>(&p.scene.objects[0].geometry);
+    REQUIRE(q != nullptr);
+    CHECK(q->squares == pov::Vec3(1, 2, 3));
+    CHECK(q->mixed == pov::Vec3(4, 5, 6));
+    CHECK(q->linear == pov::Vec3(7, 8, 9));
+    CHECK(q->constant == -10.0);
+    const auto* q2 = std::get_if<pov::Quadric>(&p.scene.objects[1].geometry);
+    REQUIRE(q2 != nullptr);
+    CHECK(q2->constant == -1.0);
+    CHECK(parse_error("quadric { <1, 1, 1>, <0, 0, 0>, <0, 0, 0> }").find("test.pov:1:") != std::string::npos);
 }

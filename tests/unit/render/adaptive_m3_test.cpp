@@ -33,7 +33,7 @@ RenderSettings am3(int depth) {
     s.height = 4;
     s.progress = false;
     s.antialias = true;
-    s.aa_method = 3;
+    s.aa_method = AaMethod::ErrorDriven;
     s.aa_threshold = 0.3;
     s.aa_depth = depth;
     s.jitter = false;

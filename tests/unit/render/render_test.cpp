@@ -1,4 +1,4 @@
-// End-to-end renders of hand-built scenes with values derived by hand (facts sections 3-5).
+// End-to-end renders of hand-built scenes with values derived by hand (docs/povray-3.7.md §3-§5).
 #include <catch2/catch.hpp>
 
 #include "tests/unit/render/scene_helpers.hpp"
@@ -32,7 +32,7 @@ RGB behind_layer(RGBFT pigment) {
 
 }  // namespace
 
-TEST_CASE("filter and transmit: the facts' reference values") {
+TEST_CASE("filter and transmit: the reference values of docs/povray-3.7.md §3") {
     const RGB f = behind_layer(RGBFT(RGB(1, 0, 0), 0.5, 0.0));
     CHECK(f.r == Approx(1.0));
     CHECK(f.g == Approx(0.0).margin(1e-12));
@@ -166,7 +166,7 @@ void require_same(const Image& a, const Image& b) {
 TEST_CASE("image is bit-identical for any thread count and tile size, with AA and jitter") {
     const Scene s = busy_scene();
     RenderScene rs(s);
-    for (int method : {1, 2, 3}) {
+    for (AaMethod method : {AaMethod::Grid, AaMethod::Recursive, AaMethod::ErrorDriven}) {
         RenderSettings a = tiny(48, 36);
         a.antialias = true;
         a.aa_method = method;
