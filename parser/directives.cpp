@@ -172,7 +172,14 @@ void Parser::directive_declare(const Token& t, bool local) {
     }
     expect('=', ("after '#" + t.text + " " + name.text + "'").c_str());
     Val v = parse_rvalue();
-    if (auto* arr = std::get_if<std::shared_ptr<ArrayVal>>(&v)) *arr = std::make_shared<ArrayVal>(**arr);  // arrays copy
+    if (auto* arr = std::get_if<std::shared_ptr<ArrayVal>>(&v)) {
+        // arrays copy, element by element: an element may be changed in place later
+        // (assignment through a macro parameter passed by reference)
+        auto copy = std::make_shared<ArrayVal>(**arr);
+        for (auto& item : copy->items)
+            if (item) item = std::make_shared<Value>(*item);
+        *arr = copy;
+    }
     if (!index.empty()) {
         ValuePtr target = lookup(name.text);
         if (!target || !std::holds_alternative<std::shared_ptr<ArrayVal>>(target->data))
@@ -185,9 +192,13 @@ void Parser::directive_declare(const Token& t, bool local) {
                 error(name, "array index " + std::to_string(index[i]) + " out of range for '" + name.text + "'");
             flat = flat * static_cast<std::size_t>(a.dims[i]) + static_cast<std::size_t>(index[i]);
         }
-        auto cell = std::make_shared<Value>();
-        cell->data = std::move(v);
-        a.items[flat] = cell;
+        if (a.items[flat]) {  // in place: a macro parameter may refer to this element
+            a.items[flat]->data = std::move(v);
+        } else {
+            auto cell = std::make_shared<Value>();
+            cell->data = std::move(v);
+            a.items[flat] = cell;
+        }
     } else {
         auto val = std::make_shared<Value>();
         val->data = std::move(v);

@@ -96,6 +96,7 @@ private:
     void resolve(Token& t);
     void index_array(Token& t);
     void invoke_macro(const Token& name);
+    ValuePtr parse_macro_argument(const Token& macro);
     SkipStop skip_until(bool stop_at_else, bool stop_at_case, Token* stop_token);
     void directive_declare(const Token& t, bool local);
     void directive_if(const Token& t, Kw kind);

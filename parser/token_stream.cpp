@@ -55,20 +55,34 @@ ValuePtr Parser::lookup(const std::string& name) const {
 }
 
 // #local: the innermost table. #declare: the innermost table that already holds the
-// name, else the global one.
+// name, else the global one. A name that exists is changed in place, not replaced: a macro
+// parameter passed by reference is the caller's own Value (see invoke_macro), so assigning
+// to the parameter changes the caller's identifier, as in POV-Ray 3.7 (where the table entry
+// of such a parameter points at the caller's entry: source/backend/parser/parse.cpp,
+// Parse_RValue, and tokenize.cpp, Read_Symbol).
 void Parser::assign(const std::string& name, ValuePtr v, bool local) {
+    const auto store = [&](ValuePtr& slot) {
+        if (!slot) {
+            slot = std::move(v);
+            return;
+        }
+        slot->data = std::move(v->data);
+        slot->deprecated = std::move(v->deprecated);
+        slot->deprecated_once = v->deprecated_once;
+        slot->deprecated_warned = false;
+    };
     if (local) {
-        scopes_.back()[name] = std::move(v);
+        store(scopes_.back()[name]);
         return;
     }
     for (auto it = scopes_.rbegin(); it != scopes_.rend(); ++it) {
         auto f = it->find(name);
         if (f != it->end()) {
-            f->second = std::move(v);
+            store(f->second);
             return;
         }
     }
-    scopes_.front()[name] = std::move(v);
+    store(scopes_.front()[name]);
 }
 
 // ---- raw token access --------------------------------------------------------------
@@ -254,6 +268,28 @@ Token Parser::expect(Kw k, const char* context) {
 
 // ---- macros ------------------------------------------------------------------------
 
+// One argument of a macro call. POV-Ray 3.7 passes an argument that is a lone identifier by
+// reference: the parameter then names the caller's identifier (or array element), and
+// `#declare`/`#local` of the parameter inside the macro change it. Anything longer (an
+// expression, `V.x`, a block) is evaluated and passed by value. An identifier not defined at
+// the call is an error there (source/backend/parser/parse.cpp, Parse_RValue with ParFlag;
+// macro.cpp of 3.8 keeps the same rule). Functions are copied, as POV-Ray does.
+ValuePtr Parser::parse_macro_argument(const Token& macro) {
+    Token first = next();
+    if (first.kind == TokKind::Ident && !first.sym)
+        error(first, "cannot pass the undefined identifier '" + first.text + "' to macro '" + macro.text +
+                         "' (identifiers are passed by reference; declare it first)");
+    if (first.kind == TokKind::Ident && first.sym &&
+        !std::holds_alternative<std::shared_ptr<const UnsupportedVal>>(first.sym->data)) {
+        const Token& after = peek();
+        if (after.is(',') || after.is(')')) return first.sym;
+    }
+    unget(std::move(first));
+    auto v = std::make_shared<Value>();
+    v->data = parse_rvalue();
+    return v;
+}
+
 void Parser::invoke_macro(const Token& name) {
     const auto def = std::get<std::shared_ptr<const MacroDef>>(name.sym->data);
     Token open = next();
@@ -267,9 +303,7 @@ void Parser::invoke_macro(const Token& name) {
             if (p.is(',') || p.is(')')) {  // an omitted optional argument
                 args.push_back(nullptr);
             } else {
-                auto v = std::make_shared<Value>();
-                v->data = parse_rvalue();
-                args.push_back(v);
+                args.push_back(parse_macro_argument(name));
             }
             ++index;
             Token sep = next();
