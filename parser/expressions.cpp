@@ -16,6 +16,7 @@ struct InVector {
     ~InVector() { g_in_vector = saved; }
 };
 
+
 VecVal promote(double f) {
     VecVal v;
     v.c = {f, f, f, f, f};
@@ -102,6 +103,7 @@ double Parser::parse_float() {
 
 double Parser::parse_vector_component() {
     InVector iv(true);
+    RelationsScope rel(*this, false);
     const Token where = peek();
     DepthGuard guard(*this, where);
     return to_float(parse_ternary(), where);
@@ -201,7 +203,7 @@ bool Parser::optional_bool() {
 
 Val Parser::parse_ternary() {
     Val c = parse_or();
-    if (!peek().is('?')) return c;
+    if (!relations_ || !peek().is('?')) return c;
     const Token q = next();
     const bool cond = to_float(c, q) != 0.0;
     Val a = parse_ternary();
@@ -212,7 +214,7 @@ Val Parser::parse_ternary() {
 
 Val Parser::parse_or() {
     Val a = parse_and();
-    while (peek().is('|')) {
+    while (relations_ && peek().is('|')) {
         const Token op = next();
         Val b = parse_and();
         a = (to_float(a, op) != 0.0 || to_float(b, op) != 0.0) ? 1.0 : 0.0;
@@ -222,7 +224,7 @@ Val Parser::parse_or() {
 
 Val Parser::parse_and() {
     Val a = parse_relation();
-    while (peek().is('&')) {
+    while (relations_ && peek().is('&')) {
         const Token op = next();
         Val b = parse_relation();
         a = (to_float(a, op) != 0.0 && to_float(b, op) != 0.0) ? 1.0 : 0.0;
@@ -232,6 +234,7 @@ Val Parser::parse_and() {
 
 Val Parser::parse_relation() {
     Val a = parse_additive();
+    if (!relations_) return a;
     for (;;) {
         // Relations compare floats only; after a vector, '<' starts the next vector
         // (`<1,2,3> <4,5,6>` with the comma left out, as POV-Ray allows).
@@ -362,6 +365,7 @@ Val Parser::parse_postfix() {
                 const Token index_at = peek();
                 {
                     InVector iv(false);
+                    RelationsScope rel(*this, false);
                     fi = parse_float();
                 }
                 expect(']', "after an array index");
@@ -402,6 +406,7 @@ Val Parser::member(const Val& v, const Token& name) {
 
 Val Parser::parse_vector_literal(const Token& open) {
     InVector iv(true);
+    RelationsScope rel(*this, false);
     VecVal v;
     v.n = 0;
     for (;;) {
@@ -526,6 +531,7 @@ Val Parser::parse_primary() {
             if (t.op == '(') {
                 DepthGuard guard(*this, t);
                 InVector iv(false);
+                RelationsScope rel(*this, true);
                 Val v = parse_ternary();
                 expect(')', "to close '('");
                 return v;
@@ -593,6 +599,7 @@ Val Parser::parse_array_decl(const Token& kw) {
         double n;
         {
             InVector iv(false);
+            RelationsScope rel(*this, false);
             n = parse_float();
         }
         expect(']', "after an array size");

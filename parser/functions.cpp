@@ -64,6 +64,7 @@ Val Parser::parse_builtin(const Token& kw) {
     std::vector<Val> args;
     std::vector<Token> at;
     if (!accept(')')) {
+        RelationsScope rel(*this, true);  // a parenthesised list: comparisons allowed
         for (;;) {
             at.push_back(peek());
             args.push_back(parse_expression());

@@ -211,6 +211,15 @@ private:
     // `<1,2> #if (c) , #end` works as in POV-Ray.
     bool barrier_ = false;
     friend struct BarrierScope;
+    // POV-Ray 3.7 reads comparisons, `&`, `|` and `?:` only inside parentheses (and in the
+    // parenthesised argument lists of functions and #if/#while conditions); a float, vector or
+    // #declare/macro value elsewhere is a sum of terms (source/backend/parser/express.cpp:
+    // Parse_Float, Parse_Vector and Parse_Unknown_Vector stop at Parse_Rel_Factor; only '('
+    // leads to Parse_Express). So in `cone { <0,0,0>, 0.75 <0,1,0>, 0.5 }` the '<' after the
+    // complete float 0.75 starts the next vector instead of comparing.
+    // False at the top of every value; true inside '(' and function argument lists.
+    bool relations_ = false;
+    friend struct RelationsScope;
     std::vector<std::uint32_t> rand_streams_;
     std::map<std::string, bool> warned_;
     bool seen_version_ = false;
@@ -228,6 +237,15 @@ struct BarrierScope {
     ~BarrierScope() { p.barrier_ = saved; }
     BarrierScope(const BarrierScope&) = delete;
     BarrierScope& operator=(const BarrierScope&) = delete;
+};
+
+struct RelationsScope {
+    Parser& p;
+    bool saved;
+    RelationsScope(Parser& parser, bool on) : p(parser), saved(parser.relations_) { p.relations_ = on; }
+    ~RelationsScope() { p.relations_ = saved; }
+    RelationsScope(const RelationsScope&) = delete;
+    RelationsScope& operator=(const RelationsScope&) = delete;
 };
 
 // Limits nesting so that pathological input ends in an error, not a stack overflow.

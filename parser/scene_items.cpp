@@ -275,6 +275,7 @@ namespace pov::parse {
 
 // The right side of #declare and a macro argument: a block value or an expression.
 Val Parser::parse_rvalue() {
+    RelationsScope rel(*this, false);  // a value outside parentheses: no comparisons
     Token t = next();
     if (t.kind == TokKind::Keyword) {
         if (is_object_keyword(t.kw)) return parse_object(t);

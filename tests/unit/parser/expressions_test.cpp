@@ -7,20 +7,45 @@
 using namespace test_parser;
 
 TEST_CASE("operator precedence", "[expressions]") {
+    // comparisons, & | and ?: are read inside parentheses only, as in POV-Ray (see below)
     CHECK(eval_float("1 + 2 * 3") == 7.0);
     CHECK(eval_float("(1 + 2) * 3") == 9.0);
     CHECK(eval_float("10 - 4 - 3") == 3.0);   // left associative
     CHECK(eval_float("8 / 4 / 2") == 1.0);
     CHECK(eval_float("-2 * -3") == 6.0);
-    CHECK(eval_float("2 + 3 > 4") == 1.0);    // relations bind looser than +
-    CHECK(eval_float("1 < 2 & 3 < 2") == 0.0);  // & looser than relations
-    CHECK(eval_float("0 & 1 | 1") == 1.0);    // | looser than &
-    CHECK(eval_float("1 = 1 ? 5 : 6") == 5.0);
-    CHECK(eval_float("0 ? 5 : 1 ? 7 : 8") == 7.0);
+    CHECK(eval_float("(2 + 3 > 4)") == 1.0);    // relations bind looser than +
+    CHECK(eval_float("(1 < 2 & 3 < 2)") == 0.0);  // & looser than relations
+    CHECK(eval_float("(0 & 1 | 1)") == 1.0);    // | looser than &
+    CHECK(eval_float("(1 = 1 ? 5 : 6)") == 5.0);
+    CHECK(eval_float("(0 ? 5 : 1 ? 7 : 8)") == 7.0);
     CHECK(eval_float("!0 + !5") == 1.0);
-    CHECK(eval_float("2 != 3") == 1.0);
-    CHECK(eval_float("2 <= 2") == 1.0);
-    CHECK(eval_float("3 >= 4") == 0.0);
+    CHECK(eval_float("(2 != 3)") == 1.0);
+    CHECK(eval_float("(2 <= 2)") == 1.0);
+    CHECK(eval_float("(3 >= 4)") == 0.0);
+}
+
+TEST_CASE("outside parentheses '<' after a complete float starts the next vector", "[expressions][compat]") {
+    // language/... scenes write `cone { <0,0.5,0>, 0.75 <0,10,0>, 0.5 }`
+    auto p = parse("cone { <0, 0.5, 0>, 0.75 <0, 10, 0>, 0.5 }");
+    const auto& c = std::get<pov::Cone>(p.scene.objects.at(0).geometry);
+    CHECK(c.base_radius == 0.75);
+    CHECK(c.cap == pov::Vec3(0, 10, 0));
+    CHECK(c.cap_radius == 0.5);
+    // an expression before the vector, and a float identifier
+    auto q = parse("#declare R = 2; cylinder { <0, 0, 0> <0, 1, 0> R * 0.5 + 1 } sphere { <1, 2, 3> R }");
+    CHECK(std::get<pov::Cylinder>(q.scene.objects.at(0).geometry).radius == 2.0);
+    CHECK(std::get<pov::Sphere>(q.scene.objects.at(1).geometry).radius == 2.0);
+    // inside parentheses and function arguments it compares
+    CHECK(eval_float("(1 < 2)") == 1.0);
+    CHECK(eval_float("max(3 < 2, 0.5)") == 0.5);
+    CHECK(eval_float("select(1 > 2, 4, 5)") == 5.0);
+    CHECK(eval_float("X", "#declare X = (2 < 3 ? 7 : 8);") == 7.0);
+    CHECK(eval_float("X", "#if (1 < 2 & 2 > 1) #declare X = 1; #else #declare X = 0; #end") == 1.0);
+    // a vector component is a sum of terms again, even inside parentheses
+    CHECK(eval_vec("(<1 + 1, 2, 3>)") == pov::Vec3(2, 2, 3));
+    // a comparison outside parentheses is an error, as in POV-Ray
+    CHECK(parse_error("#declare X = 1 < 2;").find("test.pov:1:16:") != std::string::npos);
+    CHECK(parse_error("sphere { 0, 1 = 1 }") != "");
 }
 
 TEST_CASE("built-in float functions", "[expressions]") {
