@@ -98,6 +98,29 @@ PolygonShape make_polygon(const Polygon& poly, const SourceLoc& where) {
     return s;
 }
 
+// A box with one zero extent, e.g. a wall written box { <-10,0,-10>, <10,8,-10> }. POV-Ray's
+// slab test (source/backend/shape/boxes.cpp, Box::Intersect) gives the flat slab's one
+// crossing as both entry and exit, so the ray hits the plane inside the rectangle from either
+// side, and Box::Inside is inclusive on it. Here it is the rectangle as a thin surface (a sheet,
+// enclosing no volume): the sheet rules of the CSG operators keep and drop its crossings
+// exactly where POV-Ray's inside tests keep and drop the flat box's hits (see README, "Where
+// povtrace decides differently").
+PolygonShape flat_box_face(const Vec3& lo, const Vec3& hi, const SourceLoc& where) {
+    const int k = lo.x == hi.x ? 0 : lo.y == hi.y ? 1 : 2;  // the flat axis
+    const int a = (k + 1) % 3, b = (k + 2) % 3;
+    Polygon rect;
+    Vec3 p = lo;
+    rect.points.push_back(p);
+    p[a] = hi[a];
+    rect.points.push_back(p);
+    p[b] = hi[b];
+    rect.points.push_back(p);
+    p[a] = lo[a];
+    rect.points.push_back(p);
+    rect.points.push_back(lo);
+    return make_polygon(rect, where);
+}
+
 class Builder {
 public:
     Builder(const Scene& scene, BuiltScene& out) : scene_(scene), out_(out) {
@@ -149,8 +172,14 @@ private:
     int build_geometry(const Object& o, const Transform& world, const Inherit& r) {
         const Geometry& g = o.geometry;
         if (const auto* s = std::get_if<Sphere>(&g)) return leaf_node(SphereShape{s->center, s->radius}, world, r);
-        if (const auto* b = std::get_if<Box>(&g))
-            return leaf_node(BoxShape{glm::min(b->corner1, b->corner2), glm::max(b->corner1, b->corner2)}, world, r);
+        if (const auto* b = std::get_if<Box>(&g)) {
+            const Vec3 lo = glm::min(b->corner1, b->corner2), hi = glm::max(b->corner1, b->corner2);
+            const int flat = int(lo.x == hi.x) + int(lo.y == hi.y) + int(lo.z == hi.z);
+            if (flat == 0) return leaf_node(BoxShape{lo, hi}, world, r);
+            // No ray meets a box flat in two or three axes (a segment or a point).
+            if (flat > 1) return empty_node();
+            return leaf_node(flat_box_face(lo, hi, o.where), world, r);
+        }
         if (const auto* p = std::get_if<Plane>(&g)) {
             if (glm::dot(p->normal, p->normal) == 0.0) throw SceneError(o.where, "degenerate plane normal");
             // POV-Ray normalises the normal and keeps the distance: plane{<0,2,0>, 1} is y = 1
