@@ -191,6 +191,8 @@ private:
     void parse_background(const Token& kw);
     void parse_global_settings(const Token& kw);
     void add_top_level(std::shared_ptr<const ObjectVal> ov);
+    void promote_old_finish(Object& o, const std::shared_ptr<const Texture>& parent_texture,
+                            const std::shared_ptr<const Interior>& parent_interior);
     void parse_top_level();
 
     const ParseOptions& options_;

@@ -181,6 +181,31 @@ void Parser::check_supported(const Object& o) const {
         for (const auto& child : c->children) check_supported(child);
 }
 
+// Old finish syntax, as POV-Ray 3.7 applies it once the object is complete (parse.cpp,
+// Post_Process): the top layer's finish (own or inherited) gives the interior its ior and
+// caustics when they were written there, and always its Old_Refract (`refraction`, 1 unless
+// written) - also over an interior{} of the object. CSG children without an interior take
+// their parent's (already changed) one, so they change nothing when they share its texture.
+void Parser::promote_old_finish(Object& o, const std::shared_ptr<const Texture>& parent_texture,
+                                const std::shared_ptr<const Interior>& parent_interior) {
+    const std::shared_ptr<const Texture>& tex = o.texture ? o.texture : parent_texture;
+    std::shared_ptr<const Interior> in = o.interior ? o.interior : parent_interior;
+    if (tex && !tex->layers.empty() && tex->layers.front().finish) {
+        const Finish& f = *tex->layers.front().finish;
+        const Interior before = in ? *in : Interior{};
+        Interior after = before;
+        if (f.old_ior >= 0.0) after.ior = f.old_ior;
+        if (f.old_caustics >= 0.0) after.caustics = f.old_caustics;
+        after.refraction = f.old_refraction;
+        if (after.ior != before.ior || after.caustics != before.caustics || after.refraction != before.refraction) {
+            in = std::make_shared<const Interior>(after);
+            o.interior = in;
+        }
+    }
+    if (auto* csg = std::get_if<Csg>(&o.geometry))
+        for (Object& c : csg->children) promote_old_finish(c, tex, in);
+}
+
 void Parser::add_top_level(std::shared_ptr<const ObjectVal> p) {
     const ObjectVal& ov = *p;
     if (!ov.unsupported.empty())
@@ -191,6 +216,7 @@ void Parser::add_top_level(std::shared_ptr<const ObjectVal> p) {
     // ObjectVal was created non-const, so casting the const away is sound.
     Object o = p.use_count() == 1 ? std::move(const_cast<ObjectVal&>(ov).obj) : ov.obj;
     if (!o.texture) o.texture = default_texture_;
+    promote_old_finish(o, nullptr, nullptr);
     check_supported(o);
     scene_.objects.push_back(std::move(o));
 }

@@ -320,11 +320,19 @@ std::shared_ptr<const Finish> Parser::parse_finish_block(const Finish& base) {
                 f.where = loc_of(t);
                 skip_block(t);
                 break;
-            case Kw::k_ior: case Kw::k_refraction: case Kw::k_caustics: case Kw::k_fade_distance:
-            case Kw::k_fade_power:
-                warning_once("finish-" + t.text, t, "'" + t.text + "' in finish is obsolete and ignored (use interior)");
-                parse_float();
+            // Old syntax, applied to the interior as POV-Ray 3.7 does (parstxtr.cpp, Parse_Finish,
+            // and parse.cpp, Post_Process); fade_distance/fade_power were never finish items.
+            case Kw::k_ior: case Kw::k_refraction: case Kw::k_caustics: {
+                const double v = parse_float();
+                (t.kw == Kw::k_ior ? f.old_ior : t.kw == Kw::k_caustics ? f.old_caustics : f.old_refraction) = v;
+                warning_once("finish-" + t.text, t,
+                             "'" + t.text + "' in finish is old syntax: applied to the object's interior, as POV-Ray 3.7 does" +
+                                 (t.kw == Kw::k_refraction ? " (it scales the light through the surface; refraction is on without it)"
+                                                           : " (write it in interior { })"));
                 break;
+            }
+            case Kw::k_fade_distance: case Kw::k_fade_power:
+                error(t, "'" + t.text + "' belongs in interior { }, not in finish (POV-Ray 3.7 refuses it too)");
             default: error(t, "unexpected '" + t.text + "' in finish");
         }
     }
@@ -472,6 +480,10 @@ std::shared_ptr<const Interior> Parser::parse_interior_block() {
             case Kw::k_fade_power: in.fade_power = parse_float(); break;
             case Kw::k_fade_color: case Kw::k_fade_colour: in.fade_color = parse_color().rgb; break;
             case Kw::k_caustics: in.caustics = parse_float(); break;
+            case Kw::k_refraction:  // replaced by the finish's value when the scene is complete, as in POV-Ray
+                in.refraction = parse_float();
+                warning_once("interior-refraction", t, "'refraction' is old syntax (refraction is on without it)");
+                break;
             case Kw::k_dispersion: in.dispersion = parse_float(); break;
             case Kw::k_dispersion_samples: in.dispersion_samples = std::max(2, parse_int("dispersion_samples", -2147483647, 1000000)); break;
             case Kw::k_media: error(t, "media is not supported yet");

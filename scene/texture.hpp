@@ -75,6 +75,9 @@ struct Finish {
     bool conserve_energy = false;
     std::string unsupported;  // e.g. "irid", when used
     SourceLoc where;
+    // Old syntax (POV-Ray 3.0) `ior`, `caustics`, `refraction` inside finish{}: POV-Ray 3.7 moves
+    // them to the object's interior when the scene is complete (-1: not given).
+    double old_ior = -1.0, old_caustics = -1.0, old_refraction = 1.0;
 };
 
 struct TextureLayer {
@@ -96,6 +99,8 @@ struct Interior {
     double caustics = 0.0;  // accepted, not used by a Whitted tracer
     double dispersion = 1.0;
     int dispersion_samples = 7;
+    // POV-Ray's Old_Refract: scales the light through the surface (`refraction` of finish{}).
+    double refraction = 1.0;
 };
 
 }  // namespace pov

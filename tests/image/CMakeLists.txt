@@ -113,6 +113,7 @@ povtrace_image_test(cylinders_cones     40  0.005)
 povtrace_image_test(flat_shapes         40  0.005)
 povtrace_image_test(macro_reference     40  0.005)   # macros by reference, `0.75 <0,1,0>`
 povtrace_image_test(flat_box_room       40  0.005)   # walls of zero thickness
+povtrace_image_test(old_finish_glass    40  0.005)   # ior/refraction written in finish{}
 # Focal blur: POV-Ray's aperture samples are pseudo-random but a fixed function of the
 # pixel position; povtrace draws the same ones (tracer/render/pov_random.hpp), so the
 # normal thresholds hold (measured 72.4 dB, 0.04% of pixels off by > 2/255).

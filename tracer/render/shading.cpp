@@ -208,9 +208,10 @@ TraceColour Integrator::shade_surface(const Ray& ray, const SurfaceHit& hit, con
         const double w1 = max3(glm::abs(filter));
         const TraceColour t =
             refract(ray, hit, normal, ctx, level, weight * w1, media, tir);
-        RGB att(1.0);
+        // POV-Ray's Old_Refract (`refraction` of old finish syntax) scales it at every surface.
+        RGB att(info.interior ? info.interior->refraction : 1.0);
         // Fade only on exit surfaces: the incoming ray travelled inside this interior.
-        if (media.contains(key)) att = interior_fade(*info.interior, hit.t);
+        if (media.contains(key)) att *= interior_fade(*info.interior, hit.t);
         if (tir) {
             result.rgb += att * t.rgb;  // total internal reflection is not filtered
         } else {

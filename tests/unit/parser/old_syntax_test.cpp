@@ -1,0 +1,69 @@
+// Old syntax POV-Ray 3.7 still accepts (docs/sdl-compatibility.md).
+#include <catch2/catch.hpp>
+
+#include "tests/unit/parser/helpers.hpp"
+
+using namespace test_parser;
+
+namespace {
+const pov::Interior& interior_of(const pov::Object& o) {
+    REQUIRE(o.interior != nullptr);
+    return *o.interior;
+}
+}  // namespace
+
+TEST_CASE("old finish syntax: ior, caustics, refraction go to the interior", "[textures][compat]") {
+    auto p = parse("sphere { 0, 1 pigment { rgbf 1 } finish { ior 1.5 caustics 0.7 refraction 0.5 } }");
+    const auto& in = interior_of(p.scene.objects.at(0));
+    CHECK(in.ior == 1.5);
+    CHECK(in.caustics == 0.7);
+    CHECK(in.refraction == 0.5);
+    // with POV-Ray's warnings, once per keyword
+    const std::string w = joined(p.messages);
+    CHECK(w.find("test.pov:1:43: warning: 'ior' in finish is old syntax") != std::string::npos);
+    CHECK(w.find("'refraction' in finish is old syntax") != std::string::npos);
+    // `refraction 1` alone changes nothing: no interior is made
+    auto q = parse("sphere { 0, 1 finish { refraction 1 } }");
+    CHECK(q.scene.objects.at(0).interior == nullptr);
+    // through a declared finish and a declared texture
+    auto r = parse("#declare F = finish { ior 1.33 } #declare T = texture { pigment { rgbf 1 } finish { F } }\n"
+                   "sphere { 0, 1 texture { T } }");
+    CHECK(interior_of(r.scene.objects.at(0)).ior == 1.33);
+}
+
+TEST_CASE("old finish syntax: the finish wins over interior{}, only the top layer counts", "[textures][compat]") {
+    // POV-Ray's Post_Process sets the interior's ior from the finish after interior{} was read,
+    // keeps the interior's other values, and resets its refraction to the finish's (1 unless written)
+    auto p = parse("sphere { 0, 1 pigment { rgbf 1 } finish { ior 1.2 } interior { ior 2 fade_distance 3 } }");
+    const auto& in = interior_of(p.scene.objects.at(0));
+    CHECK(in.ior == 1.2);
+    CHECK(in.fade_distance == 3.0);
+    auto q = parse("sphere { 0, 1 interior { refraction 0.5 } }");
+    CHECK(interior_of(q.scene.objects.at(0)).refraction == 1.0);
+    // layers are stored top first: the last texture written is the one POV-Ray reads
+    auto r = parse("sphere { 0, 1 texture { pigment { rgbf 1 } finish { ior 1.7 } } texture { pigment { rgbt 1 } } }");
+    CHECK((r.scene.objects.at(0).interior == nullptr || r.scene.objects.at(0).interior->ior == 1.0));
+    auto s = parse("sphere { 0, 1 texture { pigment { rgbt 1 } } texture { pigment { rgbf 1 } finish { ior 1.7 } } }");
+    CHECK(interior_of(s.scene.objects.at(0)).ior == 1.7);
+}
+
+TEST_CASE("old finish syntax: CSG children take the parent's interior", "[textures][compat]") {
+    auto p = parse("merge { sphere { 0, 1 } sphere { x, 1 } pigment { rgbf 1 } finish { ior 1.5 } }");
+    const auto& m = p.scene.objects.at(0);
+    CHECK(interior_of(m).ior == 1.5);
+    const auto& kids = std::get<pov::Csg>(m.geometry).children;
+    // the children have no interior of their own: they share the merge's (one medium)
+    CHECK(kids.at(0).interior == nullptr);
+    CHECK(kids.at(1).interior == nullptr);
+    // a child with its own finish gets its own interior
+    auto q = parse("union { sphere { 0, 1 finish { ior 1.1 } } sphere { x, 1 } pigment { rgbf 1 } }");
+    const auto& u = std::get<pov::Csg>(q.scene.objects.at(0).geometry).children;
+    CHECK(interior_of(u.at(0)).ior == 1.1);
+    CHECK(u.at(1).interior == nullptr);
+}
+
+TEST_CASE("fade_distance and fade_power are not finish items", "[textures][compat]") {
+    const std::string e = parse_error("sphere { 0, 1 finish { fade_distance 2 } }");
+    CHECK(e.find("test.pov:1:24: error: 'fade_distance' belongs in interior { }") != std::string::npos);
+    CHECK(parse_error("sphere { 0, 1 finish { fade_power 2 } }").find("'fade_power' belongs in interior") != std::string::npos);
+}
