@@ -78,7 +78,11 @@ struct string_token : sor<string_literal, seq<at<one<'"'>>, raise<unterminated_s
 struct word : pegtl::identifier {};
 // `#declare`, `#   debug`: the word after '#' (blanks allowed) names the directive.
 struct directive_word : pegtl::identifier {};
-struct directive : if_must<one<'#'>, star<blank>, directive_word> {};
+struct directive : seq<one<'#'>, star<blank>, directive_word> {};
+// A '#' with no word after it (`look_at <0,2,0>#` at the end of a line) is dropped: POV-Ray's
+// tokenizer reads the next token after a '#' and, when it is not a directive, reads it as
+// usual (source/backend/parser/tokenize.cpp, Parse_Directive).
+struct stray_hash : one<'#'> {};
 
 // ---- punctuation ---------------------------------------------------------------
 struct punct_two : sor<string<'<', '='>, string<'>', '='>, string<'!', '='>> {};
@@ -86,7 +90,7 @@ struct punct_one : one<'{', '}', '(', ')', '[', ']', '<', '>', '=', '!', ',', ';
                        '*', '/', '&', '|', '.'> {};
 struct punctuation : sor<punct_two, punct_one> {};
 
-struct token : sor<directive, number, string_token, punctuation, word> {};
+struct token : sor<directive, stray_hash, number, string_token, punctuation, word> {};
 struct end_of_file : eof {};
 // A whole source file. Anything that is not a token is reported where it starts.
 struct file : seq<skips, star<token, skips>, must<end_of_file>> {};
@@ -96,9 +100,7 @@ template <typename Rule>
 inline constexpr const char* error_message = nullptr;
 template <> inline constexpr auto error_message<unterminated_comment> = "unterminated block comment (missing */)";
 template <> inline constexpr auto error_message<unterminated_string> = "unterminated string (missing closing \")";
-template <> inline constexpr auto error_message<directive_word> = "expected a directive name after '#'";
 template <> inline constexpr auto error_message<end_of_file> = "unexpected character";
-template <> inline constexpr auto error_message<star<blank>> = "expected a directive name after '#'";
 
 struct errors {
     template <typename Rule>

@@ -117,10 +117,21 @@ void Parser::directive_fopen(const Token& t) {
     assign(id.text, v, false);
 }
 
+// POV-Ray 3.7 closes a file that #read reached the end of and undefines its identifier, and
+// its #fclose ignores a name that is no open file (tokenize.cpp, Parse_Fclose), so the usual
+// `#read` loop followed by `#fclose` is fine. A name that holds some other value is a mistake
+// POV-Ray lets pass too: a warning here.
 void Parser::directive_fclose(const Token& t) {
     (void)t;
     const Token id = raw_next();
-    file_of(id);
+    if (id.kind != TokKind::Ident) error(id, "expected a file identifier");
+    const ValuePtr v = lookup(id.text);
+    if (!v) return;  // already closed (at the end of a #read) or never opened
+    if (!std::holds_alternative<std::shared_ptr<FileVal>>(v->data)) {
+        warning(id, "#fclose: '" + id.text + "' is not a file identifier (it holds " + std::string(type_name(v->data)) +
+                        "); ignored, as POV-Ray does");
+        return;
+    }
     close_file(id.text);
 }
 

@@ -102,9 +102,14 @@ TEST_CASE("append adds to a file; defined() turns false after the last value", "
         "  #read (In, V)\n"
         "  #declare Sum = Sum + V; #declare N = N + 1;\n"
         "#end\n"
-        "#debug concat(str(N, 0, 0), \" \", str(Sum, 0, 0))\n", "io.pov", o);
+        "#debug concat(str(N, 0, 0), \" \", str(Sum, 0, 0))\n"
+        // the end of the file closed In; #fclose of it is accepted, as in POV-Ray
+        // (language/fileio/fileio.pov does this)
+        "#fclose In\n", "io.pov", o);
     REQUIRE(msgs.size() == 1);
     CHECK(msgs[0] == "3 60");
+    // #fclose of a name never opened: nothing to do, as in POV-Ray
+    CHECK(error_of("#fclose Never_Opened\n", o).empty());
 }
 
 TEST_CASE("write truncates an existing file", "[io]") {
@@ -161,8 +166,17 @@ TEST_CASE("file I/O errors", "[io][errors]") {
           std::string::npos);
     CHECK(error_of("#read (Nothing, A)\n", o).find("io.pov:1:8: error: file identifier 'Nothing' is not open") !=
           std::string::npos);
-    CHECK(error_of("#declare X = 1;\n#fclose X\n", o).find("io.pov:2:9: error: 'X' is not a file identifier") !=
-          std::string::npos);
+    // #fclose of another kind of value: POV-Ray ignores it; a warning here
+    {
+        std::vector<std::string> all;
+        auto w = o;
+        w.message_sink = [&all](const std::string& m) { all.push_back(m); };
+        CHECK(error_of("#declare X = 1;\n#fclose X\n", w).empty());
+        std::string joined;
+        for (const auto& m : all) joined += m;
+        CHECK(joined.find("io.pov:2:9: warning: #fclose: 'X' is not a file identifier") != std::string::npos);
+    }
+    CHECK(error_of("#fclose 5\n", o).find("io.pov:1:9: error: expected a file identifier") != std::string::npos);
     // a data file holds literals only; the error points into the data file
     const std::string f = d.file("bad.txt");
     { std::ofstream(f) << "1, 2,\n  foo\n"; }

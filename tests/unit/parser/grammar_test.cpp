@@ -71,3 +71,20 @@ TEST_CASE("block comments nested a million deep neither overflow the stack nor l
     const std::string e = parse_error("sphere { 0, 1 }\n " + deep.substr(0, 2000000) + "\n");
     CHECK(e.find("test.pov:2:2: error: unterminated block comment") != std::string::npos);
 }
+
+TEST_CASE("a '#' with no directive word after it is dropped, as in POV-Ray", "[grammar][compat]") {
+    // language/image_size.pov ends a line with `look_at <0,2,0>#`
+    auto file = pov::parse::tokenize("t", "", "a #\n b # , #");
+    std::vector<pov::parse::Token> t;
+    for (std::size_t i = 0; i < file->tokens.size(); ++i) t.push_back(file->token(i));
+    REQUIRE(t.size() == 4);
+    CHECK(t[0].kind == TokKind::Ident);
+    CHECK(t[1].kind == TokKind::Ident);
+    CHECK(t[1].line == 2);
+    CHECK(t[2].op == ',');
+    CHECK(t[3].kind == TokKind::End);
+    auto p = parse("camera { location -5*z look_at <0,2,0>#\n}\nsphere { 0, 1 }");
+    CHECK(p.scene.objects.size() == 1);
+    // a word that is no directive is still an error
+    CHECK(parse_error("#sphere { 0, 1 }").find("unknown directive '#sphere'") != std::string::npos);
+}
