@@ -190,13 +190,17 @@ void Parser::directive_read(const Token& t) {
     const std::shared_ptr<FileVal> f = file_of(id);
     if (!f->data) error(id, "file '" + id.text + "' was opened for writing, not reading");
     std::vector<Token> vars;
-    for (;;) {
-        const Token sep = raw_next();
-        if (sep.is(')')) break;
-        if (!sep.is(',')) error(sep, "expected ',' or ')' in #read");
+    // commas optional, as in #write (POV-Ray's Parse_Read)
+    for (bool comma = false;;) {  // comma: the last token was one
         const Token var = raw_next();
+        if (var.is(')')) break;
+        if (var.is(',')) {
+            if (comma) error(var, "expected an identifier to read into");
+            comma = true;
+            continue;
+        }
+        comma = false;
         if (var.kind != TokKind::Ident) {
-            if (var.is(')')) break;  // trailing comma
             if (var.kind == TokKind::Keyword) error(var, "'" + var.text + "' is a reserved word and cannot be read into");
             error(var, "expected an identifier to read into");
         }
@@ -224,12 +228,13 @@ void Parser::directive_write(const Token& t) {
     const std::shared_ptr<FileVal> f = file_of(id);
     if (!f->out) error(id, "file '" + id.text + "' was opened for reading, not writing");
     std::string text;
+    // Commas are optional, after the file identifier and between the values, as in POV-Ray
+    // (tokenize.cpp, Parse_Write: `#write(HTMLFile Header1)` in the sample portfolio/html_gen.inc).
     for (;;) {
-        const Token sep = next();
-        if (sep.is(')')) break;
-        if (!sep.is(',')) error(sep, "expected ',' or ')' in #write");
-        if (peek().is(')')) continue;  // trailing comma
+        if (accept(')')) break;
+        if (accept(',')) continue;
         const Token where = peek();
+        if (where.kind == TokKind::End) error(where, "expected ')' to close #write");
         const Val v = parse_expression();
         if (const auto* s = std::get_if<std::string>(&v)) {
             text += *s;

@@ -112,6 +112,26 @@ TEST_CASE("append adds to a file; defined() turns false after the last value", "
     CHECK(error_of("#fclose Never_Opened\n", o).empty());
 }
 
+TEST_CASE("#write and #read take their commas optionally, as POV-Ray does", "[io][compat]") {
+    TempDir d("commas");
+    std::vector<std::string> msgs;
+    const auto o = io_options(d, &msgs);
+    const std::string f = d.file("c.txt");
+    // portfolio/html_gen.inc writes `#write(HTMLFile Header1)`
+    pov::parse::load_scene_from_string("#declare H = \"<b>\";\n#fopen Out \"" + f + "\" write\n"
+                                       "#write(Out H \"1,\" 2 \",\" <3, 4> \"\\n\")\n#fclose Out\n",
+                                       "io.pov", o);
+    CHECK(slurp(f) == "<b>1,2,<3,4>\n");
+    const std::string g = d.file("g.txt");
+    { std::ofstream(g) << "5, 6, 7"; }
+    pov::parse::load_scene_from_string("#fopen In \"" + g + "\" read\n#read (In A B, C)\n"
+                                       "#debug str(A * 100 + B * 10 + C, 0, 0)\n", "io.pov", o);
+    REQUIRE(msgs.size() == 1);
+    CHECK(msgs[0] == "567");
+    CHECK(error_of("#fopen In \"" + g + "\" read\n#read (In, A, , B)\n", o).find("io.pov:2:15: error: expected an identifier") !=
+          std::string::npos);
+}
+
 TEST_CASE("write truncates an existing file", "[io]") {
     TempDir d("truncate");
     std::vector<std::string> msgs;
