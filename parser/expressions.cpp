@@ -491,6 +491,10 @@ RGBFT Parser::parse_color() {
                 case Kw::k_green: comp = 1; break;
                 case Kw::k_blue: comp = 2; break;
                 case Kw::k_filter: comp = 3; break;
+                case Kw::k_alpha:  // POV-Ray 1 name of filter (parstxtr.cpp: "Keyword ALPHA discontinued")
+                    warning_once("alpha", p, "'alpha' is old syntax for filter (read as filter, as POV-Ray does)");
+                    comp = 3;
+                    break;
                 case Kw::k_transmit: comp = 4; break;
                 case Kw::k_rgb: case Kw::k_rgbf: case Kw::k_rgbt: case Kw::k_rgbft: case Kw::k_srgb:
                 case Kw::k_srgbf: case Kw::k_srgbt: case Kw::k_srgbft: {

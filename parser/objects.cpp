@@ -74,7 +74,7 @@ bool Parser::is_object_keyword(Kw k) const {
         case Kw::k_sphere: case Kw::k_box: case Kw::k_cylinder: case Kw::k_cone: case Kw::k_plane: case Kw::k_torus:
         case Kw::k_disc: case Kw::k_triangle: case Kw::k_smooth_triangle: case Kw::k_mesh: case Kw::k_mesh2:
         case Kw::k_polygon: case Kw::k_union: case Kw::k_merge: case Kw::k_intersection: case Kw::k_difference:
-        case Kw::k_object: case Kw::k_light_source:
+        case Kw::k_object: case Kw::k_light_source: case Kw::k_composite:
         // recognised so that they are reported as not supported, at their location
         case Kw::k_blob: case Kw::k_lathe: case Kw::k_sor: case Kw::k_prism: case Kw::k_text: case Kw::k_height_field:
         case Kw::k_superellipsoid: case Kw::k_julia_fractal: case Kw::k_isosurface: case Kw::k_parametric:
@@ -115,7 +115,7 @@ std::shared_ptr<const ObjectVal> Parser::parse_object(const Token& kw) {
         case Kw::k_sphere: case Kw::k_box: case Kw::k_cylinder: case Kw::k_cone: case Kw::k_plane:
         case Kw::k_torus: case Kw::k_disc: case Kw::k_triangle: case Kw::k_smooth_triangle: case Kw::k_polygon:
         case Kw::k_mesh: case Kw::k_mesh2: case Kw::k_union: case Kw::k_merge: case Kw::k_intersection:
-        case Kw::k_difference: case Kw::k_object:
+        case Kw::k_difference: case Kw::k_object: case Kw::k_composite:
             break;
         default: {
             // parsed over and kept as a placeholder: an error only if it reaches the scene
@@ -233,6 +233,10 @@ std::shared_ptr<const ObjectVal> Parser::parse_object(const Token& kw) {
         case Kw::k_mesh: parse_mesh(ov, kw); break;
         case Kw::k_mesh2: parse_mesh2(ov, kw); break;
         case Kw::k_union: parse_csg(ov, kw, CsgOp::Union); return std::make_shared<ObjectVal>(std::move(ov));
+        case Kw::k_composite:  // POV-Ray 1 name of union: read as union with a warning, as POV-Ray 3.7 does
+            warning_once("composite", kw, "'composite' is old syntax for union (read as union, as POV-Ray does)");
+            parse_csg(ov, kw, CsgOp::Union);
+            return std::make_shared<ObjectVal>(std::move(ov));
         case Kw::k_merge: parse_csg(ov, kw, CsgOp::Merge); return std::make_shared<ObjectVal>(std::move(ov));
         case Kw::k_intersection: parse_csg(ov, kw, CsgOp::Intersection); return std::make_shared<ObjectVal>(std::move(ov));
         case Kw::k_difference: parse_csg(ov, kw, CsgOp::Difference); return std::make_shared<ObjectVal>(std::move(ov));
@@ -382,6 +386,15 @@ bool Parser::parse_object_modifier(const Token& t, ObjectVal& ov, Kw shape) {
             return true;
         case Kw::k_smooth:
             return shape == Kw::k_mesh;
+        // A bare colour among the object's modifiers (POV-Ray 1 "quick colour"): POV-Ray 3.7
+        // reads it and ignores it with a warning (parse.cpp, Parse_Object_Mods).
+        case Kw::k_color: case Kw::k_colour: case Kw::k_rgb: case Kw::k_rgbf: case Kw::k_rgbt: case Kw::k_rgbft:
+        case Kw::k_srgb: case Kw::k_srgbf: case Kw::k_srgbt: case Kw::k_srgbft: {
+            unget(t);
+            parse_color();
+            warning(t, "a colour directly in an object belongs in a texture; ignored, as POV-Ray 3.7 does");
+            return true;
+        }
         default: break;
     }
     switch (t.kw) {

@@ -239,6 +239,31 @@ void Parser::parse_top_level() {
                 }
                 case Kw::k_background: parse_background(t); continue;
                 case Kw::k_default: directive_default(t); continue;  // old `default { }` without '#'
+                // Old syntax POV-Ray 3.7 still reads at the top level, with a warning (parse.cpp,
+                // Parse_Frame): `declare` and `include` without '#', max_trace_level outside
+                // global_settings, and max_intersections (no effect since 3.7).
+                case Kw::k_declare: {
+                    warning_once("declare", t, "'declare' should be '#declare' (read as #declare, as POV-Ray does)");
+                    BarrierScope barrier(*this, true);
+                    directive_declare(t, false);
+                    continue;
+                }
+                case Kw::k_include: {
+                    warning_once("include", t, "'include' should be '#include' (read as #include, as POV-Ray does)");
+                    BarrierScope barrier(*this, true);
+                    directive_include(t);
+                    continue;
+                }
+                case Kw::k_max_trace_level: {
+                    warning(t, "'max_trace_level' belongs in global_settings (applied, as POV-Ray does)");
+                    const Token at = peek();
+                    scene_.settings.max_trace_level = whole(parse_float(), at, "max_trace_level", 1, 256);
+                    continue;
+                }
+                case Kw::k_max_intersections:
+                    warning(t, "'max_intersections' has no effect in POV-Ray 3.7 and later; ignored");
+                    parse_float();
+                    continue;
                 case Kw::k_global_settings: parse_global_settings(t); continue;
                 case Kw::k_sky_sphere: case Kw::k_fog: case Kw::k_rainbow: case Kw::k_media:
                     error(t, t.text + " is not supported yet");

@@ -1,6 +1,8 @@
 // Old syntax POV-Ray 3.7 still accepts (docs/sdl-compatibility.md).
 #include <catch2/catch.hpp>
 
+#include <filesystem>
+
 #include "tests/unit/parser/helpers.hpp"
 
 using namespace test_parser;
@@ -66,4 +68,41 @@ TEST_CASE("fade_distance and fade_power are not finish items", "[textures][compa
     const std::string e = parse_error("sphere { 0, 1 finish { fade_distance 2 } }");
     CHECK(e.find("test.pov:1:24: error: 'fade_distance' belongs in interior { }") != std::string::npos);
     CHECK(parse_error("sphere { 0, 1 finish { fade_power 2 } }").find("'fade_power' belongs in interior") != std::string::npos);
+}
+
+TEST_CASE("POV-Ray 1-3.0 words still read at the top level, with warnings", "[compat]") {
+    // declare/include without '#', max_trace_level outside global_settings, max_intersections
+    auto p = parse("declare R = 2;\nmax_trace_level 12\nmax_intersections 64\nsphere { 0, R }");
+    CHECK(std::get<pov::Sphere>(p.scene.objects.at(0).geometry).radius == 2.0);
+    CHECK(p.scene.settings.max_trace_level == 12);
+    const std::string w = joined(p.messages);
+    CHECK(w.find("test.pov:1:1: warning: 'declare' should be '#declare'") != std::string::npos);
+    CHECK(w.find("test.pov:2:1: warning: 'max_trace_level' belongs in global_settings") != std::string::npos);
+    CHECK(w.find("test.pov:3:1: warning: 'max_intersections' has no effect") != std::string::npos);
+    // composite is union
+    auto q = parse("composite { sphere { 0, 1 } sphere { x, 1 } }");
+    REQUIRE(q.scene.objects.size() == 1);
+    const auto& c = std::get<pov::Csg>(q.scene.objects[0].geometry);
+    CHECK(c.op == pov::CsgOp::Union);
+    CHECK(c.children.size() == 2);
+    CHECK(joined(q.messages).find("'composite' is old syntax for union") != std::string::npos);
+    // a colour directly in an object is read and ignored
+    auto r = parse("sphere { 0, 1 color rgb <1, 0, 0> pigment { rgb <0, 1, 0> } }");
+    CHECK(r.scene.objects.at(0).texture->layers.at(0).pigment->color.rgb == pov::RGB(0, 1, 0));
+    CHECK(joined(r.messages).find("test.pov:1:15: warning: a colour directly in an object") != std::string::npos);
+    // alpha is filter
+    CHECK(eval_color("color red 1 alpha 0.5").filter == 0.5);
+}
+
+TEST_CASE("include without '#'", "[compat][includes]") {
+    bool have = false;
+    for (const auto& d : pov::parse::default_library_paths())
+        have = have || std::filesystem::exists(std::filesystem::path(d) / "colors.inc");
+    if (!have) {
+        WARN("POV-Ray include files not installed; skipped");
+        return;
+    }
+    auto p = parse("include \"colors.inc\"\nsphere { 0, 1 pigment { Red } }");
+    CHECK(p.scene.objects.at(0).texture->layers.at(0).pigment->color.rgb == pov::RGB(1, 0, 0));
+    CHECK(joined(p.messages).find("'include' should be '#include'") != std::string::npos);
 }
