@@ -234,6 +234,7 @@ void Parser::parse_top_level() {
                 case Kw::k_camera: {
                     const auto spec = parse_camera_block(t);
                     scene_.camera = camera_from_spec(*spec);
+                    if (have_camera_) warning(t, "more than one camera in the scene; the last one is used, as in POV-Ray");
                     have_camera_ = true;
                     continue;
                 }

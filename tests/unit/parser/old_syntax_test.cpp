@@ -106,3 +106,21 @@ TEST_CASE("include without '#'", "[compat][includes]") {
     CHECK(p.scene.objects.at(0).texture->layers.at(0).pigment->color.rgb == pov::RGB(1, 0, 0));
     CHECK(joined(p.messages).find("'include' should be '#include'") != std::string::npos);
 }
+
+TEST_CASE("commas POV-Ray's Parse_Comma lets out", "[compat]") {
+    CHECK(eval_vec("<4 5 6>") == pov::Vec3(4, 5, 6));
+    CHECK(eval_vec("<1, 2, 3,>") == pov::Vec3(1, 2, 3));
+    auto p = parse("sphere { 0 2 } box { <0,0,0> <1,1,1> } cylinder { 0 y 0.5 }\n"
+                   "#declare A = array[3] { 1 2 3 } sphere { 0, A[2] }");
+    REQUIRE(p.scene.objects.size() == 4);
+    CHECK(std::get<pov::Sphere>(p.scene.objects[0].geometry).radius == 2.0);
+    CHECK(std::get<pov::Box>(p.scene.objects[1].geometry).corner2 == pov::Vec3(1));
+    CHECK(std::get<pov::Cylinder>(p.scene.objects[2].geometry).radius == 0.5);
+    CHECK(std::get<pov::Sphere>(p.scene.objects[3].geometry).radius == 3.0);
+    // several cameras: the last one, with a warning
+    auto c = parse("camera { location -5*z } camera { location -3*z } sphere { 0, 1 }");
+    CHECK(joined(c.messages).find("test.pov:1:26: warning: more than one camera") != std::string::npos);
+    // `default { }` without '#'
+    auto d = parse("default { finish { ambient 0.3 } } sphere { 0, 1 }");
+    CHECK(d.scene.objects.at(0).texture->layers.at(0).finish->ambient == pov::RGB(0.3));
+}
