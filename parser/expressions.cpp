@@ -16,6 +16,7 @@ struct InVector {
     ~InVector() { g_in_vector = saved; }
 };
 
+
 VecVal promote(double f) {
     VecVal v;
     v.c = {f, f, f, f, f};
@@ -114,6 +115,7 @@ double Parser::parse_float() {
 
 double Parser::parse_vector_component() {
     InVector iv(true);
+    RelationsScope rel(*this, false);
     const Token where = peek();
     DepthGuard guard(*this, where);
     return to_float(parse_ternary(), where);
@@ -213,7 +215,7 @@ bool Parser::optional_bool() {
 
 Val Parser::parse_ternary() {
     Val c = parse_or();
-    if (!peek().is('?')) return c;
+    if (!relations_ || !peek().is('?')) return c;
     const Token q = next();
     const bool cond = to_float(c, q) != 0.0;
     Val a = parse_ternary();
@@ -224,7 +226,7 @@ Val Parser::parse_ternary() {
 
 Val Parser::parse_or() {
     Val a = parse_and();
-    while (peek().is('|')) {
+    while (relations_ && peek().is('|')) {
         const Token op = next();
         Val b = parse_and();
         a = (to_float(a, op) != 0.0 || to_float(b, op) != 0.0) ? 1.0 : 0.0;
@@ -234,7 +236,7 @@ Val Parser::parse_or() {
 
 Val Parser::parse_and() {
     Val a = parse_relation();
-    while (peek().is('&')) {
+    while (relations_ && peek().is('&')) {
         const Token op = next();
         Val b = parse_relation();
         a = (to_float(a, op) != 0.0 && to_float(b, op) != 0.0) ? 1.0 : 0.0;
@@ -244,6 +246,7 @@ Val Parser::parse_and() {
 
 Val Parser::parse_relation() {
     Val a = parse_additive();
+    if (!relations_) return a;
     for (;;) {
         // Relations compare floats only; after a vector, '<' starts the next vector
         // (`<1,2,3> <4,5,6>` with the comma left out, as POV-Ray allows).
@@ -364,6 +367,7 @@ Val Parser::parse_postfix() {
                 const Token index_at = peek();
                 {
                     InVector iv(false);
+                    RelationsScope rel(*this, false);
                     fi = parse_float();
                 }
                 expect(']', "after an array index");
@@ -404,6 +408,7 @@ Val Parser::member(const Val& v, const Token& name) {
 
 Val Parser::parse_vector_literal(const Token& open) {
     InVector iv(true);
+    RelationsScope rel(*this, false);
     VecVal v;
     v.n = 0;
     for (;;) {
@@ -488,6 +493,10 @@ RGBFT Parser::parse_color() {
                 case Kw::k_green: comp = 1; break;
                 case Kw::k_blue: comp = 2; break;
                 case Kw::k_filter: comp = 3; break;
+                case Kw::k_alpha:  // POV-Ray 1 name of filter (parstxtr.cpp: "Keyword ALPHA discontinued")
+                    warning_once("alpha", p, "'alpha' is old syntax for filter (read as filter, as POV-Ray does)");
+                    comp = 3;
+                    break;
                 case Kw::k_transmit: comp = 4; break;
                 case Kw::k_rgb: case Kw::k_rgbf: case Kw::k_rgbt: case Kw::k_rgbft: case Kw::k_srgb:
                 case Kw::k_srgbf: case Kw::k_srgbt: case Kw::k_srgbft: {
@@ -528,6 +537,7 @@ Val Parser::parse_primary() {
             if (t.op == '(') {
                 DepthGuard guard(*this, t);
                 InVector iv(false);
+                RelationsScope rel(*this, true);
                 Val v = parse_ternary();
                 expect(')', "to close '('");
                 return v;
@@ -595,6 +605,7 @@ Val Parser::parse_array_decl(const Token& kw) {
         double n;
         {
             InVector iv(false);
+            RelationsScope rel(*this, false);
             n = parse_float();
         }
         expect(']', "after an array size");

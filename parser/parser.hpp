@@ -96,6 +96,7 @@ private:
     void resolve(Token& t);
     void index_array(Token& t);
     void invoke_macro(const Token& name);
+    ValuePtr parse_macro_argument(const Token& macro);
     SkipStop skip_until(bool stop_at_else, bool stop_at_case, Token* stop_token);
     void directive_declare(const Token& t, bool local);
     void directive_if(const Token& t, Kw kind);
@@ -190,6 +191,8 @@ private:
     void parse_background();
     void parse_global_settings();
     void add_top_level(std::shared_ptr<const ObjectVal> ov);
+    void promote_old_finish(Object& o, const std::shared_ptr<const Texture>& parent_texture,
+                            const std::shared_ptr<const Interior>& parent_interior);
     void parse_top_level();
 
     const ParseOptions& options_;
@@ -210,6 +213,15 @@ private:
     // `<1,2> #if (c) , #end` works as in POV-Ray.
     bool barrier_ = false;
     friend struct BarrierScope;
+    // POV-Ray 3.7 reads comparisons, `&`, `|` and `?:` only inside parentheses (and in the
+    // parenthesised argument lists of functions and #if/#while conditions); a float, vector or
+    // #declare/macro value elsewhere is a sum of terms (source/backend/parser/express.cpp:
+    // Parse_Float, Parse_Vector and Parse_Unknown_Vector stop at Parse_Rel_Factor; only '('
+    // leads to Parse_Express). So in `cone { <0,0,0>, 0.75 <0,1,0>, 0.5 }` the '<' after the
+    // complete float 0.75 starts the next vector instead of comparing.
+    // False at the top of every value; true inside '(' and function argument lists.
+    bool relations_ = false;
+    friend struct RelationsScope;
     std::vector<std::uint32_t> rand_streams_;
     std::map<std::string, bool> warned_;
     bool seen_version_ = false;
@@ -227,6 +239,15 @@ struct BarrierScope {
     ~BarrierScope() { p.barrier_ = saved; }
     BarrierScope(const BarrierScope&) = delete;
     BarrierScope& operator=(const BarrierScope&) = delete;
+};
+
+struct RelationsScope {
+    Parser& p;
+    bool saved;
+    RelationsScope(Parser& parser, bool on) : p(parser), saved(parser.relations_) { p.relations_ = on; }
+    ~RelationsScope() { p.relations_ = saved; }
+    RelationsScope(const RelationsScope&) = delete;
+    RelationsScope& operator=(const RelationsScope&) = delete;
 };
 
 // Limits nesting so that pathological input ends in an error, not a stack overflow.

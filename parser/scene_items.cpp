@@ -178,6 +178,31 @@ void Parser::check_supported(const Object& o) const {
         for (const auto& child : c->children) check_supported(child);
 }
 
+// Old finish syntax, as POV-Ray 3.7 applies it once the object is complete (parse.cpp,
+// Post_Process): the top layer's finish (own or inherited) gives the interior its ior and
+// caustics when they were written there, and always its Old_Refract (`refraction`, 1 unless
+// written) - also over an interior{} of the object. CSG children without an interior take
+// their parent's (already changed) one, so they change nothing when they share its texture.
+void Parser::promote_old_finish(Object& o, const std::shared_ptr<const Texture>& parent_texture,
+                                const std::shared_ptr<const Interior>& parent_interior) {
+    const std::shared_ptr<const Texture>& tex = o.texture ? o.texture : parent_texture;
+    std::shared_ptr<const Interior> in = o.interior ? o.interior : parent_interior;
+    if (tex && !tex->layers.empty() && tex->layers.front().finish) {
+        const Finish& f = *tex->layers.front().finish;
+        const Interior before = in ? *in : Interior{};
+        Interior after = before;
+        if (f.old_ior >= 0.0) after.ior = f.old_ior;
+        if (f.old_caustics >= 0.0) after.caustics = f.old_caustics;
+        after.refraction = f.old_refraction;
+        if (after.ior != before.ior || after.caustics != before.caustics || after.refraction != before.refraction) {
+            in = std::make_shared<const Interior>(after);
+            o.interior = in;
+        }
+    }
+    if (auto* csg = std::get_if<Csg>(&o.geometry))
+        for (Object& c : csg->children) promote_old_finish(c, tex, in);
+}
+
 void Parser::add_top_level(std::shared_ptr<const ObjectVal> p) {
     const ObjectVal& ov = *p;
     if (!ov.unsupported.empty())
@@ -188,6 +213,7 @@ void Parser::add_top_level(std::shared_ptr<const ObjectVal> p) {
     // ObjectVal was created non-const, so casting the const away is sound.
     Object o = p.use_count() == 1 ? std::move(const_cast<ObjectVal&>(ov).obj) : ov.obj;
     if (!o.texture) o.texture = default_texture_;
+    promote_old_finish(o, nullptr, nullptr);
     check_supported(o);
     scene_.objects.push_back(std::move(o));
 }
@@ -205,11 +231,37 @@ void Parser::parse_top_level() {
                 case Kw::k_camera: {
                     const auto spec = parse_camera_block();
                     scene_.camera = camera_from_spec(*spec);
+                    if (have_camera_) warning(t, "more than one camera in the scene; the last one is used, as in POV-Ray");
                     have_camera_ = true;
                     continue;
                 }
                 case Kw::k_background: parse_background(); continue;
                 case Kw::k_default: directive_default(); continue;  // old `default { }` without '#'
+                // Old syntax POV-Ray 3.7 still reads at the top level, with a warning (parse.cpp,
+                // Parse_Frame): `declare` and `include` without '#', max_trace_level outside
+                // global_settings, and max_intersections (no effect since 3.7).
+                case Kw::k_declare: {
+                    warning_once("declare", t, "'declare' should be '#declare' (read as #declare, as POV-Ray does)");
+                    BarrierScope barrier(*this, true);
+                    directive_declare(t, false);
+                    continue;
+                }
+                case Kw::k_include: {
+                    warning_once("include", t, "'include' should be '#include' (read as #include, as POV-Ray does)");
+                    BarrierScope barrier(*this, true);
+                    directive_include(t);
+                    continue;
+                }
+                case Kw::k_max_trace_level: {
+                    warning(t, "'max_trace_level' belongs in global_settings (applied, as POV-Ray does)");
+                    const Token at = peek();
+                    scene_.settings.max_trace_level = whole(parse_float(), at, "max_trace_level", 1, 256);
+                    continue;
+                }
+                case Kw::k_max_intersections:
+                    warning(t, "'max_intersections' has no effect in POV-Ray 3.7 and later; ignored");
+                    parse_float();
+                    continue;
                 case Kw::k_global_settings: parse_global_settings(); continue;
                 case Kw::k_sky_sphere: case Kw::k_fog: case Kw::k_rainbow: case Kw::k_media:
                     error(t, t.text + " is not supported yet");
@@ -272,6 +324,7 @@ namespace pov::parse {
 
 // The right side of #declare and a macro argument: a block value or an expression.
 Val Parser::parse_rvalue() {
+    RelationsScope rel(*this, false);  // a value outside parentheses: no comparisons
     Token t = next();
     if (t.kind == TokKind::Keyword) {
         if (is_object_keyword(t.kw)) return parse_object(t);

@@ -102,9 +102,34 @@ TEST_CASE("append adds to a file; defined() turns false after the last value", "
         "  #read (In, V)\n"
         "  #declare Sum = Sum + V; #declare N = N + 1;\n"
         "#end\n"
-        "#debug concat(str(N, 0, 0), \" \", str(Sum, 0, 0))\n", "io.pov", o);
+        "#debug concat(str(N, 0, 0), \" \", str(Sum, 0, 0))\n"
+        // the end of the file closed In; #fclose of it is accepted, as in POV-Ray
+        // (language/fileio/fileio.pov does this)
+        "#fclose In\n", "io.pov", o);
     REQUIRE(msgs.size() == 1);
     CHECK(msgs[0] == "3 60");
+    // #fclose of a name never opened: nothing to do, as in POV-Ray
+    CHECK(error_of("#fclose Never_Opened\n", o).empty());
+}
+
+TEST_CASE("#write and #read take their commas optionally, as POV-Ray does", "[io][compat]") {
+    TempDir d("commas");
+    std::vector<std::string> msgs;
+    const auto o = io_options(d, &msgs);
+    const std::string f = d.file("c.txt");
+    // portfolio/html_gen.inc writes `#write(HTMLFile Header1)`
+    pov::parse::load_scene_from_string("#declare H = \"<b>\";\n#fopen Out \"" + f + "\" write\n"
+                                       "#write(Out H \"1,\" 2 \",\" <3, 4> \"\\n\")\n#fclose Out\n",
+                                       "io.pov", o);
+    CHECK(slurp(f) == "<b>1,2,<3,4>\n");
+    const std::string g = d.file("g.txt");
+    { std::ofstream(g) << "5, 6, 7"; }
+    pov::parse::load_scene_from_string("#fopen In \"" + g + "\" read\n#read (In A B, C)\n"
+                                       "#debug str(A * 100 + B * 10 + C, 0, 0)\n", "io.pov", o);
+    REQUIRE(msgs.size() == 1);
+    CHECK(msgs[0] == "567");
+    CHECK(error_of("#fopen In \"" + g + "\" read\n#read (In, A, , B)\n", o).find("io.pov:2:15: error: expected an identifier") !=
+          std::string::npos);
 }
 
 TEST_CASE("write truncates an existing file", "[io]") {
@@ -161,8 +186,17 @@ TEST_CASE("file I/O errors", "[io][errors]") {
           std::string::npos);
     CHECK(error_of("#read (Nothing, A)\n", o).find("io.pov:1:8: error: file identifier 'Nothing' is not open") !=
           std::string::npos);
-    CHECK(error_of("#declare X = 1;\n#fclose X\n", o).find("io.pov:2:9: error: 'X' is not a file identifier") !=
-          std::string::npos);
+    // #fclose of another kind of value: POV-Ray ignores it; a warning here
+    {
+        std::vector<std::string> all;
+        auto w = o;
+        w.message_sink = [&all](const std::string& m) { all.push_back(m); };
+        CHECK(error_of("#declare X = 1;\n#fclose X\n", w).empty());
+        std::string joined;
+        for (const auto& m : all) joined += m;
+        CHECK(joined.find("io.pov:2:9: warning: #fclose: 'X' is not a file identifier") != std::string::npos);
+    }
+    CHECK(error_of("#fclose 5\n", o).find("io.pov:1:9: error: expected a file identifier") != std::string::npos);
     // a data file holds literals only; the error points into the data file
     const std::string f = d.file("bad.txt");
     { std::ofstream(f) << "1, 2,\n  foo\n"; }
