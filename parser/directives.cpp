@@ -140,7 +140,7 @@ void Parser::process_directive(const Token& t) {
         case Kw::k_write: directive_write(t); break;
         case Kw::k_statistics:
         case Kw::k_render: parse_string(); break;
-        default: error(t, "#" + t.text + " is not supported yet");
+        default: unsupported_stop(t, "#" + t.text);
     }
 }
 

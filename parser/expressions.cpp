@@ -537,8 +537,11 @@ Val Parser::parse_primary() {
             break;
         case TokKind::Ident:
             if (!t.sym) error(t, "undefined identifier '" + t.text + "'");
-            if (auto* u = std::get_if<std::shared_ptr<const UnsupportedVal>>(&t.sym->data))
-                error(t, (*u)->what + " is not supported yet ('" + t.text + "' is a " + (*u)->what + ")");
+            if (auto* u = std::get_if<std::shared_ptr<const UnsupportedVal>>(&t.sym->data)) {
+                unsupported(t, (*u)->what, " ('" + t.text + "' is a " + (*u)->what + ")");
+                if (peek().is('(')) skip_parenthesised(t);  // check mode: a call gives 0
+                return 0.0;
+            }
             return t.sym->data;
         case TokKind::Keyword:
             switch (t.kw) {
@@ -576,7 +579,11 @@ Val Parser::parse_primary() {
                     return v;
                 }
                 case Kw::k_array: return parse_array_decl(t);
-                case Kw::k_function: error(t, "function is not supported yet");
+                case Kw::k_function:
+                    unsupported(t, "function");
+                    if (peek().is('(')) skip_parenthesised(t);  // check mode: parameters, block, value 0
+                    skip_block(t);
+                    return 0.0;
                 default: return parse_builtin(t);
             }
         default: break;

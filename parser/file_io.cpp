@@ -189,7 +189,7 @@ void Parser::directive_read(const Token& t) {
             if (var.kind == TokKind::Keyword) error(var, "'" + var.text + "' is a reserved word and cannot be read into");
             error(var, "expected an identifier to read into");
         }
-        if (peek().is('[')) error(peek(), "#read into array elements is not supported yet");
+        if (peek().is('[')) unsupported_stop(peek(), "#read into array elements");
         vars.push_back(var);
     }
     if (vars.empty()) error(t, "#read needs at least one identifier to read into");

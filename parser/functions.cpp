@@ -49,8 +49,19 @@ Val Parser::parse_builtin(const Token& kw) {
     switch (kw.kw) {
         case Kw::k_inside: case Kw::k_trace: case Kw::k_min_extent: case Kw::k_max_extent:
         case Kw::k_vturbulence: case Kw::k_internal: case Kw::k_bitwise_and: case Kw::k_bitwise_or:
-        case Kw::k_bitwise_xor: case Kw::k_spline:
-            error(kw, kw.text + " is not supported yet");
+        case Kw::k_bitwise_xor: case Kw::k_spline: {
+            unsupported(kw, kw.text);
+            // check mode: skip the arguments (or the spline's block); the value is 0 or <0,0,0>
+            if (kw.is(Kw::k_spline)) {
+                skip_block(kw);
+                return 0.0;
+            }
+            skip_parenthesised(kw);
+            if (kw.is(Kw::k_inside) || kw.is(Kw::k_internal) || kw.is(Kw::k_bitwise_and) ||
+                kw.is(Kw::k_bitwise_or) || kw.is(Kw::k_bitwise_xor))
+                return 0.0;
+            return VecVal{};
+        }
         default: break;
     }
     // every other built-in takes a parenthesised argument list

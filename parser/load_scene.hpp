@@ -18,6 +18,11 @@ struct ParseOptions {
     int image_width = 800, image_height = 600;                  // for image_width/image_height
     std::function<void(const std::string&)> message_sink;       // #debug/#warning text and warnings; default: stderr
     bool use_default_library = true;                            // append POV-Ray's installed include dir
+    // Check mode (povtrace --check): each use of a feature povtrace does not implement is
+    // handed here instead of ending the parse, and parsing goes on with a placeholder (an
+    // unsupported shape is skipped, an unsupported function call is 0, ...), so that every
+    // such feature of the scene is seen. Unset: the first one is a SceneError, as in a render.
+    std::function<void(const UnsupportedFeature&)> unsupported_sink;
 
     // #fopen ... write/append may create files only inside these folders (POV-Ray's
     // [File I/O Security] "restricted": read+write paths). load_scene() adds the scene file's

@@ -119,9 +119,7 @@ std::shared_ptr<const ObjectVal> Parser::parse_object(const Token& kw) {
             break;
         default: {
             // parsed over and kept as a placeholder: an error only if it reaches the scene
-            ov.unsupported = kw.text;
-            ov.unsupported_where = loc_of(kw);
-            ov.unsupported_line = source_line_of(kw);
+            ov.unsupported.push_back({kw.text, loc_of(kw), source_line_of(kw), {}});
             skip_block(kw);
             return std::make_shared<ObjectVal>(std::move(ov));
         }
@@ -338,11 +336,7 @@ bool Parser::parse_object_modifier(const Token& t, ObjectVal& ov, Kw shape) {
                 if (c.kind != TokKind::Keyword || !is_object_keyword(c.kw) || c.is(Kw::k_light_source))
                     error(c, "expected an object in " + t.text);
                 auto child = parse_object(c);
-                if (ov.unsupported.empty() && !child->unsupported.empty()) {
-                    ov.unsupported = child->unsupported;
-                    ov.unsupported_where = child->unsupported_where;
-                    ov.unsupported_line = child->unsupported_line;
-                }
+                ov.unsupported.insert(ov.unsupported.end(), child->unsupported.begin(), child->unsupported.end());
                 Object co = child->obj;
                 // stored in this object's space: undo the transforms applied so far
                 co.transform = co.transform.then(o.transform.inverse());
@@ -386,7 +380,9 @@ bool Parser::parse_object_modifier(const Token& t, ObjectVal& ov, Kw shape) {
     }
     switch (t.kw) {
         case Kw::k_looks_like: case Kw::k_media: case Kw::k_projected_through:
-            error(t, t.text + " is not supported yet");
+            unsupported(t, t.text);
+            skip_block(t);
+            return true;
         default: return false;
     }
 }
@@ -404,11 +400,7 @@ void Parser::parse_csg(ObjectVal& ov, const Token& kw, CsgOp op) {
                 for (const auto& l : child->lights) ov.lights.push_back(l);
                 continue;
             }
-            if (ov.unsupported.empty() && !child->unsupported.empty()) {
-                ov.unsupported = child->unsupported;
-                ov.unsupported_where = child->unsupported_where;
-                ov.unsupported_line = child->unsupported_line;
-            }
+            ov.unsupported.insert(ov.unsupported.end(), child->unsupported.begin(), child->unsupported.end());
             auto& c = std::get<Csg>(ov.obj.geometry);
             c.children.push_back(child->obj);
             for (const auto& l : child->lights) ov.lights.push_back(l);
@@ -658,7 +650,9 @@ std::shared_ptr<const ObjectVal> Parser::parse_light(const Token& kw) {
                 skip_block(t);
                 break;
             case Kw::k_looks_like: case Kw::k_projected_through: case Kw::k_cylinder:
-                error(t, "light_source " + t.text + " is not supported yet");
+                unsupported(t, "light_source " + t.text);
+                if (!t.is(Kw::k_cylinder)) skip_block(t);
+                break;
             default: error(t, "unexpected '" + t.text + "' in light_source");
         }
     }

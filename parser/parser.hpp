@@ -42,6 +42,14 @@ public:
     void warning(const Token& t, const std::string& message);
     void warning_once(const std::string& key, const Token& t, const std::string& message);
     void message(const std::string& text);
+    // A feature povtrace does not implement yet, used at `t`: an error ("<feature> is not
+    // supported yet<detail>") unless ParseOptions::unsupported_sink is set (check mode); then
+    // it is reported there and the caller goes on with a placeholder.
+    void unsupported(const Token& t, const std::string& feature, const std::string& detail = {}) const;
+    void unsupported(const UnsupportedFeature& u) const;
+    // The same where parsing cannot go on past the feature: in check mode it is reported and
+    // parsing stops (CheckStopped).
+    [[noreturn]] void unsupported_stop(const Token& t, const std::string& feature) const;
 
     // ---- expressions -------------------------------------------------------------
     Val parse_expression();                 // any value an expression can produce
@@ -161,6 +169,7 @@ public:
     bool parse_transform_item(const Token& t, Transform& out);  // translate/rotate/scale/matrix/transform
     void skip_block(const Token& keyword);                     // `{ ... }`, directives still run
     void skip_rest_of_block(int depth = 1);
+    void skip_parenthesised(const Token& keyword);             // `( ... )`, nested ones included
 
     const Texture& default_texture() const { return *default_texture_; }
     TextureLayer default_layer() const { return default_texture_->layers.front(); }

@@ -27,7 +27,10 @@ std::shared_ptr<const CameraSpec> Parser::parse_camera_block(const Token& kw) {
             case Kw::k_orthographic: spec.kind = Camera::Kind::Orthographic; break;
             case Kw::k_fisheye: case Kw::k_ultra_wide_angle: case Kw::k_omnimax: case Kw::k_panoramic:
             case Kw::k_spherical: case Kw::k_cylinder: case Kw::k_mesh_camera:
-                error(t, t.text + " camera is not supported yet");
+                unsupported(t, t.text + " camera");
+                if (t.is(Kw::k_cylinder)) parse_float();  // its type, 1-4
+                if (t.is(Kw::k_mesh_camera)) skip_block(t);
+                break;
             case Kw::k_location: spec.location = parse_vector3(); break;
             case Kw::k_look_at: spec.look_at = parse_vector3(); spec.has_look_at = true; break;
             case Kw::k_right: spec.right = parse_vector3(); spec.has_right = true; break;
@@ -78,7 +81,7 @@ std::shared_ptr<const CameraSpec> Parser::parse_camera_block(const Token& kw) {
                 warning_once("bokeh", t, "bokeh is not supported; ignored");
                 skip_block(t);
                 break;
-            case Kw::k_normal: error(t, "camera normal is not supported yet");
+            case Kw::k_normal: unsupported(t, "camera normal"); skip_block(t); break;
             default: error(t, "unexpected '" + t.text + "' in camera");
         }
     }
@@ -157,17 +160,17 @@ void Parser::check_texture(const Texture* t) const {
         if (l.pigment && l.pigment->kind == PatternKind::Unsupported) {
             const std::string& u = l.pigment->unsupported;
             const SourceLoc& w = l.pigment->where;
-            std::string msg = u.rfind("texture ", 0) == 0 ? "texture pattern '" + u.substr(8) + "' is not supported yet"
-                                                         : "pigment pattern '" + u + "' is not supported yet";
-            throw SceneError(w, msg, line_at(w));
+            const std::string what = u.rfind("texture ", 0) == 0 ? "texture pattern '" + u.substr(8) + "'"
+                                                            : "pigment pattern '" + u + "'";
+            unsupported(UnsupportedFeature{what, w, line_at(w), {}});
         }
         if (l.normal && !l.normal->unsupported.empty()) {
             const SourceLoc& w = l.normal->where;
-            throw SceneError(w, "normal pattern '" + l.normal->unsupported + "' is not supported yet", line_at(w));
+            unsupported(UnsupportedFeature{"normal pattern '" + l.normal->unsupported + "'", w, line_at(w), {}});
         }
         if (l.finish && !l.finish->unsupported.empty()) {
             const SourceLoc& w = l.finish->where;
-            throw SceneError(w, "finish '" + l.finish->unsupported + "' is not supported yet", line_at(w));
+            unsupported(UnsupportedFeature{"finish '" + l.finish->unsupported + "'", w, line_at(w), {}});
         }
     }
 }
@@ -183,8 +186,8 @@ void Parser::check_supported(const Object& o) const {
 
 void Parser::add_top_level(std::shared_ptr<const ObjectVal> p) {
     const ObjectVal& ov = *p;
-    if (!ov.unsupported.empty())
-        throw SceneError(ov.unsupported_where, ov.unsupported + " is not supported yet", ov.unsupported_line);
+    // in check mode parsing goes on: the object is kept (it is never rendered)
+    for (const auto& u : ov.unsupported) unsupported(u);
     for (const auto& l : ov.lights) scene_.lights.push_back(l);
     if (ov.light_only) return;
     // A value nobody else holds (the usual case: just parsed) is moved, not copied; the
@@ -215,7 +218,9 @@ void Parser::parse_top_level() {
                 case Kw::k_default: directive_default(t); continue;  // old `default { }` without '#'
                 case Kw::k_global_settings: parse_global_settings(t); continue;
                 case Kw::k_sky_sphere: case Kw::k_fog: case Kw::k_rainbow: case Kw::k_media:
-                    error(t, t.text + " is not supported yet");
+                    unsupported(t, t.text);
+                    skip_block(t);
+                    continue;
                 default: break;
             }
             error(t, "'" + t.text + "' cannot start a scene item (or is not supported yet)");
@@ -316,8 +321,14 @@ Val Parser::parse_rvalue() {
             }
             case Kw::k_spline: case Kw::k_pigment_map: case Kw::k_normal_map: case Kw::k_texture_map:
             case Kw::k_slope_map: case Kw::k_density_map: case Kw::k_density: case Kw::k_media:
-            case Kw::k_fog: case Kw::k_rainbow: case Kw::k_sky_sphere:
-                error(t, t.text + " is not supported yet");
+            case Kw::k_fog: case Kw::k_rainbow: case Kw::k_sky_sphere: {
+                unsupported(t, t.text);
+                skip_block(t);
+                auto u = std::make_shared<UnsupportedVal>();
+                u->what = t.text;
+                u->where = loc_of(t);
+                return std::shared_ptr<const UnsupportedVal>(u);
+            }
             default: break;
         }
     }

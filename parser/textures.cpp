@@ -127,6 +127,17 @@ void Parser::skip_block(const Token& keyword) {
     skip_rest_of_block(1);
 }
 
+void Parser::skip_parenthesised(const Token& keyword) {
+    const Token open = next();
+    if (!open.is('(')) error(open, "expected '(' after " + keyword.text);
+    for (int depth = 1; depth > 0;) {
+        const Token p = next();
+        if (p.kind == TokKind::End) error(open, "unexpected end of file in '(' ... ')'");
+        if (p.is('(')) ++depth;
+        if (p.is(')')) --depth;
+    }
+}
+
 std::shared_ptr<const ColorMap> Parser::parse_color_map_block() {
     const Token open = expect('{', "after color_map");
     BarrierScope blocks(*this, false);
@@ -474,7 +485,7 @@ std::shared_ptr<const Interior> Parser::parse_interior_block() {
             case Kw::k_caustics: in.caustics = parse_float(); break;
             case Kw::k_dispersion: in.dispersion = parse_float(); break;
             case Kw::k_dispersion_samples: in.dispersion_samples = std::max(2, parse_int("dispersion_samples", -2147483647, 1000000)); break;
-            case Kw::k_media: error(t, "media is not supported yet");
+            case Kw::k_media: unsupported(t, "media"); skip_block(t); break;
             default: error(t, "unexpected '" + t.text + "' in interior");
         }
     }

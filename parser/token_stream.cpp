@@ -27,6 +27,21 @@ void Parser::error(const Token& t, const std::string& msg) const {
     throw SceneError(loc_of(t), msg, source_line_of(t));
 }
 
+void Parser::unsupported(const UnsupportedFeature& u) const {
+    if (!options_.unsupported_sink) throw SceneError(u.where, u.message(), u.source_line);
+    options_.unsupported_sink(u);
+}
+
+void Parser::unsupported(const Token& t, const std::string& feature, const std::string& detail) const {
+    unsupported(UnsupportedFeature{feature, loc_of(t), source_line_of(t), detail});
+}
+
+void Parser::unsupported_stop(const Token& t, const std::string& feature) const {
+    const UnsupportedFeature u{feature, loc_of(t), source_line_of(t), {}};
+    unsupported(u);
+    throw CheckStopped(u.where, u.message(), u.source_line);
+}
+
 void Parser::message(const std::string& text) {
     if (options_.message_sink)
         options_.message_sink(text);

@@ -44,9 +44,8 @@ struct ObjectVal {
     bool light_only = false;
     // A shape the renderer cannot draw yet (e.g. a quadric from shapes.inc): declaring
     // it is fine, putting it (or a CSG containing it) into the scene is an error.
-    std::string unsupported;
-    SourceLoc unsupported_where;
-    std::string unsupported_line;
+    // Every such shape below this object, in the order written (a render reports the first).
+    std::vector<UnsupportedFeature> unsupported;
 };
 
 // A value of a kind not supported yet (function{}): an error when it is used.

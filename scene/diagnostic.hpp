@@ -27,6 +27,23 @@ private:
     std::string source_line_;
 };
 
+// A use of an SDL feature povtrace does not implement yet. In a render the first one is an
+// error ("<feature> is not supported yet"); `povtrace --check` collects them all.
+struct UnsupportedFeature {
+    std::string feature;      // e.g. "blob", "pigment pattern 'marble'", "fog"
+    SourceLoc where;
+    std::string source_line;
+    std::string detail;       // appended to the message, may be empty
+    std::string message() const { return feature + " is not supported yet" + detail; }
+};
+
+// Thrown in check mode where the parser cannot go on past an unsupported feature (it has
+// been reported to the sink already): parsing stops, the features found so far stand.
+class CheckStopped : public SceneError {
+public:
+    using SceneError::SceneError;
+};
+
 // Formats a warning the same way (used for POV-Ray's "warn and go on" cases).
 std::string format_diagnostic(const SourceLoc& loc, const char* severity, const std::string& message,
                               const std::string& source_line);

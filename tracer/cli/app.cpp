@@ -8,6 +8,7 @@
 
 #include "parser/load_scene.hpp"
 #include "scene/diagnostic.hpp"
+#include "tracer/cli/check.hpp"
 #include "tracer/cli/image_output.hpp"
 #include "tracer/cli/options.hpp"
 #include "tracer/geometry/render_scene.hpp"
@@ -45,6 +46,22 @@ void print_summary(const std::string& input, const std::string& output, const tr
                  static_cast<unsigned long long>(r.shadow));
 }
 
+parse::ParseOptions parse_options(const Options& options, const std::string& output) {
+    parse::ParseOptions popts;
+    popts.library_paths = options.library_paths;
+    popts.declares = options.declares;
+    popts.clock = options.clock;
+    popts.image_width = options.render.width;
+    popts.image_height = options.render.height;
+    // Where #fopen may write (load_scene adds the scene's folder), as POV-Ray's default
+    // povray.conf: the output's folder and its subfolders, the current folder itself.
+    const std::string out_dir = std::filesystem::path(output).parent_path().string();
+    popts.write_dirs.push_back({out_dir.empty() ? std::string(".") : out_dir, true});
+    popts.write_dirs.push_back({".", false});
+    for (const auto& d : options.allow_write) popts.write_dirs.push_back({d, true});
+    return popts;
+}
+
 }  // namespace
 
 int run(const std::vector<std::string>& args) {
@@ -71,25 +88,15 @@ int run(const std::vector<std::string>& args) {
     const std::string output = resolved_output_path(options);
     OutputSpec spec{output, resolved_file_type(options), options.bits_per_color, options.output_alpha};
     try {
-        if (options.output_to_file) check_output_writable(output);
+        if (options.output_to_file && !options.check) check_output_writable(output);
     } catch (const std::exception& e) {
         std::cerr << "povtrace: error: " << e.what() << "\n";
         return 1;
     }
 
     try {
-        parse::ParseOptions popts;
-        popts.library_paths = options.library_paths;
-        popts.declares = options.declares;
-        popts.clock = options.clock;
-        popts.image_width = options.render.width;
-        popts.image_height = options.render.height;
-        // Where #fopen may write (load_scene adds the scene's folder), as POV-Ray's default
-        // povray.conf: the output's folder and its subfolders, the current folder itself.
-        const std::string out_dir = std::filesystem::path(output).parent_path().string();
-        popts.write_dirs.push_back({out_dir.empty() ? std::string(".") : out_dir, true});
-        popts.write_dirs.push_back({".", false});
-        for (const auto& d : options.allow_write) popts.write_dirs.push_back({d, true});
+        const parse::ParseOptions popts = parse_options(options, output);
+        if (options.check) return run_check(options.input, popts);
 
         const auto t0 = Clock::now();
         const Scene scene = parse::load_scene(options.input, popts);

@@ -224,6 +224,7 @@ void apply_argument(Options& o, const std::string& arg) {
     if (arg.empty()) return;
     if (arg == "--help" || arg == "-help" || arg == "-?") { o.show_help = true; return; }
     if (arg == "--version") { o.show_version = true; return; }
+    if (arg == "--check") { o.check = true; return; }
     if (arg.rfind("--allow-write=", 0) == 0) {
         const std::string dir = arg.substr(14);
         if (dir.empty()) throw OptionError("--allow-write= needs a folder");
@@ -309,6 +310,11 @@ Renders a POV-Ray 3.7 scene. Options follow POV-Ray's syntax:
   --allow-write=DIR  let #fopen write files in DIR and below (repeatable; / = anywhere).
                   Without it, scenes may write only in the scene's folder, the output
                   image's folder (both with subfolders) and the current folder
+  --check         parse only and list every feature of the scene povtrace does not
+                  support yet, one line each: file:line:column: unsupported: <feature>
+                  (its first use, and how many places use it when several);
+                  exit 0 if none, 1 if some, 2 on an error in the scene (reported
+                  as in a render)
   --help, --version
 Display, pause, verbose and similar options are accepted and ignored.
 )";

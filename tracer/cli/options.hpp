@@ -26,6 +26,7 @@ struct Options {
     trace::RenderSettings render;
     bool show_help = false;
     bool show_version = false;
+    bool check = false;               // --check: parse only, list every unsupported feature
     std::vector<std::string> ignored;  // options accepted without effect (for --verbose reporting)
 };
 
