@@ -124,7 +124,7 @@ def run(cmd, cwd, limit):
         log.seek(0)
         out = log.read().decode("utf-8", "replace")
     rc = p.returncode
-    if killed or rc in (-signal.SIGXCPU, -signal.SIGKILL) and cpu >= limit - 0.5:
+    if killed or rc == -signal.SIGXCPU:
         return "timeout", out, wall, cpu
     status = "ok" if rc == 0 else ("exit %d" % rc if rc > 0 else "signal %d" % -rc)
     return status, out, wall, cpu

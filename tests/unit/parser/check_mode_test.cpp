@@ -1,0 +1,84 @@
+// Check mode (ParseOptions::unsupported_sink, povtrace --check): every unsupported feature is
+// reported with its location and parsing goes on; without a sink the first one is the error.
+#include <catch2/catch.hpp>
+
+#include "helpers.hpp"
+
+using namespace test_parser;
+
+namespace {
+
+struct Checked {
+    std::vector<pov::UnsupportedFeature> found;
+    pov::Scene scene;
+};
+
+Checked check(const std::string& text) {
+    Checked out;
+    pov::parse::ParseOptions opt;
+    opt.message_sink = [](const std::string&) {};
+    opt.unsupported_sink = [&](const pov::UnsupportedFeature& u) { out.found.push_back(u); };
+    out.scene = pov::parse::load_scene_from_string(text, "test.pov", opt);
+    return out;
+}
+
+std::string where(const pov::UnsupportedFeature& u) {
+    return u.where.file + ":" + std::to_string(u.where.line) + ":" + std::to_string(u.where.column);
+}
+
+}  // namespace
+
+TEST_CASE("check mode lists a marble pigment and a blob, each at its place", "[parser][check]") {
+    const std::string scene =
+        "sphere { 0, 1 pigment { marble } }\n"
+        "blob { threshold 0.5 sphere { 0, 1, 1 } }\n"
+        "sphere { 2, 1 }\n";
+    const Checked c = check(scene);
+    REQUIRE(c.found.size() == 2);
+    CHECK(c.found[0].feature == "pigment pattern 'marble'");
+    CHECK(where(c.found[0]) == "test.pov:1:25");
+    CHECK(c.found[1].feature == "blob");
+    CHECK(where(c.found[1]) == "test.pov:2:1");
+    // parsing went on past both: the last sphere is in the scene
+    REQUIRE_FALSE(c.scene.objects.empty());
+    CHECK(std::get<pov::Sphere>(c.scene.objects.back().geometry).center.x == 2.0);
+    // a render stops at the first, with the normal message
+    CHECK(parse_error(scene).find("test.pov:1:25: error: pigment pattern 'marble' is not supported yet") !=
+          std::string::npos);
+}
+
+TEST_CASE("check mode goes on past unsupported blocks, modifiers, functions and CSG children", "[parser][check]") {
+    const Checked c = check(
+        "camera { fisheye location <0, 0, -5> look_at 0 angle 120 }\n"                  // 1
+        "fog { distance 10 rgb 1 }\n"                                                  // 2
+        "union { sphere { 0, 1 } lathe { linear_spline 2, <0, 0>, <1, 1> } torus { 1, 0.1 } }\n"  // 3
+        "#declare F = function { x + y }\n"                                            // 4
+        "sphere { 0, F(1, 2, 3) + 1 interior { media { absorption 1 } } }\n"           // 5
+        "sphere { 0, 1 normal { bumps 0.5 } }\n"                                       // 6
+        "light_source { 0 rgb 1 looks_like { sphere { 0, 1 } } }\n");                  // 7
+    std::vector<std::string> got;
+    for (const auto& u : c.found) got.push_back(u.feature + " @ " + where(u));
+    CHECK(got == std::vector<std::string>{
+                     "fisheye camera @ test.pov:1:10", "fog @ test.pov:2:1", "lathe @ test.pov:3:25",
+                     "function @ test.pov:5:13", "media @ test.pov:5:39", "normal pattern 'bumps' @ test.pov:6:24",
+                     "light_source looks_like @ test.pov:7:24"});
+    // the camera's other settings still apply
+    CHECK(c.scene.camera.location.z == -5.0);
+}
+
+TEST_CASE("check mode: a parse error after an unsupported feature is still an error", "[parser][check]") {
+    std::vector<pov::UnsupportedFeature> found;
+    pov::parse::ParseOptions opt;
+    opt.message_sink = [](const std::string&) {};
+    opt.unsupported_sink = [&](const pov::UnsupportedFeature& u) { found.push_back(u); };
+    try {
+        pov::parse::load_scene_from_string("blob { threshold 0.5 }\nsphere { 0, 1 pigment { rgb } }\n", "test.pov", opt);
+        FAIL("no error");
+    } catch (const pov::CheckStopped&) {
+        FAIL("a parse error is not an unsupported feature");
+    } catch (const pov::SceneError& e) {
+        CHECK(e.loc().line == 2);
+    }
+    REQUIRE(found.size() == 1);
+    CHECK(found[0].feature == "blob");
+}
