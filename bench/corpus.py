@@ -209,7 +209,7 @@ class Runner:
     def povtrace(self, rel, scene, ref_img):
         a = self.args
         row = {"parsed": False, "rendered": False, "psnr": "", "off_pct": "", "match": False,
-               "povtrace_s": "", "povtrace_cpu": "", "unsupported": [], "error": ""}
+               "povtrace_s": "", "povtrace_cpu": "", "unsupported": [], "error": "", "check_error": "", "warnings": []}
         dst, copy = scratch_copy(scene, a.work)
         folder = os.path.dirname(copy)
         try:
@@ -223,6 +223,8 @@ class Runner:
                     features.append((m.group(4), where, int(m.group(5) or 1)))
             row["unsupported"] = features
             row["check_status"] = status
+            # an error that ended --check (after the features found up to it, if any)
+            row["check_error"] = first_error(text).replace(folder + os.sep, "") if status == "exit 2" else ""
             out = os.path.join(dst, "povtrace.png")
             status, text, t, cpu = run([a.povtrace, "+I" + copy, "+O" + out] + self.opts + inc, folder, a.timeout)
             row["povtrace_s"] = round(t, 3)
@@ -233,6 +235,8 @@ class Runner:
             elif status != "ok" and not err:
                 err = status + ": " + (text.strip().splitlines() or [""])[-1][:200]
             row["error"] = err
+            row["warnings"] = list(dict.fromkeys(
+                re.sub(r"^.*?warning: ", "", l) for l in text.splitlines() if "warning:" in l and "not supported" in l))
             # parsed: read to the end with no error and no unsupported feature
             row["parsed"] = row["check_status"] == "ok"
             if status == "ok" and os.path.isfile(out):
@@ -267,7 +271,7 @@ class Runner:
                "povray_error": meta.get("error", "")}
         if self.args.references_only:
             row.update({"parsed": False, "rendered": False, "psnr": "", "off_pct": "", "match": False,
-                        "povtrace_s": "", "povtrace_cpu": "", "unsupported": [], "error": ""})
+                        "povtrace_s": "", "povtrace_cpu": "", "unsupported": [], "error": "", "check_error": "", "warnings": []})
         else:
             row.update(self.povtrace(rel, scene, img if meta["status"] == "ok" else None))
         return row
@@ -307,11 +311,22 @@ def summarize(rows, args, elapsed):
             feats = [feature_of_error(r["error"])]
         for f in dict.fromkeys(feats):
             blocks.setdefault(f, []).append(r["scene"])
+    # the same features grouped by pattern name, whatever uses the pattern
+    patterns = {}
+    for f, sc in blocks.items():
+        m = re.match(r"(pigment|normal|texture) pattern '(.*)'$", f)
+        if m:
+            patterns.setdefault(m.group(2), set()).update(sc)
+    # errors other than an unsupported feature that stop povtrace: from --check (which gets
+    # past unsupported features, so it shows what stops a scene after them), else the render's
     other = {}
     for r in avail:
-        if r["rendered"] or r["unsupported"] or feature_of_error(r["error"]):
+        if r["rendered"]:
             continue
-        msg = re.sub(r"^.*?:\d+:\d+: error: ", "", r["error"]) or "(no message)"
+        err = r["check_error"] or ("" if r["unsupported"] or feature_of_error(r["error"]) else r["error"])
+        if not err:
+            continue
+        msg = re.sub(r"^.*?:\d+:\d+: error: ", "", err) or "(no message)"
         msg = re.sub(r"'[^']*'", "'…'", msg)
         other.setdefault(msg, []).append(r["scene"])
     lines = []
@@ -351,8 +366,18 @@ def summarize(rows, args, elapsed):
     for f, sc in sorted(blocks.items(), key=lambda kv: (-len(kv[1]), kv[0])):
         lines.append("| %s | %d | %s |" % (f, len(sc), ", ".join(sc[:3])))
     lines.append("")
+    lines.append("The same, by pattern (used in a pigment, a normal or a texture):")
+    lines.append("")
+    lines.append("| pattern | scenes |")
+    lines.append("|---|---|")
+    for f, sc in sorted(patterns.items(), key=lambda kv: (-len(kv[1]), kv[0])):
+        lines.append("| %s | %d |" % (f, len(sc)))
+    lines.append("")
     if other:
-        lines.append("## Other first errors of scenes povtrace does not render")
+        lines.append("## Errors that stop povtrace, other than unsupported features")
+        lines.append("")
+        lines.append("From `povtrace --check`, which goes on past unsupported features (an error after one may "
+                     "come from the placeholder it left), else from the render.")
         lines.append("")
         lines.append("| error | scenes | e.g. |")
         lines.append("|---|---|---|")
@@ -364,7 +389,8 @@ def summarize(rows, args, elapsed):
         lines.append("## Rendered but not matching")
         lines.append("")
         for r in mismatch:
-            lines.append("- %s: PSNR %s dB, %s%% off" % (r["scene"], r["psnr"], r["off_pct"]))
+            warn = "; povtrace warns: " + "; ".join(r["warnings"]) if r["warnings"] else ""
+            lines.append("- %s: PSNR %s dB, %s%% off%s" % (r["scene"], r["psnr"], r["off_pct"], warn))
         lines.append("")
     summary = "\n".join(lines)
     table = ["## All scenes", "",
@@ -445,12 +471,13 @@ def main():
     with open(os.path.join(args.results, "corpus.csv"), "w", newline="") as f:
         w = csv.writer(f)
         w.writerow(["scene", "reference", "povray_s", "povray_cpu_s", "parsed", "rendered", "psnr_db", "off_pct",
-                    "match", "povtrace_s", "povtrace_cpu_s", "unsupported", "first_error", "povray_error"])
+                    "match", "povtrace_s", "povtrace_cpu_s", "unsupported", "first_error", "check_error",
+                    "unsupported_warnings", "povray_error"])
         for r in rows:
             w.writerow([r["scene"], r["reference"], r["povray_s"], r["povray_cpu"], int(r["parsed"]),
                         int(r["rendered"]), r["psnr"], r["off_pct"], int(r["match"]), r["povtrace_s"], r["povtrace_cpu"],
                         "; ".join("%s @ %s x%d" % (f, w_, n) for f, w_, n in r["unsupported"]),
-                        r["error"], r["povray_error"]])
+                        r["error"], r["check_error"], "; ".join(r["warnings"]), r["povray_error"]])
     print("wrote %s and %s" % (os.path.join(args.results, "corpus.csv"), os.path.join(args.results, "summary.md")))
 
 

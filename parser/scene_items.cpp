@@ -11,6 +11,7 @@ std::shared_ptr<const CameraSpec> Parser::parse_camera_block(const Token& kw) {
     BarrierScope blocks(*this, false);
     DepthGuard guard(*this, open);
     CameraSpec spec;
+    bool other_projection = false;  // (check mode) a camera type povtrace does not draw
     for (;;) {
         Token t = next();
         if (t.is('}')) break;
@@ -28,6 +29,7 @@ std::shared_ptr<const CameraSpec> Parser::parse_camera_block(const Token& kw) {
             case Kw::k_fisheye: case Kw::k_ultra_wide_angle: case Kw::k_omnimax: case Kw::k_panoramic:
             case Kw::k_spherical: case Kw::k_cylinder: case Kw::k_mesh_camera:
                 unsupported(t, t.text + " camera");
+                other_projection = true;  // their angle may reach 360 degrees
                 if (t.is(Kw::k_cylinder)) parse_float();  // its type, 1-4
                 if (t.is(Kw::k_mesh_camera)) skip_block(t);
                 break;
@@ -42,7 +44,8 @@ std::shared_ptr<const CameraSpec> Parser::parse_camera_block(const Token& kw) {
                 if (starts_expression(peek())) {
                     spec.angle = parse_float();
                     if (spec.angle < 0) error(t, "negative camera angle");
-                    if (spec.angle >= 180) error(t, "camera angle must be less than 180 degrees");
+                    if (spec.angle >= 180 && !other_projection)
+                        error(t, "camera angle must be less than 180 degrees");
                 } else if (spec.kind == Camera::Kind::Orthographic) {
                     spec.angle = 0.0;  // `orthographic angle`: keep the perspective image area
                 } else {

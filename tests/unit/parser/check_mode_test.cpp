@@ -49,7 +49,7 @@ TEST_CASE("check mode lists a marble pigment and a blob, each at its place", "[p
 
 TEST_CASE("check mode goes on past unsupported blocks, modifiers, functions and CSG children", "[parser][check]") {
     const Checked c = check(
-        "camera { fisheye location <0, 0, -5> look_at 0 angle 120 }\n"                  // 1
+        "camera { fisheye location <0, 0, -5> look_at 0 angle 180 }\n"                  // 1
         "fog { distance 10 rgb 1 }\n"                                                  // 2
         "union { sphere { 0, 1 } lathe { linear_spline 2, <0, 0>, <1, 1> } torus { 1, 0.1 } }\n"  // 3
         "#declare F = function { x + y }\n"                                            // 4
@@ -62,7 +62,7 @@ TEST_CASE("check mode goes on past unsupported blocks, modifiers, functions and 
                      "fisheye camera @ test.pov:1:10", "fog @ test.pov:2:1", "lathe @ test.pov:3:25",
                      "function @ test.pov:5:13", "media @ test.pov:5:39", "normal pattern 'bumps' @ test.pov:6:24",
                      "light_source looks_like @ test.pov:7:24"});
-    // the camera's other settings still apply
+    // the camera's other settings still apply (and a fisheye's angle may be 180 or more)
     CHECK(c.scene.camera.location.z == -5.0);
 }
 
