@@ -177,12 +177,12 @@ class Runner:
         os.makedirs(args.work, exist_ok=True)
         self.opts = OPTIONS + list(args.extra)
 
-    def povray(self, rel, scene):
+    def povray(self, rel, scene, use_cache=True):
         a = self.args
         key = cache_key(scene, self.opts + [str(a.timeout)])
         meta_path = os.path.join(a.cache, key + ".json")
         img = os.path.join(a.cache, key + ".png")
-        if os.path.isfile(meta_path):
+        if use_cache and os.path.isfile(meta_path):
             with open(meta_path) as f:
                 meta = json.load(f)
             if meta["status"] != "ok" or os.path.isfile(img):
@@ -195,13 +195,15 @@ class Runner:
             status, text, t, cpu = run(cmd, os.path.dirname(copy), a.timeout)
             if status == "ok" and not os.path.isfile(out):
                 status = "no image"
-            if status == "ok":
+            if status == "ok" and use_cache:
                 shutil.copyfile(out, img)
             err = [l for l in text.splitlines() if "error" in l.lower()][:3]
             meta = {"scene": rel, "status": status, "seconds": round(t, 3), "cpu": round(cpu, 3),
                     "error": " | ".join(err)[:300]}
         finally:
             shutil.rmtree(dst, ignore_errors=True)
+        if not use_cache:
+            return meta, None
         with open(meta_path, "w") as f:
             json.dump(meta, f)
         return meta, img
@@ -274,6 +276,11 @@ class Runner:
                         "povtrace_s": "", "povtrace_cpu": "", "unsupported": [], "error": "", "check_error": "", "warnings": []})
         else:
             row.update(self.povtrace(rel, scene, img if meta["status"] == "ok" else None))
+            if row["match"] and self.args.retime:
+                # time POV-Ray again now, beside povtrace's run, for the time ratios
+                again, _ = self.povray(rel, scene, use_cache=False)
+                if again["status"] == "ok":
+                    row["povray_s"], row["povray_cpu"] = again["seconds"], again["cpu"]
         return row
 
 
@@ -327,7 +334,7 @@ def summarize(rows, args, elapsed):
         if not err:
             continue
         msg = re.sub(r"^.*?:\d+:\d+: error: ", "", err) or "(no message)"
-        msg = re.sub(r"'[^']*'", "'…'", msg)
+        msg = re.sub(r"'[A-Za-z_][^']*'", "'…'", msg)  # names, not punctuation
         other.setdefault(msg, []).append(r["scene"])
     lines = []
     commit = subprocess.run(["git", "-C", REPO, "rev-parse", "--short", "HEAD"], stdout=subprocess.PIPE,
@@ -392,6 +399,15 @@ def summarize(rows, args, elapsed):
             warn = "; povtrace warns: " + "; ".join(r["warnings"]) if r["warnings"] else ""
             lines.append("- %s: PSNR %s dB, %s%% off%s" % (r["scene"], r["psnr"], r["off_pct"], warn))
         lines.append("")
+    if unavailable:
+        lines.append("## Reference unavailable (left out of the counts)")
+        lines.append("")
+        for r in unavailable:
+            ini = os.path.join(args.tree, r["scene"][:-4] + ".ini")
+            lines.append("- %s: POV-Ray %s%s%s" % (
+                r["scene"], r["reference"], (": " + r["povray_error"]) if r["povray_error"] else "",
+                " (meant to be run with %s)" % os.path.basename(ini) if os.path.isfile(ini) else ""))
+        lines.append("")
     summary = "\n".join(lines)
     table = ["## All scenes", "",
              "| scene | reference | parsed | rendered | PSNR | % off | POV-Ray s | povtrace s | unsupported | first error |",
@@ -421,6 +437,8 @@ def main():
     ap.add_argument("--only", default=None, help="regular expression on the scene's path in the tree")
     ap.add_argument("--nice", type=int, default=10, help="run at this niceness (default 10)")
     ap.add_argument("--keep-images", action="store_true", help="copy both images to RESULTS/images/")
+    ap.add_argument("--no-retime", dest="retime", action="store_false",
+                    help="keep the cached POV-Ray times for matching scenes instead of timing POV-Ray again")
     ap.add_argument("--references-only", action="store_true",
                     help="only fill the cache with POV-Ray's images (no povtrace, no results written)")
     ap.add_argument("--extra", action="append", default=[], help="an option added for both renderers")
