@@ -449,7 +449,13 @@ def main():
     if args.tree == SAMPLES:
         ensure_samples()
     args.tree = os.path.abspath(args.tree)
-    for tool in () if args.references_only else (args.povtrace, args.compare):
+    build = os.path.join(REPO, "build")
+    for tool, target in () if args.references_only else ((args.povtrace, "povtrace"), (args.compare, "compare_images")):
+        if not os.access(tool, os.X_OK) and os.path.dirname(tool).startswith(build) and \
+                os.path.isfile(os.path.join(build, "CMakeCache.txt")):
+            # a clone set up by .ci/setup has povtrace only: build the comparison tool there
+            print("building %s in %s" % (target, build), flush=True)
+            subprocess.run(["cmake", "--build", build, "--target", target], check=False)
         if not os.access(tool, os.X_OK):
             sys.exit("corpus.py: %s not found: build it (cmake --build build --target povtrace compare_images)" % tool)
     if shutil.which("povray") is None:
