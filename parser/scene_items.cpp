@@ -11,6 +11,7 @@ std::shared_ptr<const CameraSpec> Parser::parse_camera_block() {
     BarrierScope blocks(*this, false);
     DepthGuard guard(*this, open);
     CameraSpec spec;
+    bool other_projection = false;  // (check mode) a camera type povtrace does not draw
     for (;;) {
         Token t = next();
         if (t.is('}')) break;
@@ -27,7 +28,11 @@ std::shared_ptr<const CameraSpec> Parser::parse_camera_block() {
             case Kw::k_orthographic: spec.kind = Camera::Kind::Orthographic; break;
             case Kw::k_fisheye: case Kw::k_ultra_wide_angle: case Kw::k_omnimax: case Kw::k_panoramic:
             case Kw::k_spherical: case Kw::k_cylinder: case Kw::k_mesh_camera:
-                error(t, t.text + " camera is not supported yet");
+                unsupported(t, t.text + " camera");
+                other_projection = true;  // their angle may reach 360 degrees
+                if (t.is(Kw::k_cylinder)) parse_float();  // its type, 1-4
+                if (t.is(Kw::k_mesh_camera)) skip_block(t);
+                break;
             case Kw::k_location: spec.location = parse_vector3(); break;
             case Kw::k_look_at: spec.look_at = parse_vector3(); spec.has_look_at = true; break;
             case Kw::k_right: spec.right = parse_vector3(); spec.has_right = true; break;
@@ -39,7 +44,8 @@ std::shared_ptr<const CameraSpec> Parser::parse_camera_block() {
                 if (starts_expression(peek())) {
                     spec.angle = parse_float();
                     if (spec.angle < 0) error(t, "negative camera angle");
-                    if (spec.angle >= 180) error(t, "camera angle must be less than 180 degrees");
+                    if (spec.angle >= 180 && !other_projection)
+                        error(t, "camera angle must be less than 180 degrees");
                 } else if (spec.kind == Camera::Kind::Orthographic) {
                     spec.angle = 0.0;  // `orthographic angle`: keep the perspective image area
                 } else {
@@ -78,7 +84,7 @@ std::shared_ptr<const CameraSpec> Parser::parse_camera_block() {
                 warning_once("bokeh", t, "bokeh is not supported; ignored");
                 skip_block(t);
                 break;
-            case Kw::k_normal: error(t, "camera normal is not supported yet");
+            case Kw::k_normal: unsupported(t, "camera normal"); skip_block(t); break;
             default: error(t, "unexpected '" + t.text + "' in camera");
         }
     }
@@ -154,17 +160,17 @@ void Parser::check_texture(const Texture* t) const {
         if (l.pigment && l.pigment->kind == PatternKind::Unsupported) {
             const std::string& u = l.pigment->unsupported;
             const SourceLoc& w = l.pigment->where;
-            std::string msg = u.rfind("texture ", 0) == 0 ? "texture pattern '" + u.substr(8) + "' is not supported yet"
-                                                         : "pigment pattern '" + u + "' is not supported yet";
-            throw SceneError(w, msg, line_at(w));
+            const std::string what = u.rfind("texture ", 0) == 0 ? "texture pattern '" + u.substr(8) + "'"
+                                                            : "pigment pattern '" + u + "'";
+            unsupported(UnsupportedFeature{what, w, line_at(w), {}});
         }
         if (l.normal && !l.normal->unsupported.empty()) {
             const SourceLoc& w = l.normal->where;
-            throw SceneError(w, "normal pattern '" + l.normal->unsupported + "' is not supported yet", line_at(w));
+            unsupported(UnsupportedFeature{"normal pattern '" + l.normal->unsupported + "'", w, line_at(w), {}});
         }
         if (l.finish && !l.finish->unsupported.empty()) {
             const SourceLoc& w = l.finish->where;
-            throw SceneError(w, "finish '" + l.finish->unsupported + "' is not supported yet", line_at(w));
+            unsupported(UnsupportedFeature{"finish '" + l.finish->unsupported + "'", w, line_at(w), {}});
         }
     }
 }
@@ -205,8 +211,8 @@ void Parser::promote_old_finish(Object& o, const std::shared_ptr<const Texture>&
 
 void Parser::add_top_level(std::shared_ptr<const ObjectVal> p) {
     const ObjectVal& ov = *p;
-    if (!ov.unsupported.empty())
-        throw SceneError(ov.unsupported_where, ov.unsupported + " is not supported yet", ov.unsupported_line);
+    // in check mode parsing goes on: the object is kept (it is never rendered)
+    for (const auto& u : ov.unsupported) unsupported(u);
     for (const auto& l : ov.lights) scene_.lights.push_back(l);
     if (ov.light_only) return;
     // A value nobody else holds (the usual case: just parsed) is moved, not copied; the
@@ -264,7 +270,9 @@ void Parser::parse_top_level() {
                     continue;
                 case Kw::k_global_settings: parse_global_settings(); continue;
                 case Kw::k_sky_sphere: case Kw::k_fog: case Kw::k_rainbow: case Kw::k_media:
-                    error(t, t.text + " is not supported yet");
+                    unsupported(t, t.text);
+                    skip_block(t);
+                    continue;
                 default: break;
             }
             error(t, "'" + t.text + "' cannot start a scene item (or is not supported yet)");
@@ -366,8 +374,14 @@ Val Parser::parse_rvalue() {
             }
             case Kw::k_spline: case Kw::k_pigment_map: case Kw::k_normal_map: case Kw::k_texture_map:
             case Kw::k_slope_map: case Kw::k_density_map: case Kw::k_density: case Kw::k_media:
-            case Kw::k_fog: case Kw::k_rainbow: case Kw::k_sky_sphere:
-                error(t, t.text + " is not supported yet");
+            case Kw::k_fog: case Kw::k_rainbow: case Kw::k_sky_sphere: {
+                unsupported(t, t.text);
+                skip_block(t);
+                auto u = std::make_shared<UnsupportedVal>();
+                u->what = t.text;
+                u->where = loc_of(t);
+                return std::shared_ptr<const UnsupportedVal>(u);
+            }
             default: break;
         }
     }
