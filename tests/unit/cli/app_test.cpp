@@ -1,6 +1,7 @@
 // End-to-end tests of the povtrace executable: exit codes, messages, and that a failed
 // render never touches an existing output image.
 #include <catch2/catch.hpp>
+#include <unistd.h>
 
 #include <OpenImageIO/imageio.h>
 
@@ -22,7 +23,7 @@ struct RunResult {
 };
 
 fs::path scratch() {
-    const fs::path dir = fs::temp_directory_path() / "povtrace_app_test";
+    const fs::path dir = fs::temp_directory_path() / ("povtrace_app_test-" + std::to_string(::getpid()));
     fs::create_directories(dir);
     return dir;
 }

@@ -1,6 +1,7 @@
 // povtrace --check, end to end: one line per unsupported feature on stdout, exit 0/1/2; a
 // render of the same scene still stops at the first feature with the normal error.
 #include <catch2/catch.hpp>
+#include <unistd.h>
 
 #include <sys/wait.h>
 
@@ -20,7 +21,7 @@ struct Run {
 };
 
 fs::path scratch() {
-    const fs::path dir = fs::temp_directory_path() / "povtrace_check_test";
+    const fs::path dir = fs::temp_directory_path() / ("povtrace_check_test-" + std::to_string(::getpid()));
     fs::create_directories(dir);
     return dir;
 }

@@ -1,4 +1,6 @@
 #include <catch2/catch.hpp>
+#include <string>
+#include <unistd.h>
 
 #include <OpenImageIO/imageio.h>
 
@@ -40,7 +42,7 @@ trace::Image gradient_image(int w, int h) {
 }  // namespace
 
 TEST_CASE("write_image writes PNG 8/16, EXR, TGA, PPM, HDR that read back", "[cli]") {
-    const auto dir = std::filesystem::temp_directory_path() / "povtrace_image_output_test";
+    const auto dir = std::filesystem::temp_directory_path() / ("povtrace_image_output_test-" + std::to_string(::getpid()));
     std::filesystem::create_directories(dir);
     const trace::Image img = gradient_image(8, 4);
     struct Case { const char* name; FileType type; int bits; };
@@ -76,7 +78,7 @@ TEST_CASE("output checks fail early for a missing folder", "[cli]") {
 }
 
 TEST_CASE("8-bit files carry exactly encode_channel's codes (table lookup, no pow per pixel)", "[cli]") {
-    const auto dir = std::filesystem::temp_directory_path() / "povtrace_image_codes_test";
+    const auto dir = std::filesystem::temp_directory_path() / ("povtrace_image_codes_test-" + std::to_string(::getpid()));
     std::filesystem::create_directories(dir);
     // values on a fine ramp past 1, plus the two doubles around every code boundary of the
     // formula (found from the formula, not from the writer)
@@ -125,7 +127,7 @@ TEST_CASE("8-bit files carry exactly encode_channel's codes (table lookup, no po
 
 TEST_CASE("PNG deflated in pieces reads back exactly (8/16 bit, RGB/RGBA, 1 to 7 pieces)", "[cli][png]") {
     namespace fs = std::filesystem;
-    const fs::path dir = fs::temp_directory_path() / "povtrace_png_pieces";
+    const fs::path dir = fs::temp_directory_path() / ("povtrace_png_pieces-" + std::to_string(::getpid()));
     fs::create_directories(dir);
     std::mt19937 rng(3);
     // noise in half of each row and smooth ramps in the other half (long matches across the

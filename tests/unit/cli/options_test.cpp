@@ -1,4 +1,6 @@
 #include <catch2/catch.hpp>
+#include <string>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -56,7 +58,7 @@ TEST_CASE("Declare=Name=Value and INI keys on the command line", "[cli]") {
 }
 
 TEST_CASE("INI files: keys, comments, sections, bare switches", "[cli]") {
-    const auto dir = std::filesystem::temp_directory_path() / "povtrace_cli_ini_test";
+    const auto dir = std::filesystem::temp_directory_path() / ("povtrace_cli_ini_test-" + std::to_string(::getpid()));
     std::filesystem::create_directories(dir);
     const auto ini = dir / "render.ini";
     {

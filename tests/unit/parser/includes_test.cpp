@@ -1,4 +1,6 @@
 #include <catch2/catch.hpp>
+#include <string>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -47,7 +49,7 @@ TEST_CASE("POV-Ray's standard include files load", "[includes]") {
 
 TEST_CASE("include search: scene folder, +L paths, .inc added", "[includes]") {
     namespace fs = std::filesystem;
-    const fs::path dir = fs::temp_directory_path() / "povtrace_parser_inc_test";
+    const fs::path dir = fs::temp_directory_path() / ("povtrace_parser_inc_test-" + std::to_string(::getpid()));
     fs::create_directories(dir / "lib");
     std::ofstream(dir / "lib" / "mine.inc") << "#declare R = 2;\n";
     std::ofstream(dir / "scene.pov") << "#include \"mine\"\nsphere { 0, R }\n";
