@@ -98,6 +98,7 @@ void Parser::process_directive(const Token& t) {
             if (conds_.empty() || conds_.back().kind != CondKind::Switch) error(t, "#" + t.text + " without #switch");
             // inside a taken case without #break: POV-Ray falls through
             expect('(', "after #case/#range");
+            RelationsScope rel(*this, true);  // a parenthesised list, as POV-Ray's Parse_Float_Param
             parse_float();
             if (t.kw == Kw::k_range) {
                 optional_comma();
@@ -303,6 +304,7 @@ void Parser::directive_for(const Token& t) {
 
 bool Parser::switch_matches(const Token& t, Kw kind, double value) {
     expect('(', ("after #" + t.text).c_str());
+    RelationsScope rel(*this, true);  // a parenthesised list, as POV-Ray's Parse_Float_Param(2)
     bool match;
     const double a = parse_float();
     if (kind == Kw::k_range) {

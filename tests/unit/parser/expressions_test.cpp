@@ -41,6 +41,8 @@ TEST_CASE("outside parentheses '<' after a complete float starts the next vector
     CHECK(eval_float("select(1 > 2, 4, 5)") == 5.0);
     CHECK(eval_float("X", "#declare X = (2 < 3 ? 7 : 8);") == 7.0);
     CHECK(eval_float("X", "#if (1 < 2 & 2 > 1) #declare X = 1; #else #declare X = 0; #end") == 1.0);
+    CHECK(eval_float("X", "#declare I = 0; #while (I < 3) #declare I = I + 1; #end #declare X = I;") == 3.0);
+    CHECK(eval_float("X", "#switch (1) #case (2 > 1) #declare X = 5; #break #else #declare X = 6; #end") == 5.0);
     // a vector component is a sum of terms again, even inside parentheses
     CHECK(eval_vec("(<1 + 1, 2, 3>)") == pov::Vec3(2, 2, 3));
     // a comparison outside parentheses is an error, as in POV-Ray
