@@ -272,8 +272,8 @@ Token Parser::expect(Kw k, const char* context) {
 // reference: the parameter then names the caller's identifier (or array element), and
 // `#declare`/`#local` of the parameter inside the macro change it. Anything longer (an
 // expression, `V.x`, a block) is evaluated and passed by value. An identifier not defined at
-// the call is an error there (source/backend/parser/parse.cpp, Parse_RValue with ParFlag;
-// macro.cpp of 3.8 keeps the same rule). Functions are copied, as POV-Ray does.
+// the call is an error there (source/backend/parser/parse.cpp, Parse_RValue with ParFlag).
+// Functions are copied, as POV-Ray does.
 ValuePtr Parser::parse_macro_argument(const Token& macro) {
     Token first = next();
     if (first.kind == TokKind::Ident && !first.sym)
