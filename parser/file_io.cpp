@@ -81,7 +81,7 @@ void Parser::close_file(const std::string& id) {
     }
 }
 
-void Parser::directive_fopen(const Token& t) {
+void Parser::directive_fopen() {
     const Token id = raw_next();
     if (id.kind != TokKind::Ident) {
         if (id.kind == TokKind::Keyword) error(id, "'" + id.text + "' is a reserved word and cannot name a file");
@@ -111,7 +111,6 @@ void Parser::directive_fopen(const Token& t) {
             name, mode.is(Kw::k_append) ? std::ios::binary | std::ios::app : std::ios::binary | std::ios::trunc);
         if (!*file->out) error(name_tok, "cannot open file \"" + name + "\" for writing");
     }
-    (void)t;
     auto v = std::make_shared<Value>();
     v->data = file;
     assign(id.text, v, false);
@@ -121,8 +120,7 @@ void Parser::directive_fopen(const Token& t) {
 // its #fclose ignores a name that is no open file (tokenize.cpp, Parse_Fclose), so the usual
 // `#read` loop followed by `#fclose` is fine. A name that holds some other value is a mistake
 // POV-Ray lets pass too: a warning here.
-void Parser::directive_fclose(const Token& t) {
-    (void)t;
+void Parser::directive_fclose() {
     const Token id = raw_next();
     if (id.kind != TokKind::Ident) error(id, "expected a file identifier");
     const ValuePtr v = lookup(id.text);
@@ -221,8 +219,7 @@ void Parser::directive_read(const Token& t) {
     if (f->pos >= d.tokens.size() || d.tokens[f->pos].kind == TokKind::End) close_file(id.text);
 }
 
-void Parser::directive_write(const Token& t) {
-    (void)t;
+void Parser::directive_write() {
     expect('(', "after #write");
     const Token id = raw_next();
     const std::shared_ptr<FileVal> f = file_of(id);
