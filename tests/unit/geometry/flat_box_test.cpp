@@ -52,14 +52,14 @@ TEST_CASE("flat box: flat in two axes is never hit", "[geometry][flat_box]") {
 TEST_CASE("flat box in CSG: union keeps it, merge and intersection by the other operand", "[geometry][flat_box][csg]") {
     // a flat square in z = 0 across a unit sphere
     const Object sq = box(Vec3(-2, -2, 0), Vec3(2, 2, 0));
-    const Ray along_z{Vec3(0, 0, -5), Vec3(0, 0, 1)};   // through the sphere's centre
-    const Ray off{Vec3(1.5, 0, -5), Vec3(0, 0, 1)};     // through the square, beside the sphere
-    {   // union: sphere 4, 6 and the square at 5
+    const Ray along_z{Vec3(0, 0, -5), Vec3(0, 0, 1)};  // through the sphere's centre
+    const Ray off{Vec3(1.5, 0, -5), Vec3(0, 0, 1)};    // through the square, beside the sphere
+    {                                                  // union: sphere 4, 6 and the square at 5
         const auto h = crossings_of(csg(CsgOp::Union, {sphere(Vec3(0), 1), sq}), along_z);
         REQUIRE(h.size() == 3);
         CHECK(h[1].t == Approx(5.0));
     }
-    {   // merge: the square is dropped inside the sphere, kept outside it
+    {  // merge: the square is dropped inside the sphere, kept outside it
         const Object m = csg(CsgOp::Merge, {sphere(Vec3(0), 1), sq});
         const auto h = crossings_of(m, along_z);
         REQUIRE(h.size() == 2);
@@ -69,21 +69,21 @@ TEST_CASE("flat box in CSG: union keeps it, merge and intersection by the other 
         REQUIRE(g.size() == 1);
         CHECK(g[0].t == Approx(5.0));
     }
-    {   // intersection: only the part of the square inside the sphere
+    {  // intersection: only the part of the square inside the sphere
         const Object i = csg(CsgOp::Intersection, {sphere(Vec3(0), 1), sq});
         const auto h = crossings_of(i, along_z);
         REQUIRE(h.size() == 1);
         CHECK(h[0].t == Approx(5.0));
         CHECK(crossings_of(i, off).empty());
     }
-    {   // difference: the square minus the sphere is the square with a round hole
+    {  // difference: the square minus the sphere is the square with a round hole
         const Object d = csg(CsgOp::Difference, {sq, sphere(Vec3(0), 1)});
         CHECK(crossings_of(d, along_z).empty());
         const auto g = crossings_of(d, off);
         REQUIRE(g.size() == 1);
         CHECK(g[0].t == Approx(5.0));
     }
-    {   // the sphere minus the square: nothing is removed, the square shows inside the sphere
+    {  // the sphere minus the square: nothing is removed, the square shows inside the sphere
         // (POV-Ray keeps the inverted flat box's hits that lie inside the sphere)
         const Object d = csg(CsgOp::Difference, {sphere(Vec3(0), 1), sq});
         const auto h = crossings_of(d, along_z);

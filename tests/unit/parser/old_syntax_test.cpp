@@ -28,8 +28,9 @@ TEST_CASE("old finish syntax: ior, caustics, refraction go to the interior", "[t
     auto q = parse("sphere { 0, 1 finish { refraction 1 } }");
     CHECK(q.scene.objects.at(0).interior == nullptr);
     // through a declared finish and a declared texture
-    auto r = parse("#declare F = finish { ior 1.33 } #declare T = texture { pigment { rgbf 1 } finish { F } }\n"
-                   "sphere { 0, 1 texture { T } }");
+    auto r = parse(
+        "#declare F = finish { ior 1.33 } #declare T = texture { pigment { rgbf 1 } finish { F } }\n"
+        "sphere { 0, 1 texture { T } }");
     CHECK(interior_of(r.scene.objects.at(0)).ior == 1.33);
 }
 
@@ -67,7 +68,8 @@ TEST_CASE("old finish syntax: CSG children take the parent's interior", "[textur
 TEST_CASE("fade_distance and fade_power are not finish items", "[textures][compat]") {
     const std::string e = parse_error("sphere { 0, 1 finish { fade_distance 2 } }");
     CHECK(e.find("test.pov:1:24: error: 'fade_distance' belongs in interior { }") != std::string::npos);
-    CHECK(parse_error("sphere { 0, 1 finish { fade_power 2 } }").find("'fade_power' belongs in interior") != std::string::npos);
+    CHECK(parse_error("sphere { 0, 1 finish { fade_power 2 } }").find("'fade_power' belongs in interior") !=
+          std::string::npos);
 }
 
 TEST_CASE("POV-Ray 1-3.0 words still read at the top level, with warnings", "[compat]") {
@@ -110,8 +112,9 @@ TEST_CASE("include without '#'", "[compat][includes]") {
 TEST_CASE("commas POV-Ray's Parse_Comma lets out", "[compat]") {
     CHECK(eval_vec("<4 5 6>") == pov::Vec3(4, 5, 6));
     CHECK(eval_vec("<1, 2, 3,>") == pov::Vec3(1, 2, 3));
-    auto p = parse("sphere { 0 2 } box { <0,0,0> <1,1,1> } cylinder { 0 y 0.5 }\n"
-                   "#declare A = array[3] { 1 2 3 } sphere { 0, A[2] }");
+    auto p = parse(
+        "sphere { 0 2 } box { <0,0,0> <1,1,1> } cylinder { 0 y 0.5 }\n"
+        "#declare A = array[3] { 1 2 3 } sphere { 0, A[2] }");
     REQUIRE(p.scene.objects.size() == 4);
     CHECK(std::get<pov::Sphere>(p.scene.objects[0].geometry).radius == 2.0);
     CHECK(std::get<pov::Box>(p.scene.objects[1].geometry).corner2 == pov::Vec3(1));
