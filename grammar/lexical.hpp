@@ -17,7 +17,6 @@ using pegtl::digit;
 using pegtl::empty_list;
 using pegtl::eof;
 using pegtl::eolf;
-using pegtl::if_must;
 using pegtl::must;
 using pegtl::must_if;
 using pegtl::not_one;
@@ -117,7 +116,7 @@ struct end_of_file : eof {};
 // A whole source file. Anything that is not a token is reported where it starts.
 struct file : seq<skips, star<token, skips>, must<end_of_file>> {};
 
-// ---- error messages (raised by must<> / if_must<>) ---------------------------
+// ---- error messages (raised by must<>) ----------------------------------
 template <typename Rule>
 inline constexpr const char* error_message = nullptr;
 template <> inline constexpr auto error_message<unterminated_comment> = "unterminated block comment (missing */)";
