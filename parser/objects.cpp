@@ -3,6 +3,7 @@
 #include <unordered_map>
 
 #include "parser/parser.hpp"
+#include "parser/shapes.hpp"
 
 namespace pov::parse {
 
@@ -71,18 +72,11 @@ void Parser::apply_transform(ObjectVal& ov, const Transform& t) {
 
 bool Parser::is_object_keyword(Kw k) const {
     switch (k) {
-        case Kw::k_sphere: case Kw::k_box: case Kw::k_cylinder: case Kw::k_cone: case Kw::k_plane: case Kw::k_torus:
-        case Kw::k_disc: case Kw::k_triangle: case Kw::k_smooth_triangle: case Kw::k_mesh: case Kw::k_mesh2:
-        case Kw::k_polygon: case Kw::k_union: case Kw::k_merge: case Kw::k_intersection: case Kw::k_difference:
-        case Kw::k_object: case Kw::k_light_source:
-        // recognised so that they are reported as not supported, at their location
-        case Kw::k_blob: case Kw::k_lathe: case Kw::k_sor: case Kw::k_prism: case Kw::k_text: case Kw::k_height_field:
-        case Kw::k_superellipsoid: case Kw::k_julia_fractal: case Kw::k_isosurface: case Kw::k_parametric:
-        case Kw::k_quadric:
-        case Kw::k_bicubic_patch: case Kw::k_sphere_sweep: case Kw::k_cubic: case Kw::k_quartic:
-        case Kw::k_poly: case Kw::k_polynomial: case Kw::k_light_group:
+        case Kw::k_mesh: case Kw::k_mesh2: case Kw::k_union: case Kw::k_merge: case Kw::k_intersection:
+        case Kw::k_difference: case Kw::k_object: case Kw::k_light_source:
             return true;
-        default: return false;
+        // unsupported shapes are recognised so that they are reported by name, at their location
+        default: return shape_parser(k) != nullptr || unsupported_shape_keyword(k);
     }
 }
 
@@ -109,138 +103,23 @@ std::shared_ptr<const ObjectVal> Parser::parse_object(const Token& kw) {
     if (kw.is(Kw::k_light_source)) return parse_light(kw);
     ObjectVal ov;
     ov.obj.where = loc_of(kw);
-    switch (kw.kw) {
-        case Kw::k_sphere: case Kw::k_box: case Kw::k_cylinder: case Kw::k_cone: case Kw::k_plane:
-        case Kw::k_torus: case Kw::k_disc: case Kw::k_triangle: case Kw::k_smooth_triangle: case Kw::k_polygon:
-        case Kw::k_mesh: case Kw::k_mesh2: case Kw::k_union: case Kw::k_merge: case Kw::k_intersection:
-        case Kw::k_difference: case Kw::k_object: case Kw::k_quadric:
-            break;
-        default: {
-            // parsed over and kept as a placeholder: an error only if it reaches the scene
-            ov.unsupported = kw.text;
-            ov.unsupported_where = loc_of(kw);
-            ov.unsupported_line = source_line_of(kw);
-            skip_block(kw);
-            return std::make_shared<ObjectVal>(std::move(ov));
-        }
+    const ShapeParser shape = shape_parser(kw.kw);
+    if (!shape && unsupported_shape_keyword(kw.kw)) {
+        // parsed over and kept as a placeholder: an error only if it reaches the scene
+        ov.unsupported = kw.text;
+        ov.unsupported_where = loc_of(kw);
+        ov.unsupported_line = source_line_of(kw);
+        skip_block(kw);
+        return std::make_shared<ObjectVal>(std::move(ov));
     }
     expect('{', ("after " + kw.text).c_str());
     BarrierScope blocks(*this, false);
+    if (shape) {
+        ov.obj.geometry = shape(*this, kw);
+        parse_object_modifiers(ov, kw.kw);
+        return std::make_shared<ObjectVal>(std::move(ov));
+    }
     switch (kw.kw) {
-        case Kw::k_sphere: {
-            Sphere s;
-            s.center = parse_vector3();
-            optional_comma();
-            s.radius = parse_float();
-            ov.obj.geometry = s;
-            break;
-        }
-        case Kw::k_box: {
-            Box b;
-            b.corner1 = parse_vector3();
-            optional_comma();
-            b.corner2 = parse_vector3();
-            ov.obj.geometry = b;
-            break;
-        }
-        case Kw::k_cylinder: {
-            Cylinder c;
-            c.base = parse_vector3();
-            optional_comma();
-            c.cap = parse_vector3();
-            optional_comma();
-            c.radius = parse_float();
-            if (c.base == c.cap) error(kw, "cylinder with equal base and cap points");
-            ov.obj.geometry = c;
-            break;
-        }
-        case Kw::k_cone: {
-            Cone c;
-            c.base = parse_vector3();
-            optional_comma();
-            c.base_radius = parse_float();
-            optional_comma();
-            c.cap = parse_vector3();
-            optional_comma();
-            c.cap_radius = parse_float();
-            if (c.base == c.cap) error(kw, "cone with equal base and cap points");
-            ov.obj.geometry = c;
-            break;
-        }
-        case Kw::k_plane: {
-            Plane p;
-            p.normal = parse_vector3();
-            optional_comma();
-            p.distance = parse_float();
-            if (p.normal == Vec3(0.0)) error(kw, "plane with a zero normal");
-            ov.obj.geometry = p;
-            break;
-        }
-        case Kw::k_quadric: {
-            // quadric { <A,B,C>, <D,E,F>, <G,H,I>, J }
-            Quadric q;
-            q.squares = parse_vector3();
-            optional_comma();
-            q.mixed = parse_vector3();
-            optional_comma();
-            q.linear = parse_vector3();
-            optional_comma();
-            q.constant = parse_float();
-            ov.obj.geometry = q;
-            break;
-        }
-        case Kw::k_torus: {
-            Torus t;
-            t.major = parse_float();
-            optional_comma();
-            t.minor = parse_float();
-            ov.obj.geometry = t;
-            break;
-        }
-        case Kw::k_disc: {
-            Disc d;
-            d.center = parse_vector3();
-            optional_comma();
-            d.normal = parse_vector3();
-            optional_comma();
-            d.radius = parse_float();
-            if (accept(',')) d.hole_radius = parse_float();
-            else if (starts_expression(peek())) d.hole_radius = parse_float();
-            ov.obj.geometry = d;
-            break;
-        }
-        case Kw::k_triangle: {
-            Triangle t;
-            for (int i = 0; i < 3; ++i) {
-                if (i) optional_comma();
-                t.p[i] = parse_vector3();
-            }
-            ov.obj.geometry = t;
-            break;
-        }
-        case Kw::k_smooth_triangle: {
-            SmoothTriangle t;
-            for (int i = 0; i < 3; ++i) {
-                if (i) optional_comma();
-                t.p[i] = parse_vector3();
-                optional_comma();
-                t.n[i] = parse_vector3();
-            }
-            ov.obj.geometry = t;
-            break;
-        }
-        case Kw::k_polygon: {
-            Polygon poly;
-            const int n = parse_int("the number of polygon points", 0, 100000000);
-            if (n < 3) error(kw, "a polygon needs at least 3 points");
-            for (int i = 0; i < n; ++i) {
-                optional_comma();
-                const VecVal v = parse_vector_val();
-                poly.points.emplace_back(v.c[0], v.c[1], v.n == 2 ? 0.0 : v.c[2]);
-            }
-            ov.obj.geometry = poly;
-            break;
-        }
         case Kw::k_mesh: parse_mesh(ov, kw); break;
         case Kw::k_mesh2: parse_mesh2(ov, kw); break;
         case Kw::k_union: parse_csg(ov, kw, CsgOp::Union); return std::make_shared<ObjectVal>(std::move(ov));
@@ -321,14 +200,24 @@ bool Parser::parse_object_modifier(const Token& t, ObjectVal& ov, Kw shape) {
         case Kw::k_hollow: o.flags.hollow = optional_bool(); return true;
         case Kw::k_inverse: o.inverse = !o.inverse; return true;
         case Kw::k_sturm: {
+            // accepted wherever it is written; kept by the shapes that have a `sturm` member
             const bool on = optional_bool();
-            if (auto* tor = std::get_if<Torus>(&o.geometry)) tor->sturm = on;
+            std::visit([&](auto& g) { if constexpr (requires { g.sturm; }) g.sturm = on; }, o.geometry);
             return true;
         }
         case Kw::k_open: {
-            if (auto* c = std::get_if<Cylinder>(&o.geometry)) c->open = true;
-            else if (auto* k = std::get_if<Cone>(&o.geometry)) k->open = true;
-            else warning(t, "'open' has no effect on this object");
+            // the shapes with an `open` member (cylinder, cone, lathe-like sweeps) lose their caps
+            const bool has = std::visit(
+                [&](auto& g) {
+                    if constexpr (requires { g.open; }) {
+                        g.open = true;
+                        return true;
+                    } else {
+                        return false;
+                    }
+                },
+                o.geometry);
+            if (!has) warning(t, "'open' has no effect on this object");
             return true;
         }
         case Kw::k_clipped_by:

@@ -1,6 +1,7 @@
 #include "tracer/geometry/scene_builder.hpp"
 
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 
 #include "tracer/geometry/mesh.hpp"
@@ -98,6 +99,82 @@ PolygonShape make_polygon(const Polygon& poly, const SourceLoc& where) {
     return s;
 }
 
+template <class... F>
+struct Overload : F... {
+    using F::operator()...;
+};
+template <class... F>
+Overload(F...) -> Overload<F...>;
+
+// What a shape as written becomes for the tracer: a render shape in its own frame (the map
+// from the shape's canonical space to its object space, folded into the leaf transform), or
+// nothing when it is degenerate without volume or surface. One overload per alternative of
+// Geometry (a missing one does not compile); meshes and CSG are built by the Builder.
+struct LeafSpec {
+    std::optional<Shape> shape;
+    Transform frame;
+};
+
+LeafSpec to_render(const Sphere& s, const SourceLoc&) { return {SphereShape{s.center, s.radius}, {}}; }
+
+LeafSpec to_render(const Box& b, const SourceLoc&) {
+    return {BoxShape{glm::min(b.corner1, b.corner2), glm::max(b.corner1, b.corner2)}, {}};
+}
+
+LeafSpec to_render(const Plane& p, const SourceLoc& where) {
+    if (glm::dot(p.normal, p.normal) == 0.0) throw SceneError(where, "degenerate plane normal");
+    // POV-Ray normalises the normal and keeps the distance: plane{<0,2,0>, 1} is y = 1
+    // (checked against POV-Ray 3.7).
+    return {PlaneShape{glm::normalize(p.normal), p.distance}, {}};
+}
+
+LeafSpec to_render(const Cylinder& c, const SourceLoc& where) {
+    if (c.base == c.cap) throw SceneError(where, "degenerate cylinder: base point = cap point");
+    if (c.radius == 0.0) return {};
+    return {ConeShape{1.0, 1.0, c.open}, canonical_frame(c.base, c.cap, std::abs(c.radius))};
+}
+
+LeafSpec to_render(const Cone& c, const SourceLoc& where) {
+    if (c.base == c.cap) throw SceneError(where, "degenerate cone: base point = cap point");
+    const double m = std::max(std::abs(c.base_radius), std::abs(c.cap_radius));
+    if (m == 0.0) return {};
+    return {ConeShape{std::abs(c.base_radius) / m, std::abs(c.cap_radius) / m, c.open},
+            canonical_frame(c.base, c.cap, m)};
+}
+
+LeafSpec to_render(const Torus& t, const SourceLoc&) {
+    if (!(t.major > 0.0) || !(t.minor > 0.0)) return {};
+    return {TorusShape{t.major, t.minor}, {}};
+}
+
+LeafSpec to_render(const Disc& d, const SourceLoc& where) {
+    const double len = glm::length(d.normal);
+    if (!(len > 0.0)) throw SceneError(where, "degenerate disc normal");
+    return {DiscShape{d.center, d.normal / len, d.radius * d.radius, d.hole_radius * d.hole_radius}, {}};
+}
+
+LeafSpec to_render(const Triangle& t, const SourceLoc&) {
+    TriangleShape s;
+    for (int i = 0; i < 3; ++i) s.p[i] = t.p[i];
+    return {s, {}};
+}
+
+LeafSpec to_render(const SmoothTriangle& t, const SourceLoc&) {
+    TriangleShape s;
+    for (int i = 0; i < 3; ++i) {
+        s.p[i] = t.p[i];
+        s.n[i] = t.n[i];
+    }
+    s.smooth = true;
+    return {s, {}};
+}
+
+LeafSpec to_render(const Polygon& p, const SourceLoc& where) { return {make_polygon(p, where), {}}; }
+
+LeafSpec to_render(const Quadric& q, const SourceLoc&) {
+    return {make_quadric(q.squares, q.mixed, q.linear, q.constant), {}};
+}
+
 class Builder {
 public:
     Builder(const Scene& scene, BuiltScene& out) : scene_(scene), out_(out) {
@@ -147,75 +224,36 @@ private:
     }
 
     int build_geometry(const Object& o, const Transform& world, const Inherit& r) {
-        const Geometry& g = o.geometry;
-        if (const auto* s = std::get_if<Sphere>(&g)) return leaf_node(SphereShape{s->center, s->radius}, world, r);
-        if (const auto* b = std::get_if<Box>(&g))
-            return leaf_node(BoxShape{glm::min(b->corner1, b->corner2), glm::max(b->corner1, b->corner2)}, world, r);
-        if (const auto* p = std::get_if<Plane>(&g)) {
-            if (glm::dot(p->normal, p->normal) == 0.0) throw SceneError(o.where, "degenerate plane normal");
-            // POV-Ray normalises the normal and keeps the distance: plane{<0,2,0>, 1} is y = 1
-            // (checked against POV-Ray 3.7).
-            return leaf_node(PlaneShape{glm::normalize(p->normal), p->distance}, world, r);
-        }
-        if (const auto* c = std::get_if<Cylinder>(&g)) {
-            if (c->base == c->cap) throw SceneError(o.where, "degenerate cylinder: base point = cap point");
-            if (c->radius == 0.0) return empty_node();
-            return leaf_node(ConeShape{1.0, 1.0, c->open}, canonical_frame(c->base, c->cap, std::abs(c->radius)).then(world), r);
-        }
-        if (const auto* c = std::get_if<Cone>(&g)) {
-            if (c->base == c->cap) throw SceneError(o.where, "degenerate cone: base point = cap point");
-            const double m = std::max(std::abs(c->base_radius), std::abs(c->cap_radius));
-            if (m == 0.0) return empty_node();
-            return leaf_node(ConeShape{std::abs(c->base_radius) / m, std::abs(c->cap_radius) / m, c->open},
-                             canonical_frame(c->base, c->cap, m).then(world), r);
-        }
-        if (const auto* t = std::get_if<Torus>(&g)) {
-            if (!(t->major > 0.0) || !(t->minor > 0.0)) return empty_node();
-            return leaf_node(TorusShape{t->major, t->minor}, world, r);
-        }
-        if (const auto* d = std::get_if<Disc>(&g)) {
-            const double len = glm::length(d->normal);
-            if (!(len > 0.0)) throw SceneError(o.where, "degenerate disc normal");
-            return leaf_node(DiscShape{d->center, d->normal / len, d->radius * d->radius, d->hole_radius * d->hole_radius},
-                             world, r);
-        }
-        if (const auto* t = std::get_if<Triangle>(&g)) {
-            TriangleShape s;
-            for (int i = 0; i < 3; ++i) s.p[i] = t->p[i];
-            return leaf_node(s, world, r);
-        }
-        if (const auto* t = std::get_if<SmoothTriangle>(&g)) {
-            TriangleShape s;
-            for (int i = 0; i < 3; ++i) {
-                s.p[i] = t->p[i];
-                s.n[i] = t->n[i];
+        return std::visit(Overload{
+                              [&](const Mesh& m) { return mesh_leaf(m, o, world, r); },
+                              [&](const Csg&) -> int { throw std::logic_error("CSG is built by build_node"); },
+                              [&](const auto& g) {
+                                  LeafSpec spec = to_render(g, o.where);
+                                  if (!spec.shape) return empty_node();
+                                  return leaf_node(std::move(*spec.shape), spec.frame.then(world), r);
+                              },
+                          },
+                          o.geometry);
+    }
+
+    int mesh_leaf(const Mesh& m, const Object& o, const Transform& world, const Inherit& r) {
+        if (!m.data || m.data->faces.empty()) return empty_node();
+        auto& cached = out_.meshes[m.data.get()];
+        if (!cached) {
+            try {
+                cached = std::make_shared<MeshAccel>(m.data);
+            } catch (const std::out_of_range&) {
+                throw SceneError(o.where, "mesh index out of range");
             }
-            s.smooth = true;
-            return leaf_node(s, world, r);
         }
-        if (const auto* m = std::get_if<Mesh>(&g)) {
-            if (!m->data || m->data->faces.empty()) return empty_node();
-            auto& cached = out_.meshes[m->data.get()];
-            if (!cached) {
-                try {
-                    cached = std::make_shared<MeshAccel>(m->data);
-                } catch (const std::out_of_range&) {
-                    throw SceneError(o.where, "mesh index out of range");
-                }
-            }
-            const int idx = leaf_node(MeshShape{cached}, world, r);
-            Leaf& l = out_.tree.leaves.back();
-            for (const auto& tex : m->data->textures) {
-                Inherit rr = r;
-                if (tex) rr.texture = tex;
-                l.face_info.push_back(make_info(rr));
-            }
-            return idx;
+        const int idx = leaf_node(MeshShape{cached}, world, r);
+        Leaf& l = out_.tree.leaves.back();
+        for (const auto& tex : m.data->textures) {
+            Inherit rr = r;
+            if (tex) rr.texture = tex;
+            l.face_info.push_back(make_info(rr));
         }
-        if (const auto* p = std::get_if<Polygon>(&g)) return leaf_node(make_polygon(*p, o.where), world, r);
-        if (const auto* q = std::get_if<Quadric>(&g))
-            return leaf_node(make_quadric(q->squares, q->mixed, q->linear, q->constant), world, r);
-        throw SceneError(o.where, "object type not supported by the tracer");
+        return idx;
     }
 
     int build_node(const Object& o, const Transform& parent_world, const Inherit& parent) {

@@ -1,4 +1,5 @@
-// Dispatch over the closed set of shapes, plus the quadric-free kernels (sphere, box, plane).
+// Dispatch over the closed set of shapes, the members of the simple shapes, and the kernels
+// of sphere, box and plane.
 #include "tracer/geometry/shapes.hpp"
 
 #include <cmath>
@@ -6,15 +7,6 @@
 #include "tracer/geometry/mesh.hpp"
 
 namespace pov::trace {
-
-namespace {
-template <class... F>
-struct Overload : F... {
-    using F::operator()...;
-};
-template <class... F>
-Overload(F...) -> Overload<F...>;
-}  // namespace
 
 void sphere_hits(const SphereShape& s, const Leaf* leaf, const Vec3& o, const Vec3& d, Hits& out) {
     double t0, t1;
@@ -59,145 +51,185 @@ void plane_hits(const PlaneShape& s, const Leaf* leaf, const Vec3& o, const Vec3
     else out.spans.push_back(Span{t, kInf, b, Boundary{}});
 }
 
+// ---- members of the shapes whose kernels live elsewhere or are one-liners ----------------
+
+void SphereShape::hits(const Leaf* leaf, const Vec3& o, const Vec3& d, double, double, Hits& out) const {
+    sphere_hits(*this, leaf, o, d, out);
+}
+bool SphereShape::inside(const Vec3& p) const {
+    const Vec3 f = p - c;
+    return glm::dot(f, f) < r * r;
+}
+Vec3 SphereShape::normal(const Vec3& p, int, Vec2&) const { return p - c; }
+AABB SphereShape::bounds() const {
+    const double a = std::abs(r);
+    return AABB{c - Vec3(a), c + Vec3(a)};
+}
+bool SphereShape::solid() const { return true; }
+
+void BoxShape::hits(const Leaf* leaf, const Vec3& o, const Vec3& d, double, double, Hits& out) const {
+    box_hits(*this, leaf, o, d, out);
+}
+bool BoxShape::inside(const Vec3& p) const {
+    return p.x >= lo.x && p.x <= hi.x && p.y >= lo.y && p.y <= hi.y && p.z >= lo.z && p.z <= hi.z;
+}
+Vec3 BoxShape::normal(const Vec3& p, int part, Vec2&) const {
+    Vec3 n(0.0);
+    const int f = (part >= 0 && part < 6) ? part : box_face(*this, p);
+    n[f / 2] = (f & 1) ? 1.0 : -1.0;
+    return n;
+}
+AABB BoxShape::bounds() const { return AABB{lo, hi}; }
+bool BoxShape::solid() const { return true; }
+
+void PlaneShape::hits(const Leaf* leaf, const Vec3& o, const Vec3& dir, double, double, Hits& out) const {
+    plane_hits(*this, leaf, o, dir, out);
+}
+bool PlaneShape::inside(const Vec3& p) const { return glm::dot(n, p) < d; }
+Vec3 PlaneShape::normal(const Vec3&, int, Vec2&) const { return n; }
+AABB PlaneShape::bounds() const { return AABB::everything(); }
+bool PlaneShape::solid() const { return true; }
+
+void ConeShape::hits(const Leaf* leaf, const Vec3& o, const Vec3& d, double wlo, double whi, Hits& out) const {
+    cone_hits(*this, leaf, o, d, wlo, whi, out);
+}
+bool ConeShape::inside(const Vec3& p) const {
+    if (open || p.z < 0.0 || p.z > 1.0) return false;
+    const double r = r0 + (r1 - r0) * p.z;
+    return p.x * p.x + p.y * p.y <= r * r;
+}
+Vec3 ConeShape::normal(const Vec3& p, int part, Vec2&) const { return cone_normal(*this, p, part); }
+AABB ConeShape::bounds() const {
+    const double r = std::max(std::abs(r0), std::abs(r1));
+    return AABB{Vec3(-r, -r, 0.0), Vec3(r, r, 1.0)};
+}
+bool ConeShape::solid() const { return !open; }
+
+void TorusShape::hits(const Leaf* leaf, const Vec3& o, const Vec3& d, double, double, Hits& out) const {
+    torus_hits(*this, leaf, o, d, out);
+}
+bool TorusShape::inside(const Vec3& p) const {
+    const double q = std::sqrt(p.x * p.x + p.z * p.z) - R;
+    return q * q + p.y * p.y <= r * r;
+}
+Vec3 TorusShape::normal(const Vec3& p, int, Vec2&) const {
+    const double rho = std::sqrt(p.x * p.x + p.z * p.z);
+    if (rho == 0.0) return Vec3(0.0, p.y, 0.0);
+    return p - Vec3(p.x, 0.0, p.z) * (R / rho);
+}
+AABB TorusShape::bounds() const {
+    const double e = R + r;
+    return AABB{Vec3(-e, -r, -e), Vec3(e, r, e)};
+}
+bool TorusShape::solid() const { return true; }
+
+void DiscShape::hits(const Leaf* leaf, const Vec3& o, const Vec3& d, double wlo, double whi, Hits& out) const {
+    disc_hits(*this, leaf, o, d, wlo, whi, out);
+}
+bool DiscShape::inside(const Vec3&) const { return false; }
+Vec3 DiscShape::normal(const Vec3&, int, Vec2&) const { return n; }
+AABB DiscShape::bounds() const {
+    const double r = std::sqrt(r2);
+    return AABB{c - Vec3(r), c + Vec3(r)};
+}
+bool DiscShape::solid() const { return false; }
+
+void TriangleShape::hits(const Leaf* leaf, const Vec3& o, const Vec3& d, double wlo, double whi, Hits& out) const {
+    triangle_hits(*this, leaf, o, d, wlo, whi, out);
+}
+bool TriangleShape::inside(const Vec3&) const { return false; }
+Vec3 TriangleShape::normal(const Vec3& q, int, Vec2&) const { return triangle_normal(*this, q); }
+Vec3 TriangleShape::geometric_normal(const Vec3&, int) const { return glm::cross(p[1] - p[0], p[2] - p[0]); }
+AABB TriangleShape::bounds() const {
+    AABB b;
+    for (const Vec3& q : p) b.extend(q);
+    return b;
+}
+bool TriangleShape::solid() const { return false; }
+
+void PolygonShape::hits(const Leaf* leaf, const Vec3& o, const Vec3& dir, double wlo, double whi, Hits& out) const {
+    polygon_hits(*this, leaf, o, dir, wlo, whi, out);
+}
+bool PolygonShape::inside(const Vec3&) const { return false; }
+Vec3 PolygonShape::normal(const Vec3&, int, Vec2&) const { return n; }
+AABB PolygonShape::bounds() const {
+    // stored projected; the plane is bounded by the outline's 2D box
+    AABB bb;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        for (const Vec2& q : {a[i], b[i]}) {
+            Vec3 w(0.0);
+            w[ax] = q.x;
+            w[ay] = q.y;
+            const int az = 3 - ax - ay;
+            w[az] = (d - n[ax] * q.x - n[ay] * q.y) / n[az];
+            bb.extend(w);
+        }
+    }
+    return bb;
+}
+bool PolygonShape::solid() const { return false; }
+
+void QuadricShape::hits(const Leaf* leaf, const Vec3& o, const Vec3& d, double, double, Hits& out) const {
+    quadric_hits(*this, leaf, o, d, out);
+}
+bool QuadricShape::inside(const Vec3& p) const { return glm::dot(p, A * p) + glm::dot(b, p) + c < 0.0; }
+Vec3 QuadricShape::normal(const Vec3& p, int, Vec2&) const { return 2.0 * (A * p) + b; }
+AABB QuadricShape::bounds() const { return box; }
+bool QuadricShape::solid() const { return true; }
+
+void MeshShape::hits(const Leaf* leaf, const Vec3& o, const Vec3& d, double wlo, double whi, Hits& out) const {
+    mesh->hits(leaf, o, d, wlo, whi, out);
+}
+bool MeshShape::inside(const Vec3& p) const { return mesh->inside(p); }
+Vec3 MeshShape::normal(const Vec3& p, int part, Vec2& uv) const { return mesh->normal(part, p, uv); }
+Vec3 MeshShape::geometric_normal(const Vec3&, int part) const { return mesh->geometric_normal(part); }
+AABB MeshShape::bounds() const { return mesh->bounds(); }
+bool MeshShape::solid() const { return mesh->solid(); }
+
+// ---- dispatch ----------------------------------------------------------------------------
+
+namespace {
+template <class V>
+struct AllRenderShapes;
+template <class... S>
+struct AllRenderShapes<std::variant<S...>> {
+    static constexpr bool value = (RenderShape<S> && ...);
+};
+static_assert(AllRenderShapes<Shape>::value, "every alternative of Shape needs the RenderShape members");
+}  // namespace
+
 void shape_hits(const Shape& s, const Leaf* leaf, const Vec3& o, const Vec3& d, double wlo, double whi,
                 Hits& out) {
-    std::visit(Overload{
-                   [&](const SphereShape& x) { sphere_hits(x, leaf, o, d, out); },
-                   [&](const BoxShape& x) { box_hits(x, leaf, o, d, out); },
-                   [&](const PlaneShape& x) { plane_hits(x, leaf, o, d, out); },
-                   [&](const ConeShape& x) { cone_hits(x, leaf, o, d, wlo, whi, out); },
-                   [&](const TorusShape& x) { torus_hits(x, leaf, o, d, out); },
-                   [&](const DiscShape& x) { disc_hits(x, leaf, o, d, wlo, whi, out); },
-                   [&](const TriangleShape& x) { triangle_hits(x, leaf, o, d, wlo, whi, out); },
-                   [&](const PolygonShape& x) { polygon_hits(x, leaf, o, d, wlo, whi, out); },
-                   [&](const MeshShape& x) { x.mesh->hits(leaf, o, d, wlo, whi, out); },
-                   [&](const QuadricShape& x) { quadric_hits(x, leaf, o, d, out); },
-               },
-               s);
+    std::visit([&](const auto& x) { x.hits(leaf, o, d, wlo, whi, out); }, s);
 }
 
 bool shape_inside(const Shape& s, const Vec3& p) {
-    return std::visit(Overload{
-                          [&](const SphereShape& x) {
-                              const Vec3 f = p - x.c;
-                              return glm::dot(f, f) < x.r * x.r;
-                          },
-                          [&](const BoxShape& x) {
-                              return p.x >= x.lo.x && p.x <= x.hi.x && p.y >= x.lo.y && p.y <= x.hi.y &&
-                                     p.z >= x.lo.z && p.z <= x.hi.z;
-                          },
-                          [&](const PlaneShape& x) { return glm::dot(x.n, p) < x.d; },
-                          [&](const ConeShape& x) {
-                              if (x.open || p.z < 0.0 || p.z > 1.0) return false;
-                              const double r = x.r0 + (x.r1 - x.r0) * p.z;
-                              return p.x * p.x + p.y * p.y <= r * r;
-                          },
-                          [&](const TorusShape& x) {
-                              const double q = std::sqrt(p.x * p.x + p.z * p.z) - x.R;
-                              return q * q + p.y * p.y <= x.r * x.r;
-                          },
-                          [&](const DiscShape&) { return false; },
-                          [&](const TriangleShape&) { return false; },
-                          [&](const PolygonShape&) { return false; },
-                          [&](const MeshShape& x) { return x.mesh->inside(p); },
-                          [&](const QuadricShape& x) { return glm::dot(p, x.A * p) + glm::dot(x.b, p) + x.c < 0.0; },
-                      },
-                      s);
-}
-
-Vec3 shape_geometric_normal(const Shape& s, const Vec3& p, int part) {
-    if (const auto* t = std::get_if<TriangleShape>(&s))
-        return glm::cross(t->p[1] - t->p[0], t->p[2] - t->p[0]);
-    if (const auto* m = std::get_if<MeshShape>(&s)) return m->mesh->geometric_normal(part);
-    Vec2 uv;
-    return shape_normal(s, p, part, uv);
+    return std::visit([&](const auto& x) { return x.inside(p); }, s);
 }
 
 Vec3 shape_normal(const Shape& s, const Vec3& p, int part, Vec2& uv) {
-    return std::visit(Overload{
-                          [&](const SphereShape& x) { return p - x.c; },
-                          [&](const BoxShape& x) {
-                              Vec3 n(0.0);
-                              const int f = (part >= 0 && part < 6) ? part : box_face(x, p);
-                              n[f / 2] = (f & 1) ? 1.0 : -1.0;
-                              return n;
-                          },
-                          [&](const PlaneShape& x) { return x.n; },
-                          [&](const ConeShape& x) { return cone_normal(x, p, part); },
-                          [&](const TorusShape& x) {
-                              const double rho = std::sqrt(p.x * p.x + p.z * p.z);
-                              if (rho == 0.0) return Vec3(0.0, p.y, 0.0);
-                              return p - Vec3(p.x, 0.0, p.z) * (x.R / rho);
-                          },
-                          [&](const DiscShape& x) { return x.n; },
-                          [&](const TriangleShape& x) { return triangle_normal(x, p); },
-                          [&](const PolygonShape& x) { return x.n; },
-                          [&](const MeshShape& x) { return x.mesh->normal(part, p, uv); },
-                          [&](const QuadricShape& x) { return 2.0 * (x.A * p) + x.b; },
-                      },
-                      s);
+    return std::visit([&](const auto& x) { return x.normal(p, part, uv); }, s);
+}
+
+Vec3 shape_geometric_normal(const Shape& s, const Vec3& p, int part) {
+    return std::visit(
+        [&](const auto& x) {
+            if constexpr (requires { x.geometric_normal(p, part); }) {
+                return x.geometric_normal(p, part);
+            } else {
+                Vec2 uv;
+                return x.normal(p, part, uv);
+            }
+        },
+        s);
 }
 
 AABB shape_bounds(const Shape& s) {
-    return std::visit(Overload{
-                          [&](const SphereShape& x) {
-                              const double r = std::abs(x.r);
-                              return AABB{x.c - Vec3(r), x.c + Vec3(r)};
-                          },
-                          [&](const BoxShape& x) { return AABB{x.lo, x.hi}; },
-                          [&](const PlaneShape&) { return AABB::everything(); },
-                          [&](const ConeShape& x) {
-                              const double r = std::max(std::abs(x.r0), std::abs(x.r1));
-                              return AABB{Vec3(-r, -r, 0.0), Vec3(r, r, 1.0)};
-                          },
-                          [&](const TorusShape& x) {
-                              const double e = x.R + x.r;
-                              return AABB{Vec3(-e, -x.r, -e), Vec3(e, x.r, e)};
-                          },
-                          [&](const DiscShape& x) {
-                              const double r = std::sqrt(x.r2);
-                              return AABB{x.c - Vec3(r), x.c + Vec3(r)};
-                          },
-                          [&](const TriangleShape& x) {
-                              AABB b;
-                              for (const Vec3& q : x.p) b.extend(q);
-                              return b;
-                          },
-                          [&](const PolygonShape& x) {
-                              // stored projected; the plane is bounded by the outline's 2D box
-                              AABB b;
-                              for (std::size_t i = 0; i < x.a.size(); ++i) {
-                                  for (const Vec2& q : {x.a[i], x.b[i]}) {
-                                      Vec3 w(0.0);
-                                      w[x.ax] = q.x;
-                                      w[x.ay] = q.y;
-                                      const int az = 3 - x.ax - x.ay;
-                                      w[az] = (x.d - x.n[x.ax] * q.x - x.n[x.ay] * q.y) / x.n[az];
-                                      b.extend(w);
-                                  }
-                              }
-                              return b;
-                          },
-                          [&](const MeshShape& x) { return x.mesh->bounds(); },
-                          [&](const QuadricShape& x) { return x.box; },
-                      },
-                      s);
+    return std::visit([](const auto& x) { return x.bounds(); }, s);
 }
 
 bool shape_solid(const Shape& s) {
-    return std::visit(Overload{
-                          [](const SphereShape&) { return true; },
-                          [](const BoxShape&) { return true; },
-                          [](const PlaneShape&) { return true; },
-                          [](const ConeShape& x) { return !x.open; },
-                          [](const TorusShape&) { return true; },
-                          [](const DiscShape&) { return false; },
-                          [](const TriangleShape&) { return false; },
-                          [](const PolygonShape&) { return false; },
-                          [](const MeshShape& x) { return x.mesh->solid(); },
-                          [](const QuadricShape&) { return true; },
-                      },
-                      s);
+    return std::visit([](const auto& x) { return x.solid(); }, s);
 }
 
 }  // namespace pov::trace

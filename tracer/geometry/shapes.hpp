@@ -4,6 +4,7 @@
 // Lines are o + t d with d not necessarily unit: t is the world ray's parameter, because
 // the ray is carried into object space by the affine inverse without renormalising.
 #include <cmath>
+#include <concepts>
 #include <memory>
 #include <utility>
 #include <variant>
@@ -13,28 +14,48 @@
 
 namespace pov::trace {
 
-struct SphereShape { Vec3 c{0.0}; double r = 1.0; };
-struct BoxShape { Vec3 lo{-1.0}, hi{1.0}; };
+// Every render shape has the members below (the RenderShape concept checks them, so a shape
+// added to the variant without one of them does not compile):
+//   hits(leaf, o, d, wlo, whi, out)  appends the spans/sheets along the whole line; sheets may
+//                                    be restricted to [wlo, whi] (they influence nothing else)
+//   inside(p)                        POV-Ray's inside test (thin surfaces: false)
+//   normal(p, part, uv)              outward object-space normal (not normalised); uv filled
+//                                    where the shape has texture coordinates
+//   bounds()                         object-space bounds (may be infinite)
+//   solid()                          whether it encloses a volume (else it only makes sheets)
+// and optionally geometric_normal(p, part) when the shading normal is interpolated.
+#define POV_RENDER_SHAPE_MEMBERS                                                                        \
+    void hits(const Leaf* leaf, const Vec3& o, const Vec3& d, double wlo, double whi, Hits& out) const; \
+    bool inside(const Vec3& p) const;                                                                    \
+    Vec3 normal(const Vec3& p, int part, Vec2& uv) const;                                                \
+    AABB bounds() const;                                                                                 \
+    bool solid() const;
+
+struct SphereShape { Vec3 c{0.0}; double r = 1.0; POV_RENDER_SHAPE_MEMBERS };
+struct BoxShape { Vec3 lo{-1.0}, hi{1.0}; POV_RENDER_SHAPE_MEMBERS };
 // Half-space n.p < d.
-struct PlaneShape { Vec3 n{0.0, 1.0, 0.0}; double d = 0.0; };
+struct PlaneShape { Vec3 n{0.0, 1.0, 0.0}; double d = 0.0; POV_RENDER_SHAPE_MEMBERS };
 // Canonical frustum: 0 <= z <= 1, radius r0 + (r1 - r0) z (a cylinder has r0 = r1 = 1).
 // The map from the written base/cap/radii is folded into the leaf transform.
 // Parts: 0 side, 1 base cap (z = 0), 2 top cap (z = 1).
-struct ConeShape { double r0 = 1.0, r1 = 1.0; bool open = false; };
+struct ConeShape { double r0 = 1.0, r1 = 1.0; bool open = false; POV_RENDER_SHAPE_MEMBERS };
 // Around the y axis in the xz-plane.
-struct TorusShape { double R = 1.0, r = 0.25; };
-struct DiscShape { Vec3 c{0.0}, n{0.0, 1.0, 0.0}; double r2 = 1.0, h2 = 0.0; };
+struct TorusShape { double R = 1.0, r = 0.25; POV_RENDER_SHAPE_MEMBERS };
+struct DiscShape { Vec3 c{0.0}, n{0.0, 1.0, 0.0}; double r2 = 1.0, h2 = 0.0; POV_RENDER_SHAPE_MEMBERS };
 // One triangle; `smooth` interpolates n[] by barycentrics.
 struct TriangleShape {
     Vec3 p[3];
     Vec3 n[3];
     bool smooth = false;
+    POV_RENDER_SHAPE_MEMBERS
+    Vec3 geometric_normal(const Vec3& p, int part) const;
 };
 struct PolygonShape {
     Vec3 n{0.0, 0.0, 1.0};  // unit plane normal (Newell)
     double d = 0.0;         // plane n.p = d
     int ax = 0, ay = 1;     // projection axes for the 2D even-odd test
     std::vector<Vec2> a, b; // edges, projected
+    POV_RENDER_SHAPE_MEMBERS
 };
 // p^T A p + b.p + c < 0 inside (A symmetric). `box`: object-space bounds (infinite unless
 // the quadric is an ellipsoid).
@@ -43,13 +64,28 @@ struct QuadricShape {
     Vec3 b{0.0};
     double c = -1.0;
     AABB box = AABB::everything();
+    POV_RENDER_SHAPE_MEMBERS
 };
 class MeshAccel;  // mesh.hpp
-struct MeshShape { std::shared_ptr<const MeshAccel> mesh; };
+struct MeshShape {
+    std::shared_ptr<const MeshAccel> mesh;
+    POV_RENDER_SHAPE_MEMBERS
+    Vec3 geometric_normal(const Vec3& p, int part) const;
+};
 
 using Shape = std::variant<SphereShape, BoxShape, PlaneShape, ConeShape, TorusShape, DiscShape,
                            TriangleShape, PolygonShape, MeshShape, QuadricShape>;
 
+template <class S>
+concept RenderShape = requires(const S& s, const Leaf* leaf, const Vec3& v, double t, Hits& out, Vec2& uv, int part) {
+    s.hits(leaf, v, v, t, t, out);
+    { s.inside(v) } -> std::same_as<bool>;
+    { s.normal(v, part, uv) } -> std::same_as<Vec3>;
+    { s.bounds() } -> std::same_as<AABB>;
+    { s.solid() } -> std::same_as<bool>;
+};
+
+// The dispatch over the variant (shapes.cpp): each calls the alternative's member.
 // Appends this shape's spans/sheets for the whole line. Sheets may be restricted to
 // [wlo, whi] (they never influence anything outside their own t).
 void shape_hits(const Shape& s, const Leaf* leaf, const Vec3& o, const Vec3& d, double wlo, double whi,

@@ -1,0 +1,21 @@
+#pragma once
+// The parsers of the primitive shapes: one function per shape keyword, found through
+// shape_parser(). Adding a shape: its parse form in scene/object.hpp, its function and table
+// entry here (parser/shapes.cpp), its render form and to_render() in tracer/geometry.
+#include "parser/parser.hpp"
+
+namespace pov::parse {
+
+// Reads the shape's own items after its '{' (the object modifiers follow, parsed by the
+// caller). Errors are reported at `kw` or at the offending token.
+using ShapeParser = Geometry (*)(Parser& p, const Token& kw);
+
+// The parser of a primitive shape keyword; null for anything else (CSG, object, mesh,
+// mesh2, light_source, or a shape not supported yet).
+ShapeParser shape_parser(Kw k);
+
+// Shape keywords recognised but not supported yet: skipped, and reported by name and
+// location if they reach the scene.
+bool unsupported_shape_keyword(Kw k);
+
+}  // namespace pov::parse
