@@ -1,6 +1,9 @@
 // Parsers of the primitive shapes (see shapes.hpp).
 #include "parser/shapes.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 namespace pov::parse {
 
 namespace {
@@ -119,6 +122,84 @@ Geometry parse_polygon(Parser& p, const Token& kw) {
     return poly;
 }
 
+// POV-Ray's order of the coefficients of poly, cubic and quartic: the power of x from the
+// order down to 0, within it the power of y descending, within that the power of z
+// descending (quartic: x^4, x^3 y, x^3 z, x^3, x^2 y^2, ..., z, 1).
+// POV-Ray 3.7 source/backend/parser/parse.cpp, Parse_Poly.
+Poly standard_poly(Parser& p, const Token& kw, int order) {
+    Poly poly;
+    poly.order = order;
+    p.expect('<', ("before the coefficients of " + kw.text).c_str());
+    std::vector<double> c;
+    for (;;) {
+        c.push_back(p.parse_vector_component());
+        if (!p.accept(',')) break;
+    }
+    p.expect('>', ("after the coefficients of " + kw.text).c_str());
+    const std::size_t want = std::size_t(order + 1) * std::size_t(order + 2) * std::size_t(order + 3) / 6;
+    if (c.size() != want)
+        p.error(kw, kw.text + " of order " + std::to_string(order) + " needs " + std::to_string(want) +
+                        " coefficients, not " + std::to_string(c.size()));
+    std::size_t n = 0;
+    for (int i = order; i >= 0; --i)
+        for (int j = order - i; j >= 0; --j)
+            for (int k = order - i - j; k >= 0; --k, ++n)
+                if (c[n] != 0.0) poly.terms.push_back(PolyTerm{i, j, k, c[n]});
+    return poly;
+}
+
+// POV-Ray 3.7 accepts orders 2 to 35; povtrace's root solver goes to kMaxPolyOrder.
+constexpr int kMaxPolyOrder = 8;
+
+int poly_order(Parser& p, const Token& kw) {
+    const Token at = p.peek();
+    const int order = p.parse_int("the order of a poly", 2, 35);
+    if (order > kMaxPolyOrder)
+        p.error(at, kw.text + " of order " + std::to_string(order) + " is not supported (at most " +
+                        std::to_string(kMaxPolyOrder) + ")");
+    p.optional_comma();
+    return order;
+}
+
+Geometry parse_poly(Parser& p, const Token& kw) { return standard_poly(p, kw, poly_order(p, kw)); }
+Geometry parse_cubic(Parser& p, const Token& kw) { return standard_poly(p, kw, 3); }
+Geometry parse_quartic(Parser& p, const Token& kw) { return standard_poly(p, kw, 4); }
+
+// polynomial { N, xyz(i, j, k): c, ... }: the terms by their powers; repeated ones add up.
+Geometry parse_polynomial(Parser& p, const Token& kw) {
+    Poly poly;
+    poly.order = poly_order(p, kw);
+    while (p.accept(Kw::k_xyz)) {
+        p.expect('(', "after xyz");
+        int e[3];
+        for (int m = 0; m < 3; ++m) {
+            if (m) p.expect(',', "between the powers of xyz()");
+            e[m] = p.parse_int("a power in xyz()", 0, 35);
+        }
+        const Token close = p.expect(')', "after the powers of xyz()");
+        if (e[0] + e[1] + e[2] > poly.order)
+            p.error(close, "xyz(" + std::to_string(e[0]) + "," + std::to_string(e[1]) + "," + std::to_string(e[2]) +
+                               ") is of a higher degree than the polynomial's order " + std::to_string(poly.order));
+        p.expect(':', "after xyz()");
+        const double c = p.parse_float();
+        p.optional_comma();
+        auto it = std::find_if(poly.terms.begin(), poly.terms.end(),
+                               [&](const PolyTerm& t) { return t.i == e[0] && t.j == e[1] && t.k == e[2]; });
+        if (it != poly.terms.end()) it->c += c;
+        else poly.terms.push_back(PolyTerm{e[0], e[1], e[2], c});
+    }
+    return poly;
+}
+
+// superellipsoid { <e, n> }: both exponents positive.
+Geometry parse_superellipsoid(Parser& p, const Token&) {
+    const Token at = p.peek();
+    const Vec2 v = p.parse_vector2();
+    if (!(v.x > 0.0) || !(v.y > 0.0) || !std::isfinite(v.x) || !std::isfinite(v.y))
+        p.error(at, "superellipsoid exponents must be positive");
+    return Superellipsoid{v.x, v.y};
+}
+
 }  // namespace
 
 ShapeParser shape_parser(Kw k) {
@@ -134,6 +215,11 @@ ShapeParser shape_parser(Kw k) {
         case Kw::k_triangle: return parse_triangle;
         case Kw::k_smooth_triangle: return parse_smooth_triangle;
         case Kw::k_polygon: return parse_polygon;
+        case Kw::k_poly: return parse_poly;
+        case Kw::k_cubic: return parse_cubic;
+        case Kw::k_quartic: return parse_quartic;
+        case Kw::k_polynomial: return parse_polynomial;
+        case Kw::k_superellipsoid: return parse_superellipsoid;
         default: return nullptr;
     }
 }
@@ -141,9 +227,8 @@ ShapeParser shape_parser(Kw k) {
 bool unsupported_shape_keyword(Kw k) {
     switch (k) {
         case Kw::k_blob: case Kw::k_lathe: case Kw::k_sor: case Kw::k_prism: case Kw::k_text:
-        case Kw::k_height_field: case Kw::k_superellipsoid: case Kw::k_julia_fractal: case Kw::k_isosurface:
-        case Kw::k_parametric: case Kw::k_bicubic_patch: case Kw::k_sphere_sweep: case Kw::k_cubic:
-        case Kw::k_quartic: case Kw::k_poly: case Kw::k_polynomial: case Kw::k_light_group:
+        case Kw::k_height_field: case Kw::k_julia_fractal: case Kw::k_isosurface:
+        case Kw::k_parametric: case Kw::k_bicubic_patch: case Kw::k_sphere_sweep: case Kw::k_light_group:
             return true;
         default: return false;
     }

@@ -51,6 +51,13 @@ struct Mesh { std::shared_ptr<const MeshData> data; };
 // A x^2 + B y^2 + C z^2 + D xy + E xz + F yz + G x + H y + I z + J, negative inside.
 struct Quadric { Vec3 squares{1.0, 1.0, 1.0}; Vec3 mixed{0.0}; Vec3 linear{0.0}; double constant = -1.0; };
 
+// poly, cubic, quartic, polynomial: sum of c x^i y^j z^k, negative inside, i + j + k <= order.
+struct PolyTerm { int i = 0, j = 0, k = 0; double c = 0.0; };
+struct Poly { int order = 2; std::vector<PolyTerm> terms; bool sturm = false; };
+
+// superellipsoid { <e, n> }: (|x|^(2/e) + |y|^(2/e))^(e/n) + |z|^(2/n) < 1.
+struct Superellipsoid { double e = 1.0, n = 1.0; };
+
 // One or more closed planar outlines (POV-Ray polygon semantics: even-odd over all points).
 struct Polygon { std::vector<Vec3> points; };
 
@@ -61,7 +68,8 @@ struct Csg {
 };
 
 using Geometry = std::variant<Sphere, Box, Cylinder, Cone, Plane, Torus, Disc, Triangle,
-                              SmoothTriangle, Mesh, Polygon, Csg, Quadric>;
+                              SmoothTriangle, Mesh, Polygon, Csg, Quadric, Poly,
+                              Superellipsoid>;
 
 struct ObjectFlags {
     bool no_shadow = false;

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "tracer/geometry/mesh.hpp"
+#include "tracer/geometry/polynomial.hpp"
 
 namespace pov::trace {
 
@@ -174,6 +175,16 @@ LeafSpec to_render(const Polygon& p, const SourceLoc& where) { return {make_poly
 LeafSpec to_render(const Quadric& q, const SourceLoc&) {
     return {make_quadric(q.squares, q.mixed, q.linear, q.constant), {}};
 }
+
+LeafSpec to_render(const Poly& p, const SourceLoc& where) {
+    if (p.order > kMaxPolyDegree) throw SceneError(where, "polynomial of an order above " + std::to_string(kMaxPolyDegree));
+    PolyShape s;
+    s.order = p.order;
+    for (const PolyTerm& t : p.terms) s.terms.push_back(PolyTerm3{t.i, t.j, t.k, t.c});
+    return {s, {}};
+}
+
+LeafSpec to_render(const Superellipsoid& s, const SourceLoc&) { return {make_superellipsoid(s.e, s.n), {}}; }
 
 class Builder {
 public:

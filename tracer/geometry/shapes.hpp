@@ -66,6 +66,22 @@ struct QuadricShape {
     AABB box = AABB::everything();
     POV_RENDER_SHAPE_MEMBERS
 };
+// Algebraic surface sum c x^i y^j z^k < 0 inside (poly.cpp); order <= kMaxPolyDegree.
+struct PolyTerm3 { int i = 0, j = 0, k = 0; double c = 0.0; };
+struct PolyShape {
+    int order = 2;
+    std::vector<PolyTerm3> terms;
+    POV_RENDER_SHAPE_MEMBERS
+    void line(const Vec3& o, const Vec3& d, double* c) const;  // P(o + s d), c[0..order]
+    double value(const Vec3& p) const;
+};
+// superellipsoid { <e, n> } in [-1, 1]^3 (superellipsoid.cpp): k_xy = 2/e, k_z = 2/n.
+struct SuperellipsoidShape {
+    double k_xy = 1.0, k_z = 1.0;
+    bool convex = true;  // e, n <= 2
+    POV_RENDER_SHAPE_MEMBERS
+};
+SuperellipsoidShape make_superellipsoid(double e, double n);
 class MeshAccel;  // mesh.hpp
 struct MeshShape {
     std::shared_ptr<const MeshAccel> mesh;
@@ -74,7 +90,8 @@ struct MeshShape {
 };
 
 using Shape = std::variant<SphereShape, BoxShape, PlaneShape, ConeShape, TorusShape, DiscShape,
-                           TriangleShape, PolygonShape, MeshShape, QuadricShape>;
+                           TriangleShape, PolygonShape, MeshShape, QuadricShape, PolyShape,
+                           SuperellipsoidShape>;
 
 template <class S>
 concept RenderShape = requires(const S& s, const Leaf* leaf, const Vec3& v, double t, Hits& out, Vec2& uv, int part) {
