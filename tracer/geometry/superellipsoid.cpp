@@ -58,9 +58,29 @@ double root(const Line& L, double a, double b, double ga, double gb) {
     return 0.5 * (a + b);
 }
 
+// For convex g: a lower bound of g on [a, b] from the golden-section points a < x1 < x2 < b.
+// g lies above the line through (a, x1) on [x1, b] and above the line through (x2, b) on
+// [a, x2] (a convex function is above its chords' extensions), so min g is at least the
+// minimum of those lines where they apply.
+double convex_lower_bound(double a, double x1, double x2, double b, double ga, double g1, double g2, double gb) {
+    const double s1 = (g1 - ga) / (x1 - a), s2 = (gb - g2) / (b - x2);
+    auto l1 = [&](double t) { return g1 + s1 * (t - x1); };
+    auto l2 = [&](double t) { return g2 + s2 * (t - x2); };
+    double lb = std::min(std::min(l2(a), l2(x1)), std::min(l1(x2), l1(b)));
+    lb = std::min(lb, std::max(l1(x1), l2(x1)));
+    lb = std::min(lb, std::max(l1(x2), l2(x2)));
+    if (s1 != s2) {
+        const double tx = (g2 - s2 * x2 - g1 + s1 * x1) / (s1 - s2);
+        if (tx > x1 && tx < x2) lb = std::min(lb, l1(tx));
+    }
+    return lb;
+}
+
 // g >= 0 at a and b (the box or a cutting plane outside); g taken as unimodal on [a, b]
-// (convex for e, n <= 2). Finds the inside span [r0, r1] if there is one.
-bool piece_span(const Line& L, double a, double b, double ga, double gb, double& r0, double& r1) {
+// (convex for e, n <= 2, and then `convex` lets a positive lower bound end the search).
+// Finds the inside span [r0, r1] if there is one.
+bool piece_span(const Line& L, double a, double b, double ga, double gb, double& r0, double& r1,
+                bool convex = false) {
     // golden-section search for the minimum, stopping at the first point inside
     constexpr double ig = 0.6180339887498949;
     double x1 = b - ig * (b - a), x2 = a + ig * (b - a);
@@ -93,6 +113,7 @@ bool piece_span(const Line& L, double a, double b, double ga, double gb, double&
             gin = std::min(g1, g2);
         }
         if (b - a <= 1e-15 * std::max(1.0, std::max(std::abs(a), std::abs(b)))) break;
+        if (convex && !found && convex_lower_bound(a, x1, x2, b, ga, g1, g2, gb) > 0.0) return false;
     }
     if (!found) return false;
     r0 = root(L, a, tin, ga, gin);
@@ -119,7 +140,7 @@ void SuperellipsoidShape::hits(const Leaf* leaf, const Vec3& o, const Vec3& d, d
     const Boundary bd{leaf, 0, false};
     if (convex) {
         double r0, r1;
-        if (piece_span(L, ta, tb, std::max(0.0, L.g(ta)), std::max(0.0, L.g(tb)), r0, r1))
+        if (piece_span(L, ta, tb, std::max(0.0, L.g(ta)), std::max(0.0, L.g(tb)), r0, r1, true))
             out.spans.push_back(Span{r0, r1, bd, bd});
         return;
     }
