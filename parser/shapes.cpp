@@ -200,6 +200,28 @@ Geometry parse_superellipsoid(Parser& p, const Token&) {
     return Superellipsoid{v.x, v.y};
 }
 
+// sor { n, <r, y>, ... [open] }: POV-Ray's checks (parse.cpp, Parse_Sor; sor.cpp,
+// Compute_Sor): at least four points, no negative radius, the heights of the points after
+// the second and before the last increasing, and no two points two apart at one height.
+Geometry parse_sor(Parser& p, const Token& kw) {
+    Sor s;
+    const int n = p.parse_int("the number of sor points", 0, 100000000);
+    if (n < 4) p.error(kw, "a sor (surface of revolution) needs at least four points");
+    for (int i = 0; i < n; ++i) {
+        p.optional_comma();
+        const Token at = p.peek();
+        const Vec2 v = p.parse_vector2();
+        if (v.x < 0.0 || (i > 1 && i < n - 1 && v.y <= s.points.back().y))
+            p.error(at, "incorrect point in surface of revolution (a negative radius, or a height not above the "
+                        "previous point's)");
+        if (i >= 2 && std::abs(v.y - s.points[std::size_t(i) - 2].y) < 1e-10)
+            p.error(at, "incorrect point in surface of revolution (the same height as the point two before)");
+        s.points.push_back(v);
+    }
+    if (p.accept(Kw::k_open)) s.open = true;
+    return s;
+}
+
 }  // namespace
 
 ShapeParser shape_parser(Kw k) {
@@ -220,13 +242,14 @@ ShapeParser shape_parser(Kw k) {
         case Kw::k_quartic: return parse_quartic;
         case Kw::k_polynomial: return parse_polynomial;
         case Kw::k_superellipsoid: return parse_superellipsoid;
+        case Kw::k_sor: return parse_sor;
         default: return nullptr;
     }
 }
 
 bool unsupported_shape_keyword(Kw k) {
     switch (k) {
-        case Kw::k_blob: case Kw::k_lathe: case Kw::k_sor: case Kw::k_prism: case Kw::k_text:
+        case Kw::k_blob: case Kw::k_lathe: case Kw::k_prism: case Kw::k_text:
         case Kw::k_height_field: case Kw::k_julia_fractal: case Kw::k_isosurface:
         case Kw::k_parametric: case Kw::k_bicubic_patch: case Kw::k_sphere_sweep: case Kw::k_light_group:
             return true;

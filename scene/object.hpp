@@ -58,6 +58,9 @@ struct Poly { int order = 2; std::vector<PolyTerm> terms; bool sturm = false; };
 // superellipsoid { <e, n> }: (|x|^(2/e) + |y|^(2/e))^(e/n) + |z|^(2/n) < 1.
 struct Superellipsoid { double e = 1.0, n = 1.0; };
 
+// sor { n, <radius, height>... }: n >= 4, the inner points' heights increasing.
+struct Sor { std::vector<Vec2> points; bool open = false; bool sturm = false; };
+
 // One or more closed planar outlines (POV-Ray polygon semantics: even-odd over all points).
 struct Polygon { std::vector<Vec3> points; };
 
@@ -69,7 +72,7 @@ struct Csg {
 
 using Geometry = std::variant<Sphere, Box, Cylinder, Cone, Plane, Torus, Disc, Triangle,
                               SmoothTriangle, Mesh, Polygon, Csg, Quadric, Poly,
-                              Superellipsoid>;
+                              Superellipsoid, Sor>;
 
 struct ObjectFlags {
     bool no_shadow = false;

@@ -186,6 +186,8 @@ LeafSpec to_render(const Poly& p, const SourceLoc& where) {
 
 LeafSpec to_render(const Superellipsoid& s, const SourceLoc&) { return {make_superellipsoid(s.e, s.n), {}}; }
 
+LeafSpec to_render(const Sor& s, const SourceLoc&) { return {make_sor(s.points, s.open), {}}; }
+
 class Builder {
 public:
     Builder(const Scene& scene, BuiltScene& out) : scene_(scene), out_(out) {

@@ -82,6 +82,18 @@ struct SuperellipsoidShape {
     POV_RENDER_SHAPE_MEMBERS
 };
 SuperellipsoidShape make_superellipsoid(double e, double n);
+// sor (sor.cpp): r^2 = A y^3 + B y^2 + C y + D on [y0[i], y0[i+1]] per segment; parts:
+// segment index, then base cap, top cap.
+struct SorShape {
+    struct Seg { double A, B, C, D; };
+    std::vector<Seg> segs;
+    std::vector<double> y0;  // segment boundaries, increasing (segs.size() + 1)
+    double ymin = 0.0, ymax = 1.0, rmax = 1.0, base_r2 = 0.0, cap_r2 = 0.0;
+    bool open = false;
+    POV_RENDER_SHAPE_MEMBERS
+    double radius2(double y) const;
+};
+SorShape make_sor(const std::vector<Vec2>& points, bool open);
 class MeshAccel;  // mesh.hpp
 struct MeshShape {
     std::shared_ptr<const MeshAccel> mesh;
@@ -91,7 +103,7 @@ struct MeshShape {
 
 using Shape = std::variant<SphereShape, BoxShape, PlaneShape, ConeShape, TorusShape, DiscShape,
                            TriangleShape, PolygonShape, MeshShape, QuadricShape, PolyShape,
-                           SuperellipsoidShape>;
+                           SuperellipsoidShape, SorShape>;
 
 template <class S>
 concept RenderShape = requires(const S& s, const Leaf* leaf, const Vec3& v, double t, Hits& out, Vec2& uv, int part) {

@@ -135,3 +135,22 @@ TEST_CASE("superellipsoid <3,3>: a pinched star, two spans along a line past its
     CHECK_FALSE(shape_inside(star, Vec3(0.4, 0.4, 0)));
     CHECK(shape_inside(star, Vec3(0.8, 0.0, 0)));
 }
+
+TEST_CASE("sor: a cylinder r = 1 between y = 0 and 1 (r^2 constant), with caps", "[geometry][sor]") {
+    const Shape s = make_sor({{1, -1}, {1, 0}, {1, 1}, {1, 2}}, false);
+    const Hits h = hits_of(s, Vec3(-3, 0.5, 0), Vec3(1, 0, 0));
+    REQUIRE(h.spans.size() == 1);
+    CHECK(h.spans[0].t0 == Approx(2.0));
+    CHECK(h.spans[0].t1 == Approx(4.0));
+    const Hits v = hits_of(s, Vec3(0.3, -2, 0), Vec3(0, 1, 0));  // through both caps
+    REQUIRE(v.spans.size() == 1);
+    CHECK(v.spans[0].t0 == Approx(2.0));
+    CHECK(v.spans[0].t1 == Approx(3.0));
+    CHECK(shape_inside(s, Vec3(0.5, 0.5, 0)));
+    CHECK_FALSE(shape_inside(s, Vec3(0.5, 1.5, 0)));
+    const Shape open = make_sor({{1, -1}, {1, 0}, {1, 1}, {1, 2}}, true);
+    const Hits o = hits_of(open, Vec3(0.3, -2, 0), Vec3(0, 1, 0));
+    CHECK(o.spans.empty());
+    CHECK(o.sheets.empty());  // the open tube is not crossed along its axis
+    CHECK(hits_of(open, Vec3(-3, 0.5, 0), Vec3(1, 0, 0)).sheets.size() == 2);
+}

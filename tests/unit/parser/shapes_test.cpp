@@ -84,3 +84,14 @@ TEST_CASE("superellipsoid { <e, n> }", "[objects][superellipsoid]") {
     CHECK(s.n == 1.5);
     CHECK(parse_error("superellipsoid { <0, 1> }").find("must be positive") != std::string::npos);
 }
+
+TEST_CASE("sor { n, <r, y>... [open] } and POV-Ray's checks", "[objects][sor]") {
+    auto p = parse("sor { 4, <0, 0>, <1, 0.5>, <0.5, 1>, <0, 2> open }");
+    REQUIRE(p.scene.objects.size() == 1);
+    const auto& s = std::get<pov::Sor>(p.scene.objects[0].geometry);
+    CHECK(s.points.size() == 4);
+    CHECK(s.open);
+    CHECK(parse_error("sor { 3, <0, 0>, <1, 1>, <0, 2> }").find("at least four points") != std::string::npos);
+    CHECK(parse_error("sor { 5, <0, 0>, <1, 1>, <1, 2>, <1, 1.5>, <0, 3> }").find("incorrect point") != std::string::npos);
+    CHECK(parse_error("sor { 4, <0, 0>, <-1, 1>, <1, 2>, <0, 3> }").find("incorrect point") != std::string::npos);
+}
