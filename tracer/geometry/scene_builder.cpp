@@ -1,9 +1,11 @@
 #include "tracer/geometry/scene_builder.hpp"
 
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 
 #include "tracer/geometry/mesh.hpp"
+#include "tracer/geometry/polynomial.hpp"
 
 namespace pov::trace {
 
@@ -121,6 +123,99 @@ PolygonShape flat_box_face(const Vec3& lo, const Vec3& hi, const SourceLoc& wher
     return make_polygon(rect, where);
 }
 
+template <class... F>
+struct Overload : F... {
+    using F::operator()...;
+};
+template <class... F>
+Overload(F...) -> Overload<F...>;
+
+// What a shape as written becomes for the tracer: a render shape in its own frame (the map
+// from the shape's canonical space to its object space, folded into the leaf transform), or
+// nothing when it is degenerate without volume or surface. One overload per alternative of
+// Geometry (a missing one does not compile); meshes and CSG are built by the Builder.
+struct LeafSpec {
+    std::optional<Shape> shape;
+    Transform frame;
+};
+
+LeafSpec to_render(const Sphere& s, const SourceLoc&) { return {SphereShape{s.center, s.radius}, {}}; }
+
+LeafSpec to_render(const Box& b, const SourceLoc& where) {
+    const Vec3 lo = glm::min(b.corner1, b.corner2), hi = glm::max(b.corner1, b.corner2);
+    const int flat = int(lo.x == hi.x) + int(lo.y == hi.y) + int(lo.z == hi.z);
+    if (flat == 0) return {BoxShape{lo, hi}, {}};
+    // No ray meets a box flat in two or three axes (a segment or a point).
+    if (flat > 1) return {};
+    return {flat_box_face(lo, hi, where), {}};
+}
+
+LeafSpec to_render(const Plane& p, const SourceLoc& where) {
+    if (glm::dot(p.normal, p.normal) == 0.0) throw SceneError(where, "degenerate plane normal");
+    // POV-Ray normalises the normal and keeps the distance: plane{<0,2,0>, 1} is y = 1
+    // (checked against POV-Ray 3.7).
+    return {PlaneShape{glm::normalize(p.normal), p.distance}, {}};
+}
+
+LeafSpec to_render(const Cylinder& c, const SourceLoc& where) {
+    if (c.base == c.cap) throw SceneError(where, "degenerate cylinder: base point = cap point");
+    if (c.radius == 0.0) return {};
+    return {ConeShape{1.0, 1.0, c.open}, canonical_frame(c.base, c.cap, std::abs(c.radius))};
+}
+
+LeafSpec to_render(const Cone& c, const SourceLoc& where) {
+    if (c.base == c.cap) throw SceneError(where, "degenerate cone: base point = cap point");
+    const double m = std::max(std::abs(c.base_radius), std::abs(c.cap_radius));
+    if (m == 0.0) return {};
+    return {ConeShape{std::abs(c.base_radius) / m, std::abs(c.cap_radius) / m, c.open},
+            canonical_frame(c.base, c.cap, m)};
+}
+
+LeafSpec to_render(const Torus& t, const SourceLoc&) {
+    if (!(t.major > 0.0) || !(t.minor > 0.0)) return {};
+    return {TorusShape{t.major, t.minor}, {}};
+}
+
+LeafSpec to_render(const Disc& d, const SourceLoc& where) {
+    const double len = glm::length(d.normal);
+    if (!(len > 0.0)) throw SceneError(where, "degenerate disc normal");
+    return {DiscShape{d.center, d.normal / len, d.radius * d.radius, d.hole_radius * d.hole_radius}, {}};
+}
+
+LeafSpec to_render(const Triangle& t, const SourceLoc&) {
+    TriangleShape s;
+    for (int i = 0; i < 3; ++i) s.p[i] = t.p[i];
+    return {s, {}};
+}
+
+LeafSpec to_render(const SmoothTriangle& t, const SourceLoc&) {
+    TriangleShape s;
+    for (int i = 0; i < 3; ++i) {
+        s.p[i] = t.p[i];
+        s.n[i] = t.n[i];
+    }
+    s.smooth = true;
+    return {s, {}};
+}
+
+LeafSpec to_render(const Polygon& p, const SourceLoc& where) { return {make_polygon(p, where), {}}; }
+
+LeafSpec to_render(const Quadric& q, const SourceLoc&) {
+    return {make_quadric(q.squares, q.mixed, q.linear, q.constant), {}};
+}
+
+LeafSpec to_render(const Poly& p, const SourceLoc& where) {
+    if (p.order > kMaxPolyDegree) throw SceneError(where, "polynomial of an order above " + std::to_string(kMaxPolyDegree));
+    PolyShape s;
+    s.order = p.order;
+    for (const PolyTerm& t : p.terms) s.terms.push_back(PolyTerm3{t.i, t.j, t.k, t.c});
+    return {s, {}};
+}
+
+LeafSpec to_render(const Superellipsoid& s, const SourceLoc&) { return {make_superellipsoid(s.e, s.n), {}}; }
+
+LeafSpec to_render(const Sor& s, const SourceLoc&) { return {make_sor(s.points, s.open), {}}; }
+
 class Builder {
 public:
     Builder(const Scene& scene, BuiltScene& out) : scene_(scene), out_(out) {
@@ -170,81 +265,36 @@ private:
     }
 
     int build_geometry(const Object& o, const Transform& world, const Inherit& r) {
-        const Geometry& g = o.geometry;
-        if (const auto* s = std::get_if<Sphere>(&g)) return leaf_node(SphereShape{s->center, s->radius}, world, r);
-        if (const auto* b = std::get_if<Box>(&g)) {
-            const Vec3 lo = glm::min(b->corner1, b->corner2), hi = glm::max(b->corner1, b->corner2);
-            const int flat = int(lo.x == hi.x) + int(lo.y == hi.y) + int(lo.z == hi.z);
-            if (flat == 0) return leaf_node(BoxShape{lo, hi}, world, r);
-            // No ray meets a box flat in two or three axes (a segment or a point).
-            if (flat > 1) return empty_node();
-            return leaf_node(flat_box_face(lo, hi, o.where), world, r);
-        }
-        if (const auto* p = std::get_if<Plane>(&g)) {
-            if (glm::dot(p->normal, p->normal) == 0.0) throw SceneError(o.where, "degenerate plane normal");
-            // POV-Ray normalises the normal and keeps the distance: plane{<0,2,0>, 1} is y = 1
-            // (checked against POV-Ray 3.7).
-            return leaf_node(PlaneShape{glm::normalize(p->normal), p->distance}, world, r);
-        }
-        if (const auto* c = std::get_if<Cylinder>(&g)) {
-            if (c->base == c->cap) throw SceneError(o.where, "degenerate cylinder: base point = cap point");
-            if (c->radius == 0.0) return empty_node();
-            return leaf_node(ConeShape{1.0, 1.0, c->open}, canonical_frame(c->base, c->cap, std::abs(c->radius)).then(world), r);
-        }
-        if (const auto* c = std::get_if<Cone>(&g)) {
-            if (c->base == c->cap) throw SceneError(o.where, "degenerate cone: base point = cap point");
-            const double m = std::max(std::abs(c->base_radius), std::abs(c->cap_radius));
-            if (m == 0.0) return empty_node();
-            return leaf_node(ConeShape{std::abs(c->base_radius) / m, std::abs(c->cap_radius) / m, c->open},
-                             canonical_frame(c->base, c->cap, m).then(world), r);
-        }
-        if (const auto* t = std::get_if<Torus>(&g)) {
-            if (!(t->major > 0.0) || !(t->minor > 0.0)) return empty_node();
-            return leaf_node(TorusShape{t->major, t->minor}, world, r);
-        }
-        if (const auto* d = std::get_if<Disc>(&g)) {
-            const double len = glm::length(d->normal);
-            if (!(len > 0.0)) throw SceneError(o.where, "degenerate disc normal");
-            return leaf_node(DiscShape{d->center, d->normal / len, d->radius * d->radius, d->hole_radius * d->hole_radius},
-                             world, r);
-        }
-        if (const auto* t = std::get_if<Triangle>(&g)) {
-            TriangleShape s;
-            for (int i = 0; i < 3; ++i) s.p[i] = t->p[i];
-            return leaf_node(s, world, r);
-        }
-        if (const auto* t = std::get_if<SmoothTriangle>(&g)) {
-            TriangleShape s;
-            for (int i = 0; i < 3; ++i) {
-                s.p[i] = t->p[i];
-                s.n[i] = t->n[i];
+        return std::visit(Overload{
+                              [&](const Mesh& m) { return mesh_leaf(m, o, world, r); },
+                              [&](const Csg&) -> int { throw std::logic_error("CSG is built by build_node"); },
+                              [&](const auto& g) {
+                                  LeafSpec spec = to_render(g, o.where);
+                                  if (!spec.shape) return empty_node();
+                                  return leaf_node(std::move(*spec.shape), spec.frame.then(world), r);
+                              },
+                          },
+                          o.geometry);
+    }
+
+    int mesh_leaf(const Mesh& m, const Object& o, const Transform& world, const Inherit& r) {
+        if (!m.data || m.data->faces.empty()) return empty_node();
+        auto& cached = out_.meshes[m.data.get()];
+        if (!cached) {
+            try {
+                cached = std::make_shared<MeshAccel>(m.data);
+            } catch (const std::out_of_range&) {
+                throw SceneError(o.where, "mesh index out of range");
             }
-            s.smooth = true;
-            return leaf_node(s, world, r);
         }
-        if (const auto* m = std::get_if<Mesh>(&g)) {
-            if (!m->data || m->data->faces.empty()) return empty_node();
-            auto& cached = out_.meshes[m->data.get()];
-            if (!cached) {
-                try {
-                    cached = std::make_shared<MeshAccel>(m->data);
-                } catch (const std::out_of_range&) {
-                    throw SceneError(o.where, "mesh index out of range");
-                }
-            }
-            const int idx = leaf_node(MeshShape{cached}, world, r);
-            Leaf& l = out_.tree.leaves.back();
-            for (const auto& tex : m->data->textures) {
-                Inherit rr = r;
-                if (tex) rr.texture = tex;
-                l.face_info.push_back(make_info(rr));
-            }
-            return idx;
+        const int idx = leaf_node(MeshShape{cached}, world, r);
+        Leaf& l = out_.tree.leaves.back();
+        for (const auto& tex : m.data->textures) {
+            Inherit rr = r;
+            if (tex) rr.texture = tex;
+            l.face_info.push_back(make_info(rr));
         }
-        if (const auto* p = std::get_if<Polygon>(&g)) return leaf_node(make_polygon(*p, o.where), world, r);
-        if (const auto* q = std::get_if<Quadric>(&g))
-            return leaf_node(make_quadric(q->squares, q->mixed, q->linear, q->constant), world, r);
-        throw SceneError(o.where, "object type not supported by the tracer");
+        return idx;
     }
 
     int build_node(const Object& o, const Transform& parent_world, const Inherit& parent) {
