@@ -403,6 +403,10 @@ std::string Parser::find_include(const std::string& name, const SourceFile* from
     return {};
 }
 
+std::string Parser::find_file(const std::string& name) const {
+    return find_include(name, sources_.empty() ? nullptr : sources_.back().file, false);
+}
+
 void Parser::directive_include(const Token& t) {
     const std::string name = parse_string();
     const SourceFile* from = sources_.empty() ? nullptr : sources_.back().file;

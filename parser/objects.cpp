@@ -3,6 +3,7 @@
 #include <unordered_map>
 
 #include "parser/parser.hpp"
+#include "parser/text.hpp"
 
 namespace pov::parse {
 
@@ -113,7 +114,7 @@ std::shared_ptr<const ObjectVal> Parser::parse_object(const Token& kw) {
         case Kw::k_sphere: case Kw::k_box: case Kw::k_cylinder: case Kw::k_cone: case Kw::k_plane:
         case Kw::k_torus: case Kw::k_disc: case Kw::k_triangle: case Kw::k_smooth_triangle: case Kw::k_polygon:
         case Kw::k_mesh: case Kw::k_mesh2: case Kw::k_union: case Kw::k_merge: case Kw::k_intersection:
-        case Kw::k_difference: case Kw::k_object: case Kw::k_quadric:
+        case Kw::k_difference: case Kw::k_object: case Kw::k_quadric: case Kw::k_text:
             break;
         default: {
             // parsed over and kept as a placeholder: an error only if it reaches the scene
@@ -239,6 +240,11 @@ std::shared_ptr<const ObjectVal> Parser::parse_object(const Token& kw) {
                 poly.points.emplace_back(v.c[0], v.c[1], v.n == 2 ? 0.0 : v.c[2]);
             }
             ov.obj.geometry = poly;
+            break;
+        }
+        case Kw::k_text: {
+            ov.obj.geometry = parse_text(*this, kw);
+            for (Object& c : std::get<Csg>(ov.obj.geometry).children) c.where = ov.obj.where;
             break;
         }
         case Kw::k_mesh: parse_mesh(ov, kw); break;

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "parser/load_scene.hpp"
+#include "scene/font.hpp"
 #include "parser/token.hpp"
 #include "parser/value.hpp"
 
@@ -63,6 +64,12 @@ public:
     double optional_float(double fallback);  // a float if one follows, else fallback
     bool optional_bool();                    // `hollow [on|off|expr]` style flags
     Val parse_rvalue();                      // the right side of #declare / a macro argument
+    // A file named in the scene (font, image), searched like #include: the current file's
+    // folder, the scene's folder, +L folders, POV-Ray's include folder. Empty if not found.
+    std::string find_file(const std::string& name) const;
+    // The TrueType font at `path`, read once per parse (errors at `where`).
+    std::shared_ptr<const font::Font> load_font(const std::string& path, const Token& where);
+    bool utf8_strings() const { return utf8_; }
 
 private:
     friend struct DepthGuard;
@@ -194,6 +201,8 @@ private:
 
     const ParseOptions& options_;
     std::map<std::string, std::shared_ptr<SourceFile>> files_;  // every file read, kept alive
+    std::map<std::string, std::shared_ptr<const font::Font>> fonts_;  // text fonts by path
+    bool utf8_ = false;  // global_settings { charset utf8 }
     std::vector<Source> sources_;
     std::deque<Pending> pending_;
     std::vector<Cond> conds_;

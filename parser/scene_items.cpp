@@ -123,7 +123,7 @@ void Parser::parse_global_settings() {
                 skip_block(t);
                 break;
             case Kw::k_charset:
-                next();
+                utf8_ = next().is(Kw::k_utf8);
                 break;
             case Kw::k_hf_gray_16:
                 optional_bool();

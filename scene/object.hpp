@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "scene/diagnostic.hpp"
+#include "scene/font.hpp"
 #include "scene/math.hpp"
 #include "scene/texture.hpp"
 
@@ -54,6 +55,10 @@ struct Quadric { Vec3 squares{1.0, 1.0, 1.0}; Vec3 mixed{0.0}; Vec3 linear{0.0};
 // One or more closed planar outlines (POV-Ray polygon semantics: even-odd over all points).
 struct Polygon { std::vector<Vec3> points; };
 
+// One glyph of a `text` object (the parser makes a union of them, as POV-Ray does): the
+// outline in the xy plane extruded over z in [0, depth].
+struct Glyph { std::shared_ptr<const font::GlyphOutline> outline; double depth = 1.0; };
+
 enum class CsgOp { Union, Merge, Intersection, Difference };
 struct Csg {
     CsgOp op = CsgOp::Union;
@@ -61,7 +66,7 @@ struct Csg {
 };
 
 using Geometry = std::variant<Sphere, Box, Cylinder, Cone, Plane, Torus, Disc, Triangle,
-                              SmoothTriangle, Mesh, Polygon, Csg, Quadric>;
+                              SmoothTriangle, Mesh, Polygon, Csg, Quadric, Glyph>;
 
 struct ObjectFlags {
     bool no_shadow = false;

@@ -169,6 +169,10 @@ private:
             return leaf_node(ConeShape{std::abs(c->base_radius) / m, std::abs(c->cap_radius) / m, c->open},
                              canonical_frame(c->base, c->cap, m).then(world), r);
         }
+        if (const auto* gl = std::get_if<Glyph>(&g)) {
+            if (!gl->outline || gl->outline->segments.empty() || gl->depth == 0.0) return empty_node();
+            return leaf_node(GlyphShape{make_glyph(gl->outline, gl->depth)}, world, r);
+        }
         if (const auto* t = std::get_if<Torus>(&g)) {
             if (!(t->major > 0.0) || !(t->minor > 0.0)) return empty_node();
             return leaf_node(TorusShape{t->major, t->minor}, world, r);

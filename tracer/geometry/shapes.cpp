@@ -72,6 +72,7 @@ void shape_hits(const Shape& s, const Leaf* leaf, const Vec3& o, const Vec3& d, 
                    [&](const PolygonShape& x) { polygon_hits(x, leaf, o, d, wlo, whi, out); },
                    [&](const MeshShape& x) { x.mesh->hits(leaf, o, d, wlo, whi, out); },
                    [&](const QuadricShape& x) { quadric_hits(x, leaf, o, d, out); },
+                   [&](const GlyphShape& x) { x.hits(leaf, o, d, wlo, whi, out); },
                },
                s);
 }
@@ -101,6 +102,7 @@ bool shape_inside(const Shape& s, const Vec3& p) {
                           [&](const PolygonShape&) { return false; },
                           [&](const MeshShape& x) { return x.mesh->inside(p); },
                           [&](const QuadricShape& x) { return glm::dot(p, x.A * p) + glm::dot(x.b, p) + x.c < 0.0; },
+                          [&](const GlyphShape& x) { return x.inside(p); },
                       },
                       s);
 }
@@ -134,6 +136,7 @@ Vec3 shape_normal(const Shape& s, const Vec3& p, int part, Vec2& uv) {
                           [&](const PolygonShape& x) { return x.n; },
                           [&](const MeshShape& x) { return x.mesh->normal(part, p, uv); },
                           [&](const QuadricShape& x) { return 2.0 * (x.A * p) + x.b; },
+                          [&](const GlyphShape& x) { return x.normal(p, part, uv); },
                       },
                       s);
 }
@@ -180,6 +183,7 @@ AABB shape_bounds(const Shape& s) {
                           },
                           [&](const MeshShape& x) { return x.mesh->bounds(); },
                           [&](const QuadricShape& x) { return x.box; },
+                          [&](const GlyphShape& x) { return x.bounds(); },
                       },
                       s);
 }
@@ -196,6 +200,7 @@ bool shape_solid(const Shape& s) {
                           [](const PolygonShape&) { return false; },
                           [](const MeshShape& x) { return x.mesh->solid(); },
                           [](const QuadricShape&) { return true; },
+                          [](const GlyphShape&) { return true; },
                       },
                       s);
 }

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "tracer/geometry/spans.hpp"
+#include "tracer/geometry/text.hpp"
 
 namespace pov::trace {
 
@@ -48,7 +49,7 @@ class MeshAccel;  // mesh.hpp
 struct MeshShape { std::shared_ptr<const MeshAccel> mesh; };
 
 using Shape = std::variant<SphereShape, BoxShape, PlaneShape, ConeShape, TorusShape, DiscShape,
-                           TriangleShape, PolygonShape, MeshShape, QuadricShape>;
+                           TriangleShape, PolygonShape, MeshShape, QuadricShape, GlyphShape>;
 
 // Appends this shape's spans/sheets for the whole line. Sheets may be restricted to
 // [wlo, whi] (they never influence anything outside their own t).
