@@ -60,6 +60,8 @@ Geometry parse_text(Parser& p, const Token& kw) {
         font_tok = p.peek();
         const std::string name = p.parse_string();
         path = p.find_file(name);
+        // as POV-Ray's Locate_File for fonts: the name as given, else with ".ttf" added
+        if (path.empty()) path = p.find_file(name + ".ttf");
         if (path.empty()) p.error(font_tok, "cannot find font file \"" + name + "\"");
     } else if (font_tok.is(Kw::k_internal)) {
         const Token at = p.peek();
