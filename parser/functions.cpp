@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 
 #include "parser/parser.hpp"
 
@@ -29,6 +30,72 @@ VecVal vec3(const Vec3& v) {
     return r;
 }
 Vec3 as3(const VecVal& v) { return Vec3(v.c[0], v.c[1], v.n == 2 ? 0.0 : v.c[2]); }
+
+// The box of an object-space box under `t` (all eight corners), merged into lo/hi.
+void extend_box(const Vec3& a, const Vec3& b, const Transform& t, Vec3& lo, Vec3& hi) {
+    for (int i = 0; i < 8; ++i) {
+        const Vec3 p = t.point(Vec3(i & 1 ? b.x : a.x, i & 2 ? b.y : a.y, i & 4 ? b.z : a.z));
+        lo = glm::min(lo, p);
+        hi = glm::max(hi, p);
+    }
+}
+
+// min_extent / max_extent: POV-Ray's bounding box of the object (its shapes' boxes carried
+// through their transforms; text: each glyph's font box, z from -1e-6 to depth + 1e-6 as
+// POV-Ray's TrueType::Compute_BBox). False (with the shape named) where not known yet.
+bool object_extent(const Object& o, const Transform& parent, Vec3& lo, Vec3& hi, std::string& what) {
+    const Transform t = o.transform.then(parent);
+    lo = Vec3(std::numeric_limits<double>::infinity());
+    hi = -lo;
+    if (const auto* s = std::get_if<Sphere>(&o.geometry)) {
+        extend_box(s->center - Vec3(s->radius), s->center + Vec3(s->radius), t, lo, hi);
+        return true;
+    }
+    if (const auto* b = std::get_if<Box>(&o.geometry)) {
+        extend_box(glm::min(b->corner1, b->corner2), glm::max(b->corner1, b->corner2), t, lo, hi);
+        return true;
+    }
+    if (const auto* c = std::get_if<Cylinder>(&o.geometry)) {
+        const Vec3 r(std::abs(c->radius));
+        extend_box(glm::min(c->base, c->cap) - r, glm::max(c->base, c->cap) + r, t, lo, hi);
+        return true;
+    }
+    if (const auto* c = std::get_if<Cone>(&o.geometry)) {
+        const Vec3 r(std::max(std::abs(c->base_radius), std::abs(c->cap_radius)));
+        extend_box(glm::min(c->base, c->cap) - r, glm::max(c->base, c->cap) + r, t, lo, hi);
+        return true;
+    }
+    if (const auto* tor = std::get_if<Torus>(&o.geometry)) {
+        const double e = tor->major + tor->minor;
+        extend_box(Vec3(-e, -tor->minor, -e), Vec3(e, tor->minor, e), t, lo, hi);
+        return true;
+    }
+    if (const auto* g = std::get_if<Glyph>(&o.geometry)) {
+        const double u = g->outline->units_per_em;
+        extend_box(Vec3(g->outline->xmin / u, g->outline->ymin / u, -1e-6),
+                   Vec3(g->outline->xmax / u, g->outline->ymax / u, g->depth + 1e-6), t, lo, hi);
+        return true;
+    }
+    if (const auto* c = std::get_if<Csg>(&o.geometry)) {
+        bool first = true;
+        for (const Object& ch : c->children) {
+            Vec3 a, b;
+            if (!object_extent(ch, t, a, b, what)) return false;
+            if (c->op == CsgOp::Intersection && !first) {
+                lo = glm::max(lo, a);
+                hi = glm::min(hi, b);
+            } else {
+                lo = glm::min(lo, a);
+                hi = glm::max(hi, b);
+            }
+            first = false;
+            if (c->op == CsgOp::Difference) break;  // the first operand bounds a difference
+        }
+        return !first;
+    }
+    what = "this shape";
+    return false;
+}
 }  // namespace
 
 double Parser::checked(double r, const Token& where, const char* fname) const {
@@ -47,7 +114,21 @@ Val Parser::parse_builtin(const Token& kw) {
         return def ? 1.0 : 0.0;
     }
     switch (kw.kw) {
-        case Kw::k_inside: case Kw::k_trace: case Kw::k_min_extent: case Kw::k_max_extent:
+        case Kw::k_min_extent: case Kw::k_max_extent: {
+            expect('(', ("after " + kw.text).c_str());
+            const Token id = next();
+            if (id.kind != TokKind::Ident || !id.sym || !std::holds_alternative<std::shared_ptr<const ObjectVal>>(id.sym->data))
+                error(id, "expected an object identifier in " + kw.text + "()");
+            expect(')', ("closing " + kw.text + "(").c_str());
+            const auto& ov = *std::get<std::shared_ptr<const ObjectVal>>(id.sym->data);
+            if (!ov.unsupported.empty()) error(id, kw.text + " of " + ov.unsupported + " is not supported yet");
+            Vec3 lo, hi;
+            std::string what;
+            if (!object_extent(ov.obj, Transform{}, lo, hi, what))
+                error(id, kw.text + " of " + what + " is not supported yet");
+            return vec3(kw.kw == Kw::k_min_extent ? lo : hi);
+        }
+        case Kw::k_inside: case Kw::k_trace:
         case Kw::k_vturbulence: case Kw::k_internal: case Kw::k_bitwise_and: case Kw::k_bitwise_or:
         case Kw::k_bitwise_xor: case Kw::k_spline:
             error(kw, kw.text + " is not supported yet");

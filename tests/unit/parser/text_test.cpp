@@ -43,3 +43,29 @@ TEST_CASE("text: internal fonts and names without .ttf are found through the inc
     CHECK(parse_error("text { ttf \"no_such_font\" \"Hi\" 1, 0 }").find("cannot find font file \"no_such_font\"") !=
           std::string::npos);
 }
+
+TEST_CASE("min_extent / max_extent: shape boxes through transforms, text from its glyph boxes", "[parser][text]") {
+    const auto p = test_parser::parse(
+        "#declare S = sphere { <1, 2, 3>, 0.5 scale 2 }\n"
+        "#declare U = union { object { S } box { <-1, -1, -1>, <0, 0, 0> } }\n"
+        "#declare A = min_extent(S); #declare B = max_extent(U);\n"
+        "sphere { A, 0.1 } sphere { B, 0.1 }");
+    REQUIRE(p.scene.objects.size() == 2);
+    const Vec3 a = std::get<Sphere>(p.scene.objects[0].geometry).center;
+    const Vec3 b = std::get<Sphere>(p.scene.objects[1].geometry).center;
+    CHECK(a == Vec3(1.0, 3.0, 5.0));
+    CHECK(b == Vec3(3.0, 5.0, 7.0));
+    CHECK(test_parser::parse_error("#declare L = lathe { linear_spline 2, <0,0>, <1,1> } #declare A = max_extent(L);")
+              .find("max_extent of") != std::string::npos);
+    if (!fonts_installed()) return test_support::skip_test("POV-Ray's fonts not installed");
+    // "A" of timrom: box x 6..max(736, control points), y 0..696 font units / 1000, z to depth
+    const auto t = test_parser::parse(
+        "#declare T = text { ttf \"timrom.ttf\" \"A\" 0.25, 0 }\n"
+        "sphere { min_extent(T), 0.1 } sphere { max_extent(T), 0.1 }");
+    const Vec3 lo = std::get<Sphere>(t.scene.objects[0].geometry).center;
+    const Vec3 hi = std::get<Sphere>(t.scene.objects[1].geometry).center;
+    CHECK(lo.x == Approx(0.0).margin(1e-4));  // the first glyph is moved to start at x = 0
+    CHECK(lo.y == Approx(0.0).margin(1e-4));
+    CHECK(hi.y == Approx(0.696).margin(1e-4));
+    CHECK(hi.z == Approx(0.25).margin(1e-4));
+}
