@@ -192,3 +192,32 @@ TEST_CASE("curved walls: crossings lie on the curve, no speckle gaps", "[geometr
     }
     CHECK(two > rays / 2);
 }
+
+TEST_CASE("glyph prism: every line from an inside point has a span around it", "[geometry][text]") {
+    auto o = std::make_shared<font::GlyphOutline>();
+    o->segments.push_back({Vec2(-1, 0), Vec2(0, 1), Vec2(1, 0), true});
+    o->segments.push_back({Vec2(1, 0), Vec2(0, -1), Vec2(-1, 0), true});
+    const GlyphGeometry g = make_glyph(o, 2.0);
+    std::uint32_t seed = 7;
+    auto rnd = [&] {
+        seed = seed * 1664525u + 1013904223u;
+        return (seed >> 8) / double(1u << 24);
+    };
+    int bad = 0, n = 0;
+    for (int i = 0; i < 20000; ++i) {
+        const Vec3 p(2 * rnd() - 1, rnd() - 0.5, 2 * rnd());
+        if (!glyph_inside(g, p)) continue;
+        const Vec3 d(2 * rnd() - 1, 2 * rnd() - 1, 2 * rnd() - 1);
+        std::vector<GlyphSpan> s;
+        glyph_spans(g, p, d, s);
+        ++n;
+        bool ok = false;
+        for (const auto& sp : s) ok = ok || (sp.a.t < 0.0 && sp.b.t > 0.0);
+        if (!ok) {
+            if (bad < 3) WARN("p " << p.x << " " << p.y << " " << p.z << " d " << d.x << " " << d.y << " " << d.z << " spans " << s.size());
+            ++bad;
+        }
+    }
+    CHECK(n > 5000);
+    CHECK(bad == 0);
+}

@@ -197,6 +197,19 @@ inline std::vector<SolidCase> closed_solids() {
                      const LD q = std::sqrt(p.x * p.x + p.z * p.z) - 0.8L;
                      return m < 0.3L && q * q + p.y * p.y < sq(0.3L - m);
                  }, 1.0, false});
+    // a text glyph: the lens between the quadratic curves y = +-(1 - x^2) / 2, extruded over
+    // z in [0, 2] (the placement replaces the object's transform; curve slopes are at most 1, so a vertical gap g is a distance >= g / sqrt 2)
+    v.push_back({"glyph_lens",
+                 [] {
+                     auto g = std::make_shared<pov::font::GlyphOutline>();
+                     g->segments.push_back({pov::Vec2(-1, 0), pov::Vec2(0, 1), pov::Vec2(1, 0), true});
+                     g->segments.push_back({pov::Vec2(1, 0), pov::Vec2(0, -1), pov::Vec2(-1, 0), true});
+                     g->contours = 1;
+                     return obj(pov::Glyph{g, 2.0});
+                 },
+                 [](const V3L& p, LD m) {
+                     return p.z > m && p.z < 2 - m && (1 - p.x * p.x) / 2 - std::abs(p.y) > m * std::sqrt(2.0L);
+                 }});
     v.push_back({"cylinder", [] { return cylinder(Vec3(0, -1, 0), Vec3(0, 1, 0), 1.0); },
                  [=](const V3L& p, LD m) { return std::abs(p.y) < 1 - m && m < 1 && p.x * p.x + p.z * p.z < sq(1 - m); }});
     // cone: radius 1 at y = -1 to 0.2 at y = 1 (slope 0.4: distance to the side ~ radial gap / 1.08)
