@@ -114,6 +114,9 @@ std::shared_ptr<const ObjectVal> Parser::parse_object(const Token& kw) {
     BarrierScope blocks(*this, false);
     if (shape) {
         ov.obj.geometry = shape(*this, kw);
+        // a shape made of parts (text: a union of glyphs) reports them at its keyword
+        if (auto* parts = std::get_if<Csg>(&ov.obj.geometry))
+            for (Object& c : parts->children) c.where = ov.obj.where;
         parse_object_modifiers(ov, kw.kw);
         return std::make_shared<ObjectVal>(std::move(ov));
     }

@@ -1,5 +1,6 @@
 // Parsers of the primitive shapes (see shapes.hpp).
 #include "parser/shapes.hpp"
+#include "parser/text.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -232,6 +233,7 @@ ShapeParser shape_parser(Kw k) {
         case Kw::k_cone: return parse_cone;
         case Kw::k_plane: return parse_plane;
         case Kw::k_quadric: return parse_quadric;
+        case Kw::k_text: return parse_text;
         case Kw::k_torus: return parse_torus;
         case Kw::k_disc: return parse_disc;
         case Kw::k_triangle: return parse_triangle;
@@ -249,7 +251,7 @@ ShapeParser shape_parser(Kw k) {
 
 bool unsupported_shape_keyword(Kw k) {
     switch (k) {
-        case Kw::k_blob: case Kw::k_lathe: case Kw::k_prism: case Kw::k_text:
+        case Kw::k_blob: case Kw::k_lathe: case Kw::k_prism:
         case Kw::k_height_field: case Kw::k_julia_fractal: case Kw::k_isosurface:
         case Kw::k_parametric: case Kw::k_bicubic_patch: case Kw::k_sphere_sweep: case Kw::k_light_group:
             return true;

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "scene/diagnostic.hpp"
+#include "scene/font.hpp"
 #include "scene/math.hpp"
 #include "scene/texture.hpp"
 
@@ -64,6 +65,10 @@ struct Sor { std::vector<Vec2> points; bool open = false; bool sturm = false; };
 // One or more closed planar outlines (POV-Ray polygon semantics: even-odd over all points).
 struct Polygon { std::vector<Vec3> points; };
 
+// One glyph of a `text` object (the parser makes a union of them, as POV-Ray does): the
+// outline in the xy plane extruded over z in [0, depth].
+struct Glyph { std::shared_ptr<const font::GlyphOutline> outline; double depth = 1.0; };
+
 enum class CsgOp { Union, Merge, Intersection, Difference };
 struct Csg {
     CsgOp op = CsgOp::Union;
@@ -72,7 +77,7 @@ struct Csg {
 
 using Geometry = std::variant<Sphere, Box, Cylinder, Cone, Plane, Torus, Disc, Triangle,
                               SmoothTriangle, Mesh, Polygon, Csg, Quadric, Poly,
-                              Superellipsoid, Sor>;
+                              Superellipsoid, Sor, Glyph>;
 
 struct ObjectFlags {
     bool no_shadow = false;

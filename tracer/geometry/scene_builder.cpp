@@ -216,6 +216,11 @@ LeafSpec to_render(const Superellipsoid& s, const SourceLoc&) { return {make_sup
 
 LeafSpec to_render(const Sor& s, const SourceLoc&) { return {make_sor(s.points, s.open), {}}; }
 
+LeafSpec to_render(const Glyph& g, const SourceLoc&) {
+    if (!g.outline || g.outline->segments.empty() || g.depth == 0.0) return {};
+    return {GlyphShape{make_glyph(g.outline, g.depth)}, {}};
+}
+
 class Builder {
 public:
     Builder(const Scene& scene, BuiltScene& out) : scene_(scene), out_(out) {

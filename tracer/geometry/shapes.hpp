@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "tracer/geometry/spans.hpp"
+#include "tracer/geometry/text.hpp"
 
 namespace pov::trace {
 
@@ -103,7 +104,7 @@ struct MeshShape {
 
 using Shape = std::variant<SphereShape, BoxShape, PlaneShape, ConeShape, TorusShape, DiscShape,
                            TriangleShape, PolygonShape, MeshShape, QuadricShape, PolyShape,
-                           SuperellipsoidShape, SorShape>;
+                           SuperellipsoidShape, SorShape, GlyphShape>;
 
 template <class S>
 concept RenderShape = requires(const S& s, const Leaf* leaf, const Vec3& v, double t, Hits& out, Vec2& uv, int part) {
