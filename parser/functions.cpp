@@ -121,7 +121,7 @@ Val Parser::parse_builtin(const Token& kw) {
                 error(id, "expected an object identifier in " + kw.text + "()");
             expect(')', ("closing " + kw.text + "(").c_str());
             const auto& ov = *std::get<std::shared_ptr<const ObjectVal>>(id.sym->data);
-            if (!ov.unsupported.empty()) error(id, kw.text + " of " + ov.unsupported + " is not supported yet");
+            if (!ov.unsupported.empty()) error(id, kw.text + " of " + ov.unsupported.front().feature + " is not supported yet");
             Vec3 lo, hi;
             std::string what;
             if (!object_extent(ov.obj, Transform{}, lo, hi, what))
