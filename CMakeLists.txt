@@ -72,10 +72,15 @@ file(GLOB_RECURSE GEOMETRY_SOURCES CONFIGURE_DEPENDS tracer/geometry/*.cpp)
 add_library(povtrace_geometry STATIC ${GEOMETRY_SOURCES})
 target_link_libraries(povtrace_geometry PUBLIC povtrace_scene)
 
+# tracer/texture/: patterns, noise, image maps (no OpenImageIO: images are read through the module)
+file(GLOB_RECURSE TEXTURE_SOURCES CONFIGURE_DEPENDS tracer/texture/*.cpp)
+add_library(povtrace_texture STATIC ${TEXTURE_SOURCES})
+target_link_libraries(povtrace_texture PUBLIC povtrace_scene)
+
 # tracer/render/: the Whitted integrator, sampling, the tiled image loop
 file(GLOB_RECURSE RENDER_SOURCES CONFIGURE_DEPENDS tracer/render/*.cpp)
 add_library(povtrace_render STATIC ${RENDER_SOURCES})
-target_link_libraries(povtrace_render PUBLIC povtrace_geometry TBB::tbb)
+target_link_libraries(povtrace_render PUBLIC povtrace_geometry povtrace_texture TBB::tbb)
 
 # tracer/cli/: the command-line program and image output (PNG, PPM, TGA and HDR written
 # directly, PNG deflated with zlib; EXR through OpenImageIO in a module loaded only when needed).

@@ -5,7 +5,7 @@ add_library(povtrace_catch_main OBJECT catch_main.cpp)
 target_link_libraries(povtrace_catch_main PUBLIC Catch2::Catch2)
 
 # Unit tests: one executable per area, tests/unit/<area>/*.cpp, linked against that
-# area's library (parser, geometry, render, cli).
+# area's library (parser, geometry, render, texture, cli).
 function(povtrace_unit_tests area lib)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/${area}/*.cpp)
   if(NOT sources)
@@ -21,6 +21,7 @@ endfunction()
 povtrace_unit_tests(parser povtrace_parser)
 povtrace_unit_tests(geometry povtrace_geometry)
 povtrace_unit_tests(render povtrace_render)
+povtrace_unit_tests(texture povtrace_texture)
 povtrace_unit_tests(cli "povtrace_cli;PkgConfig::OIIO")
 # Numerical stress tests (issue: numerical stability): ground truth from CGAL's exact number types.
 find_package(CGAL QUIET)
