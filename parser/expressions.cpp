@@ -53,6 +53,15 @@ const char* type_name(const Val& v) {
         case 14: return "color_map";
         case 15: return std::get<std::shared_ptr<const UnsupportedVal>>(v)->what.c_str();
         case 16: return "file identifier";
+        case 17: {
+            switch (std::get<std::shared_ptr<const BlendMapVal>>(v)->kind) {
+                case BlendMapVal::Kind::Pigment: return "pigment_map";
+                case BlendMapVal::Kind::Normal: return "normal_map";
+                case BlendMapVal::Kind::Texture: return "texture_map";
+                case BlendMapVal::Kind::Slope: return "slope_map";
+            }
+            return "map";
+        }
     }
     return "value";
 }

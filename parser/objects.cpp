@@ -10,8 +10,9 @@ namespace {
 using TexCache = std::unordered_map<const Texture*, std::shared_ptr<const Texture>>;
 
 bool texture_needs_transform(const Texture& t) {
+    if (t.patterned()) return true;
     for (const auto& l : t.layers)
-        if ((l.pigment && l.pigment->kind != PatternKind::Solid) || l.normal) return true;
+        if ((l.pigment && !l.pigment->solid()) || l.normal) return true;
     return false;
 }
 
@@ -56,6 +57,7 @@ void transform_light(Light& l, const Transform& t) {
 std::shared_ptr<const Texture> layer_on_top(const std::shared_ptr<const Texture>& below,
                                             const std::shared_ptr<const Texture>& above) {
     if (!below) return above;
+    if (below->patterned() || above->patterned()) return nullptr;  // the caller reports it
     auto t = std::make_shared<Texture>(*above);
     t->layers.insert(t->layers.end(), below->layers.begin(), below->layers.end());
     return t;
@@ -87,22 +89,22 @@ bool Parser::is_object_keyword(Kw k) const {
 
 void Parser::set_object_pigment(Object& o, const Token& t) {
     auto tex = std::make_shared<Texture>(o.texture ? *o.texture : *default_texture_);
+    if (tex->patterned()) error(t, "pigment cannot be added to a patterned texture");
     tex->layers.front().pigment = parse_pigment_block(*tex->layers.front().pigment);
-    (void)t;
     o.texture = tex;
 }
 
 void Parser::set_object_finish(Object& o, const Token& t) {
     auto tex = std::make_shared<Texture>(o.texture ? *o.texture : *default_texture_);
+    if (tex->patterned()) error(t, "finish cannot be added to a patterned texture");
     tex->layers.front().finish = parse_finish_block(*tex->layers.front().finish);
-    (void)t;
     o.texture = tex;
 }
 
 void Parser::set_object_normal(Object& o, const Token& t) {
     auto tex = std::make_shared<Texture>(o.texture ? *o.texture : *default_texture_);
+    if (tex->patterned()) error(t, "normal cannot be added to a patterned texture");
     tex->layers.front().normal = parse_normal_block(tex->layers.front().normal.get());
-    (void)t;
     o.texture = tex;
 }
 
@@ -288,7 +290,12 @@ bool Parser::parse_object_modifier(const Token& t, ObjectVal& ov, Kw shape) {
         return true;
     }
     switch (t.kw) {
-        case Kw::k_texture: o.texture = layer_on_top(o.texture, parse_layered_texture()); return true;
+        case Kw::k_texture: {
+            auto layered = layer_on_top(o.texture, parse_layered_texture());
+            if (!layered) error(t, "layering a patterned texture is not supported yet");
+            o.texture = layered;
+            return true;
+        }
         case Kw::k_pigment: set_object_pigment(o, t); return true;
         case Kw::k_finish: set_object_finish(o, t); return true;
         case Kw::k_normal: set_object_normal(o, t); return true;
@@ -296,7 +303,11 @@ bool Parser::parse_object_modifier(const Token& t, ObjectVal& ov, Kw shape) {
         case Kw::k_interior_texture: o.interior_texture = parse_layered_texture(); return true;
         case Kw::k_material: {
             const auto m = parse_material_block();
-            if (m->texture) o.texture = layer_on_top(o.texture, m->texture);
+            if (m->texture) {
+                auto layered = layer_on_top(o.texture, m->texture);
+                if (!layered) error(t, "layering a patterned texture is not supported yet");
+                o.texture = layered;
+            }
             if (m->interior_texture) o.interior_texture = m->interior_texture;
             // A fresh interior per use, as `interior { Ident }` makes: media are told apart by
             // Interior, and two objects sharing one declared material are two media.

@@ -158,6 +158,20 @@ public:
     std::shared_ptr<const ColorMap> parse_color_map_block();
     std::shared_ptr<const Texture> parse_layered_texture();  // texture{..} [texture{..}]...
     Transform parse_transform_block();
+    // patterns (patterns.cpp)
+    bool parse_pattern_keyword(const Token& t, Pattern& pat);
+    bool parse_pattern_modifier(const Token& t, Pattern& pat);
+    Warp parse_warp_block(const Token& kw);
+    // `entry`: the contents of a map entry, up to (not including) its `]`; else a block body
+    // up to and including its `}`.
+    void parse_pigment_body(Pigment& p, bool entry);
+    void parse_pigment_list(Pigment& p, int count);
+    void parse_normal_body(NormalPerturbation& n, bool entry);
+    void parse_texture_body(Texture& t, bool entry);
+    template <class F> void parse_map_entries(const Token& open, const char* name, F&& item);
+    // #declare M = pigment_map/normal_map/texture_map/slope_map { ... }
+    std::shared_ptr<const BlendMapVal> parse_blend_map_value(const Token& kw);
+    void skip_to_entry_end();
     bool parse_transform_item(const Token& t, Transform& out);  // translate/rotate/scale/matrix/transform
     void skip_block(const Token& keyword);                     // `{ ... }`, directives still run
     void skip_rest_of_block(int depth = 1);
@@ -193,6 +207,7 @@ private:
     void parse_top_level();
 
     const ParseOptions& options_;
+    bool noise_generator_given_ = false;  // global_settings noise_generator written
     std::map<std::string, std::shared_ptr<SourceFile>> files_;  // every file read, kept alive
     std::vector<Source> sources_;
     std::deque<Pending> pending_;

@@ -134,7 +134,11 @@ void Parser::parse_global_settings(const Token& kw) {
                 warning_once("gs-" + t.text, t, "global_settings " + t.text + " ignored");
                 parse_color();
                 break;
-            case Kw::k_max_intersections: case Kw::k_noise_generator: case Kw::k_number_of_waves:
+            case Kw::k_noise_generator:
+                scene_.settings.noise_generator = parse_int("noise_generator", 1, 3);
+                noise_generator_given_ = true;
+                break;
+            case Kw::k_max_intersections: case Kw::k_number_of_waves:
             case Kw::k_mm_per_unit:
                 warning_once("gs-" + t.text, t, "global_settings " + t.text + " ignored");
                 parse_float();
@@ -151,25 +155,57 @@ std::string Parser::line_at(const SourceLoc& w) const {
     return {};
 }
 
-void Parser::check_texture(const Texture* t) const {
-    if (!t) return;
+namespace {
+// The first part of a texture povtrace cannot draw yet, if any: its message and location.
+bool find_unsupported_normal(const NormalPerturbation* n, std::string& msg, SourceLoc& w) {
+    if (!n) return false;
+    if (!n->unsupported.empty()) {
+        msg = "normal pattern '" + n->unsupported + "' is not supported yet";
+        w = n->where;
+        return true;
+    }
+    for (const auto& e : n->normals)
+        if (find_unsupported_normal(e.normal.get(), msg, w)) return true;
+    return false;
+}
+
+bool find_unsupported_pigment(const Pigment* p, std::string& msg, SourceLoc& w) {
+    if (!p) return false;
+    if (!p->unsupported.empty()) {
+        const std::string& u = p->unsupported;
+        msg = u.rfind("texture ", 0) == 0 ? "texture pattern '" + u.substr(8) + "' is not supported yet"
+                                          : "pigment pattern '" + u + "' is not supported yet";
+        w = p->where;
+        return true;
+    }
+    if (p->map_kind == Pigment::MapKind::Pigment)
+        for (const auto& e : p->pigments)
+            if (find_unsupported_pigment(e.pigment.get(), msg, w)) return true;
+    return false;
+}
+
+bool find_unsupported(const Texture* t, std::string& msg, SourceLoc& w) {
+    if (!t) return false;
+    for (const auto& e : t->map)
+        if (find_unsupported(e.texture.get(), msg, w)) return true;
+    if (t->patterned()) return false;
     for (const auto& l : t->layers) {
-        if (l.pigment && l.pigment->kind == PatternKind::Unsupported) {
-            const std::string& u = l.pigment->unsupported;
-            const SourceLoc& w = l.pigment->where;
-            std::string msg = u.rfind("texture ", 0) == 0 ? "texture pattern '" + u.substr(8) + "' is not supported yet"
-                                                         : "pigment pattern '" + u + "' is not supported yet";
-            throw SceneError(w, msg, line_at(w));
-        }
-        if (l.normal && !l.normal->unsupported.empty()) {
-            const SourceLoc& w = l.normal->where;
-            throw SceneError(w, "normal pattern '" + l.normal->unsupported + "' is not supported yet", line_at(w));
-        }
+        if (find_unsupported_pigment(l.pigment.get(), msg, w)) return true;
+        if (find_unsupported_normal(l.normal.get(), msg, w)) return true;
         if (l.finish && !l.finish->unsupported.empty()) {
-            const SourceLoc& w = l.finish->where;
-            throw SceneError(w, "finish '" + l.finish->unsupported + "' is not supported yet", line_at(w));
+            msg = "finish '" + l.finish->unsupported + "' is not supported yet";
+            w = l.finish->where;
+            return true;
         }
     }
+    return false;
+}
+}  // namespace
+
+void Parser::check_texture(const Texture* t) const {
+    std::string msg;
+    SourceLoc w;
+    if (find_unsupported(t, msg, w)) throw SceneError(w, msg, line_at(w));
 }
 
 void Parser::check_supported(const Object& o) const {
@@ -264,6 +300,8 @@ Scene Parser::run(std::shared_ptr<SourceFile> main_file) {
     where.line = 1;
     where.column = 1;
     if (!seen_version_) warning(where, "the scene has no #version directive; assuming #version 3.7");
+    // POV-Ray's global noise generator is 1 (the original noise) for scenes older than 3.5.
+    if (!noise_generator_given_ && scene_.version < 3.5) scene_.settings.noise_generator = 1;
     if (scene_.version >= 3.7 && !scene_.settings.assumed_gamma)
         warning(where, "assumed_gamma not given in global_settings; assuming assumed_gamma 1.0");
     return std::move(scene_);
@@ -314,8 +352,9 @@ Val Parser::parse_rvalue() {
                 u->where = loc_of(t);
                 return std::shared_ptr<const UnsupportedVal>(u);
             }
-            case Kw::k_spline: case Kw::k_pigment_map: case Kw::k_normal_map: case Kw::k_texture_map:
-            case Kw::k_slope_map: case Kw::k_density_map: case Kw::k_density: case Kw::k_media:
+            case Kw::k_pigment_map: case Kw::k_normal_map: case Kw::k_texture_map: case Kw::k_slope_map:
+                return parse_blend_map_value(t);
+            case Kw::k_spline: case Kw::k_density_map: case Kw::k_density: case Kw::k_media:
             case Kw::k_fog: case Kw::k_rainbow: case Kw::k_sky_sphere:
                 error(t, t.text + " is not supported yet");
             default: break;

@@ -1,6 +1,5 @@
-// pigment, finish, normal, texture, interior, material, color_map and transform blocks.
-// Patterns the renderer cannot draw yet are parsed (their block is consumed) and kept
-// as "unsupported" so that only their use in the final scene is an error.
+// finish, interior, material, layered texture and transform blocks (pigments, normals,
+// patterned textures and maps: patterns.cpp).
 #include <cmath>
 
 #include "parser/parser.hpp"
@@ -8,39 +7,6 @@
 namespace pov::parse {
 
 namespace {
-bool is_pattern_keyword(Kw k) {
-    switch (k) {
-        case Kw::k_agate: case Kw::k_average: case Kw::k_boxed: case Kw::k_bozo: case Kw::k_brick:
-        case Kw::k_bumps: case Kw::k_cells: case Kw::k_crackle: case Kw::k_cylindrical: case Kw::k_dents:
-        case Kw::k_facets: case Kw::k_function: case Kw::k_granite: case Kw::k_hexagon: case Kw::k_image_map:
-        case Kw::k_image_pattern: case Kw::k_julia: case Kw::k_leopard: case Kw::k_magnet: case Kw::k_mandel:
-        case Kw::k_marble: case Kw::k_onion: case Kw::k_pavement: case Kw::k_pigment_map: case Kw::k_planar:
-        case Kw::k_quilted: case Kw::k_radial: case Kw::k_ripples: case Kw::k_slope: case Kw::k_spherical:
-        case Kw::k_spiral1: case Kw::k_spiral2: case Kw::k_spotted: case Kw::k_square: case Kw::k_tiling:
-        case Kw::k_toroidal: case Kw::k_triangular: case Kw::k_waves: case Kw::k_wood: case Kw::k_wrinkles:
-        case Kw::k_density_file: case Kw::k_object: case Kw::k_pattern: case Kw::k_pigment_pattern:
-        case Kw::k_bump_map: case Kw::k_normal_map: case Kw::k_slope_map: case Kw::k_texture_map:
-        case Kw::k_material_map: case Kw::k_tiles: case Kw::k_uv_mapping: case Kw::k_tile2: case Kw::k_checker:
-        case Kw::k_gradient:
-            return true;
-        default: return false;
-    }
-}
-
-// Pattern modifiers the renderer does not implement: using them makes the pattern unsupported.
-bool is_unsupported_pattern_modifier(Kw k) {
-    switch (k) {
-        case Kw::k_turbulence: case Kw::k_octaves: case Kw::k_omega: case Kw::k_lambda: case Kw::k_warp:
-        case Kw::k_frequency: case Kw::k_phase: case Kw::k_ramp_wave: case Kw::k_triangle_wave:
-        case Kw::k_sine_wave: case Kw::k_scallop_wave: case Kw::k_cubic_wave: case Kw::k_poly_wave:
-        case Kw::k_noise_generator: case Kw::k_agate_turb: case Kw::k_brick_size: case Kw::k_mortar:
-        case Kw::k_metric: case Kw::k_offset: case Kw::k_solid: case Kw::k_interpolate: case Kw::k_map_type:
-        case Kw::k_once: case Kw::k_use_color: case Kw::k_use_colour: case Kw::k_use_index: case Kw::k_use_alpha:
-            return true;
-        default: return false;
-    }
-}
-
 Transform transform_scale(Parser& p, const Token& t) {
     Vec3 s = p.parse_vector3();
     for (int i = 0; i < 3; ++i)
@@ -125,122 +91,6 @@ void Parser::skip_block(const Token& keyword) {
     Token open = next();
     if (!open.is('{')) error(open, "expected '{' after " + keyword.text);
     skip_rest_of_block(1);
-}
-
-std::shared_ptr<const ColorMap> Parser::parse_color_map_block() {
-    const Token open = expect('{', "after color_map");
-    BarrierScope blocks(*this, false);
-    DepthGuard guard(*this, open);
-    ColorMap map;
-    for (;;) {
-        Token t = next();
-        if (t.is('}')) break;
-        if (t.kind == TokKind::Ident && t.sym && std::holds_alternative<std::shared_ptr<const ColorMap>>(t.sym->data)) {
-            map = *std::get<std::shared_ptr<const ColorMap>>(t.sym->data);
-            continue;
-        }
-        if (!t.is('[')) error(t, "expected '[' to start a color_map entry");
-        const double v1 = parse_float();
-        optional_comma();
-        const Token& p = peek();
-        const bool two = p.kind == TokKind::Number || p.is('(') ||
-                         (p.kind == TokKind::Ident && p.sym && std::holds_alternative<double>(p.sym->data));
-        if (two) {
-            // old two-value form: [a, b color c1 color c2]
-            const double v2 = parse_float();
-            optional_comma();
-            const RGBFT c1 = parse_color();
-            optional_comma();
-            const RGBFT c2 = parse_color();
-            map.entries.push_back({v1, c1});
-            map.entries.push_back({v2, c2});
-        } else {
-            map.entries.push_back({v1, parse_color()});
-        }
-        expect(']', "to close a color_map entry");
-    }
-    if (map.entries.size() > 256) warning(open, "color_map with more than 256 entries");
-    for (std::size_t i = 1; i < map.entries.size(); ++i)
-        if (map.entries[i].value < map.entries[i - 1].value) map.entries[i].value = map.entries[i - 1].value;
-    return std::make_shared<ColorMap>(std::move(map));
-}
-
-std::shared_ptr<const Pigment> Parser::parse_pigment_block(const Pigment& base) {
-    const Token open = expect('{', "after pigment");
-    BarrierScope blocks(*this, false);
-    DepthGuard guard(*this, open);
-    Pigment p = base;
-    if (p.where.line == 0) p.where = loc_of(open);
-    auto unsupported = [&](const Token& t) {
-        p.kind = PatternKind::Unsupported;
-        p.unsupported = t.text;
-        p.where = loc_of(t);
-        skip_rest_of_block(1);
-    };
-    for (;;) {
-        Token t = next();
-        if (t.is('}')) break;
-        if (t.kind == TokKind::Ident && t.sym) {
-            if (auto* pp = std::get_if<std::shared_ptr<const Pigment>>(&t.sym->data)) {
-                p = **pp;
-                continue;
-            }
-        }
-        if (t.kind == TokKind::Ident || t.kind == TokKind::Number || t.is('<') || t.is('(') ||
-            (t.kind == TokKind::Keyword && starts_color(t) && !is_pattern_keyword(t.kw))) {
-            unget(t);
-            const RGBFT c = parse_color();
-            if (p.kind == PatternKind::Solid || p.kind == PatternKind::Unsupported) {
-                p.kind = PatternKind::Solid;
-                p.unsupported.clear();
-            }
-            p.color = c;
-            p.where = loc_of(t);
-            continue;
-        }
-        if (t.kind != TokKind::Keyword) error(t, "unexpected token in pigment");
-        Transform tr = p.transform;
-        if (parse_transform_item(t, tr)) {
-            p.transform = tr;
-            continue;
-        }
-        switch (t.kw) {
-            case Kw::k_checker: {
-                p.kind = PatternKind::Checker;
-                p.where = loc_of(t);
-                p.checker[0] = RGBFT(RGB(0, 0, 1));  // POV-Ray's default checker colours
-                p.checker[1] = RGBFT(RGB(0, 1, 0));
-                if (peek().is(Kw::k_pigment)) { unsupported(t); return std::make_shared<Pigment>(p); }
-                if (starts_color(peek())) {
-                    p.checker[0] = parse_color();
-                    optional_comma();
-                    if (starts_color(peek())) p.checker[1] = parse_color();
-                }
-                continue;
-            }
-            case Kw::k_gradient:
-                p.kind = PatternKind::Gradient;
-                p.where = loc_of(t);
-                p.gradient_axis = parse_vector3();
-                continue;
-            case Kw::k_color_map:
-            case Kw::k_colour_map:
-                p.map = *parse_color_map_block();
-                p.has_map = true;
-                continue;
-            case Kw::k_quick_color:
-            case Kw::k_quick_colour:
-                parse_color();
-                continue;
-            default: break;
-        }
-        if (is_pattern_keyword(t.kw) || is_unsupported_pattern_modifier(t.kw)) {
-            unsupported(t);
-            break;
-        }
-        error(t, "unexpected '" + t.text + "' in pigment");
-    }
-    return std::make_shared<Pigment>(p);
 }
 
 std::shared_ptr<const Finish> Parser::parse_finish_block(const Finish& base) {
@@ -332,117 +182,12 @@ std::shared_ptr<const Finish> Parser::parse_finish_block(const Finish& base) {
     return std::make_shared<Finish>(f);
 }
 
-std::shared_ptr<const NormalPerturbation> Parser::parse_normal_block(const NormalPerturbation* base) {
-    const Token open = expect('{', "after normal");
-    BarrierScope blocks(*this, false);
-    DepthGuard guard(*this, open);
-    NormalPerturbation n = base ? *base : NormalPerturbation{};
-    for (;;) {
-        Token t = next();
-        if (t.is('}')) break;
-        if (t.kind == TokKind::Ident && t.sym) {
-            if (auto* np = std::get_if<std::shared_ptr<const NormalPerturbation>>(&t.sym->data)) {
-                n = *np ? **np : NormalPerturbation{};
-                continue;
-            }
-        }
-        if (t.kind == TokKind::Number || t.kind == TokKind::Ident || t.is('(') || t.is('-')) {
-            unget(t);
-            parse_float();  // bump size after a pattern or identifier
-            continue;
-        }
-        if (t.kind != TokKind::Keyword) error(t, "unexpected token in normal");
-        Transform tr = n.transform;
-        if (parse_transform_item(t, tr)) {
-            n.transform = tr;
-            continue;
-        }
-        if (t.is(Kw::k_bump_size) || t.is(Kw::k_accuracy)) {
-            parse_float();
-            continue;
-        }
-        if (t.is(Kw::k_no_bump_scale)) {
-            optional_bool();
-            continue;
-        }
-        if (is_pattern_keyword(t.kw) || is_unsupported_pattern_modifier(t.kw) || t.is(Kw::k_color_map) ||
-            t.is(Kw::k_colour_map)) {
-            n.unsupported = t.text;
-            n.where = loc_of(t);
-            skip_rest_of_block(1);
-            break;
-        }
-        error(t, "unexpected '" + t.text + "' in normal");
-    }
-    if (n.unsupported.empty()) return nullptr;
-    return std::make_shared<NormalPerturbation>(n);
-}
-
-// Transforms a texture written in world space along with the object it is on.
-void transform_layers(Texture& tex, const Transform& t) {
-    for (auto& l : tex.layers) {
-        if (l.pigment && l.pigment->kind != PatternKind::Solid) {
-            auto p = std::make_shared<Pigment>(*l.pigment);
-            p->transform = p->transform.then(t);
-            l.pigment = p;
-        }
-        if (l.normal) {
-            auto n = std::make_shared<NormalPerturbation>(*l.normal);
-            n->transform = n->transform.then(t);
-            l.normal = n;
-        }
-    }
-}
-
-std::shared_ptr<const Texture> Parser::parse_texture_block() {
-    const Token open = expect('{', "after texture");
-    BarrierScope blocks(*this, false);
-    DepthGuard guard(*this, open);
-    Texture tex;
-    tex.layers.push_back(default_layer());
-    for (;;) {
-        Token t = next();
-        if (t.is('}')) break;
-        if (t.kind == TokKind::Ident && t.sym) {
-            if (auto* tp = std::get_if<std::shared_ptr<const Texture>>(&t.sym->data)) {
-                tex = **tp;
-                continue;
-            }
-        }
-        if (t.kind != TokKind::Keyword) error(t, "unexpected " + std::string(t.kind == TokKind::Ident ? "identifier '" + t.text + "'" : "token") + " in texture");
-        Transform tr;
-        if (parse_transform_item(t, tr)) {
-            transform_layers(tex, tr);
-            continue;
-        }
-        TextureLayer& top = tex.layers.front();
-        switch (t.kw) {
-            case Kw::k_pigment: top.pigment = parse_pigment_block(*top.pigment); continue;
-            case Kw::k_finish: top.finish = parse_finish_block(*top.finish); continue;
-            case Kw::k_normal: top.normal = parse_normal_block(top.normal.get()); continue;
-            default: break;
-        }
-        if (is_pattern_keyword(t.kw) || is_unsupported_pattern_modifier(t.kw)) {
-            // patterned textures (checker texture{..}, texture_map, material_map, ...)
-            auto p = std::make_shared<Pigment>();
-            p->kind = PatternKind::Unsupported;
-            p->unsupported = "texture " + t.text;
-            p->where = loc_of(t);
-            skip_rest_of_block(1);
-            tex.layers.assign(1, default_layer());
-            tex.layers.front().pigment = p;
-            break;
-        }
-        error(t, "unexpected '" + t.text + "' in texture");
-    }
-    return std::make_shared<Texture>(std::move(tex));
-}
-
 std::shared_ptr<const Texture> Parser::parse_layered_texture() {
     auto tex = std::make_shared<Texture>(*parse_texture_block());
     while (peek().is(Kw::k_texture)) {
-        next();
+        const Token kw = next();
         auto more = parse_texture_block();
+        if (tex->patterned() || more->patterned()) error(kw, "layering a patterned texture is not supported yet");
         // layers are stored top first: the texture written last is on top
         std::vector<TextureLayer> layers = more->layers;
         layers.insert(layers.end(), tex->layers.begin(), tex->layers.end());

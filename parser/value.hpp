@@ -55,6 +55,16 @@ struct UnsupportedVal {
     SourceLoc where;
 };
 
+// A declared pigment_map, normal_map, texture_map or slope_map.
+struct BlendMapVal {
+    enum class Kind { Pigment, Normal, Texture, Slope };
+    Kind kind = Kind::Pigment;
+    std::vector<Pigment::Entry> pigments;
+    std::vector<NormalPerturbation::Entry> normals;
+    std::vector<Texture::Entry> textures;
+    std::vector<NormalPerturbation::SlopeEntry> slopes;
+};
+
 struct MaterialVal {
     std::shared_ptr<const Texture> texture;
     std::shared_ptr<const Texture> interior_texture;
@@ -79,7 +89,7 @@ using Val = std::variant<double, VecVal, std::string, std::shared_ptr<ArrayVal>,
                          std::shared_ptr<const ObjectVal>, std::shared_ptr<const Transform>,
                          std::shared_ptr<const CameraSpec>, std::shared_ptr<const MacroDef>,
                          std::shared_ptr<const ColorMap>, std::shared_ptr<const UnsupportedVal>,
-                         std::shared_ptr<FileVal>>;
+                         std::shared_ptr<FileVal>, std::shared_ptr<const BlendMapVal>>;
 
 // A named value in a symbol table.
 struct Value {

@@ -1,6 +1,8 @@
 #include "scene/texture.hpp"
 
 #include <cmath>
+#include <initializer_list>
+#include <utility>
 
 namespace pov {
 
@@ -28,53 +30,34 @@ RGBFT ColorMap::eval(double v) const {
 }
 
 namespace {
-
-// Checker cell parity. POV-Ray 3.6 added SMALL_TOLERANCE (1e-3) before flooring; 3.7 adds
-// EPSILON (1e-10): measured on POV-Ray 3.7.0 renders, x = -1e-9 lies in cell -1 and
-// x = -1e-11 in cell 0. The offset keeps faces on integer planes (y = +-1e-17) in one cell.
-int checker_parity(const Vec3& p) {
-    constexpr double eps = 1e-10;
-    const double s = std::floor(p.x + eps) + std::floor(p.y + eps) + std::floor(p.z + eps);
-    return static_cast<int>(static_cast<long long>(s) & 1);
+ColorMap make(std::initializer_list<std::pair<double, RGB>> e) {
+    ColorMap m;
+    for (const auto& [v, c] : e) m.entries.push_back({v, RGBFT(c)});
+    return m;
 }
-
-// gradient: p . axis (axis normalised, as POV-Ray's parser does: `gradient 2*x` == `gradient x`),
-// reduced with fmod when above 1, then the general pattern wave step with frequency 1, phase 0:
-// fmod(v, 1.00001) and negative values wrapped into [0, 1).
-double gradient_value(const Vec3& p, const Vec3& axis) {
-    const double len = glm::length(axis);
-    const Vec3 a = len > 0.0 ? axis / len : axis;
-    double v = glm::dot(p, a);
-    if (v > 1.0) v = std::fmod(v, 1.0);
-    v = std::fmod(v, 1.00001);
-    if (v < 0.0) v -= std::floor(v);
-    return v;
-}
-
-// No colour_map on a gradient: POV-Ray ramps from black to white.
-RGBFT default_ramp(double v) { return RGBFT(RGB(v)); }
-
 }  // namespace
 
-RGBFT Pigment::eval(const Vec3& world_point) const {
-    switch (kind) {
-        case PatternKind::Solid:
-            return color;
-        case PatternKind::Checker: {
-            const Vec3 p = transform.inv_point(world_point);
-            return checker[checker_parity(p)];
-        }
-        case PatternKind::Gradient: {
-            const Vec3 p = transform.inv_point(world_point);
-            const double v = gradient_value(p, gradient_axis);
-            return has_map ? map.eval(v) : default_ramp(v);
-        }
-        case PatternKind::Unsupported:
-            break;
+ColorMap default_color_map(PatternType t) {
+    const RGB red(1, 0, 0), green(0, 1, 0), blue(0, 0, 1), white(1.0);
+    const ColorMap hex = make({{0.0, blue}, {1.0, green}, {2.0, red}});
+    const ColorMap cubic = make({{0.0, red}, {1.0, green}, {1.0, blue}, {1.0, RGB(1, 1, 0)}, {1.0, RGB(0, 1, 1)},
+                                 {2.0, RGB(1, 0, 1)}});
+    switch (t) {
+        case PatternType::bozo:
+            return make({{0.4, white}, {0.4, green}, {0.6, green}, {0.6, blue}, {0.8, blue}, {0.8, red}});
+        case PatternType::brick: return make({{0.0, RGB(0.5)}, {1.0, RGB(0.6, 0.15, 0.15)}});
+        case PatternType::wood: return make({{0.6, RGB(0.666, 0.312, 0.2)}, {0.6, RGB(0.4, 0.1333, 0.066)}});
+        case PatternType::radial:
+            return make({{0.0, RGB(0, 1, 1)}, {0.333, RGB(1, 1, 0)}, {0.666, RGB(1, 0, 1)}, {1.0, RGB(0, 1, 1)}});
+        case PatternType::agate:
+            return make({{0.0, white}, {0.5, RGB(0.95, 0.75, 0.5)}, {0.5, RGB(0.9, 0.7, 0.5)}, {0.6, RGB(0.9, 0.7, 0.4)},
+                         {0.6, RGB(1.0, 0.7, 0.4)}, {1.0, RGB(0.6, 0.3, 0.0)}});
+        case PatternType::marble: return make({{0.0, RGB(0.9, 0.8, 0.8)}, {0.9, RGB(0.9, 0.08, 0.08)}, {0.9, RGB(0.0)}});
+        case PatternType::hexagon: return hex;
+        case PatternType::checker: return make({{0.0, blue}, {1.0, green}});
+        case PatternType::square: case PatternType::triangular: case PatternType::cubic: return cubic;
+        default: return make({{0.0, RGB(0.0)}, {1.0, white}});
     }
-    // The parser reports unsupported patterns at their location before rendering starts;
-    // POV-Ray's default pigment is black.
-    return RGBFT();
 }
 
 }  // namespace pov

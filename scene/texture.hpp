@@ -1,11 +1,13 @@
 #pragma once
 // Pigments, normals, finishes, textures and interiors as plain values.
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "scene/color.hpp"
 #include "scene/diagnostic.hpp"
+#include "scene/pattern.hpp"
 
 namespace pov {
 
@@ -14,40 +16,52 @@ struct ColorMapEntry {
     RGBFT color;
 };
 
-// A colour_map: entries sorted by value. Outside the first/last value the end colour holds.
+// A colour_map: entries in ascending order of value (POV-Ray keeps the values as floats).
+// Outside the first/last value the end colour holds.
 struct ColorMap {
     std::vector<ColorMapEntry> entries;
     RGBFT eval(double v) const;
 };
 
-enum class PatternKind {
-    Solid,      // `color`
-    Checker,    // two colours, unit cubes
-    Gradient,   // fractional part of p . axis, through the colour map
-    Unsupported // a pattern the parser accepts but the renderer does not draw yet
-};
+// POV-Ray 3.7's default colour map of a pattern (texture/pigment.cpp: bozo, wood, agate,
+// radial, marble, brick, hexagon, checker and the other list patterns; else black to white).
+// List patterns take their missing items from it, entry i for item i.
+ColorMap default_color_map(PatternType t);
 
+struct Pigment;
+struct NormalPerturbation;
+struct Texture;
+
+// A pigment: a solid colour (pattern Plain) or a pattern looked up in a colour map, a
+// pigment map, or (list patterns: checker, hexagon, brick...) a list of items. A list is
+// kept as a map with entries at 0, 1, 2...; `map_kind` says which map is used. With
+// MapKind::Default the pattern's default colours apply (POV-Ray's default maps).
 struct Pigment {
-    PatternKind kind = PatternKind::Solid;
-    RGBFT color;                       // Solid
-    RGBFT checker[2];                  // Checker
-    Vec3 gradient_axis{0.0, 1.0, 0.0}; // Gradient
-    ColorMap map;                      // Gradient (and future patterns)
-    bool has_map = false;
-    Transform transform;               // pattern space -> world space
-    std::string unsupported;           // keyword, when kind == Unsupported
-    SourceLoc where;                   // where the pigment was written
+    enum class MapKind : std::uint8_t { Default, Color, Pigment };
+    Pattern pattern;
+    RGBFT color;                       // Plain
+    MapKind map_kind = MapKind::Default;
+    ColorMap map;                      // MapKind::Color
+    struct Entry { double value; std::shared_ptr<const Pigment> pigment; };
+    std::vector<Entry> pigments;       // MapKind::Pigment
+    std::string unsupported;           // keyword, when a part of it cannot be drawn yet
+    SourceLoc where;                   // where the pigment (or the unsupported part) was written
 
-    // Colour at a world-space point.
-    RGBFT eval(const Vec3& world_point) const;
+    bool solid() const { return pattern.is_plain(); }
 };
 
-// Surface normal perturbation. Only "none" renders today; patterns are kept by name
-// so that using one is reported at its location rather than silently dropped.
+// Surface normal perturbation: a pattern with a bump size, or a normal_map / list of normals.
 struct NormalPerturbation {
-    std::string unsupported;  // empty = no perturbation
+    Pattern pattern;
+    double amount = 0.5;         // bump_size (POV-Ray keeps it as a float)
+    double accuracy = 0.02;      // the numerical gradient's step
+    bool no_bump_scale = false;
+    struct SlopeEntry { double value; Vec2 slope; };  // <height, slope>
+    std::vector<SlopeEntry> slope_map;
+    struct Entry { double value; std::shared_ptr<const NormalPerturbation> normal; };
+    std::vector<Entry> normals;  // normal_map or list items (null normal: unperturbed)
+    std::string unsupported;     // empty = drawable
     SourceLoc where;
-    Transform transform;
 };
 
 struct Reflection {
@@ -73,7 +87,11 @@ struct Finish {
     double metallic = 0.0;
     Reflection reflection;
     bool conserve_energy = false;
-    std::string unsupported;  // e.g. "irid", when used
+    // irid (thin film interference): amount 0 = none
+    double irid = 0.0, irid_thickness = 0.0;
+    Vec3 irid_turbulence{0.0};
+    double crand = 0.0;
+    std::string unsupported;  // e.g. "subsurface", when used
     SourceLoc where;
 };
 
@@ -84,8 +102,14 @@ struct TextureLayer {
 };
 
 // Layers are stored top first: layers[0] is the last `texture{}` written.
+// A patterned texture (texture_map, checker texture{..} texture{..}, ...) has `pattern` set
+// and `map` (entries ascending, or 0, 1, 2... for list patterns) instead of layers.
 struct Texture {
     std::vector<TextureLayer> layers;
+    std::shared_ptr<const Pattern> pattern;  // null: plain (layered) texture
+    struct Entry { double value; std::shared_ptr<const Texture> texture; };
+    std::vector<Entry> map;
+    bool patterned() const { return pattern != nullptr; }
 };
 
 struct Interior {

@@ -2,6 +2,10 @@
 #include "scene/math.hpp"
 #include "scene/object.hpp"
 
+namespace pov::tex {
+struct TextureEval;
+}
+
 namespace pov::trace {
 
 struct Ray {
@@ -18,6 +22,9 @@ struct SurfaceInfo {
     const Texture* texture = nullptr;           // never null (default texture filled in)
     const Texture* interior_texture = nullptr;  // may be null
     const Interior* interior = nullptr;         // never null (default interior filled in)
+    // The prepared (render) form of texture / interior_texture (tracer/texture/material.hpp).
+    const tex::TextureEval* tex = nullptr;           // never null
+    const tex::TextureEval* interior_tex = nullptr;  // null when interior_texture is
     ObjectFlags flags;
 };
 

@@ -45,35 +45,13 @@ struct RenderScene::Impl {
 
 namespace {
 
-bool colour_opaque(const RGBFT& c) { return c.filter == 0.0 && c.transmit == 0.0; }
-
-// Every colour the pigment can return has filter = transmit = 0 (see Pigment::eval; a
-// colour_map blends its entries, so all entries opaque suffices).
-bool pigment_opaque(const Pigment& p) {
-    switch (p.kind) {
-    case PatternKind::Solid: return colour_opaque(p.color);
-    case PatternKind::Checker: return colour_opaque(p.checker[0]) && colour_opaque(p.checker[1]);
-    case PatternKind::Gradient:
-        if (!p.has_map) return true;  // the default grey ramp
-        for (const ColorMapEntry& e : p.map.entries)
-            if (!colour_opaque(e.color)) return false;
-        return true;
-    case PatternKind::Unsupported: return true;  // black
-    }
-    return false;
-}
-
-// The shadow filter is a product over layers: one opaque layer makes it black.
-bool texture_opaque(const Texture* t) {
-    if (t == nullptr) return false;
-    for (const TextureLayer& l : t->layers)
-        if (l.pigment && pigment_opaque(*l.pigment)) return true;
-    return false;
-}
+// The shadow filter is a product over layers of (filter * colour + transmit): one layer
+// opaque everywhere makes it black (tracer/texture/material.hpp, TextureEval::opaque).
+bool texture_opaque(const tex::TextureEval* t) { return t != nullptr && t->opaque; }
 
 bool info_opaque(const SurfaceInfo* i) {
-    return i != nullptr && texture_opaque(i->texture) &&
-           (i->interior_texture == nullptr || texture_opaque(i->interior_texture));
+    return i != nullptr && texture_opaque(i->tex) &&
+           (i->interior_tex == nullptr || texture_opaque(i->interior_tex));
 }
 
 // Every surface of the node's volume; clipped_by surfaces are never shown, so skipped.

@@ -101,6 +101,7 @@ PolygonShape make_polygon(const Polygon& poly, const SourceLoc& where) {
 class Builder {
 public:
     Builder(const Scene& scene, BuiltScene& out) : scene_(scene), out_(out) {
+        out_.textures = std::make_unique<tex::TexturePool>(scene.settings.noise_generator);
         auto pig = std::make_shared<Pigment>();  // default: solid black
         auto fin = std::make_shared<Finish>();
         out_.default_texture.layers.push_back(TextureLayer{pig, fin, nullptr});
@@ -117,6 +118,8 @@ private:
         si.interior_texture = r.interior_texture.get();
         si.interior = r.interior ? r.interior.get() : &out_.default_interior;
         si.flags = r.flags;
+        si.tex = out_.textures->texture(*si.texture);
+        if (si.interior_texture) si.interior_tex = out_.textures->texture(*si.interior_texture);
         if (r.texture) out_.keep_alive.push_back(r.texture);
         if (r.interior_texture) out_.keep_alive.push_back(r.interior_texture);
         if (r.interior) out_.keep_alive.push_back(r.interior);

@@ -9,6 +9,7 @@
 
 #include "scene/scene.hpp"
 #include "tracer/geometry/csg_tree.hpp"
+#include "tracer/texture/material.hpp"
 
 namespace pov::trace {
 
@@ -33,6 +34,7 @@ struct BuiltScene {
     Texture default_texture;        // black pigment, default finish
     Interior default_interior;
     std::vector<std::shared_ptr<const void>> keep_alive;  // textures/interiors the infos point at
+    std::unique_ptr<tex::TexturePool> textures;  // the prepared textures the infos point at
     std::map<const MeshData*, std::shared_ptr<const MeshAccel>> meshes;
 };
 

@@ -11,6 +11,7 @@
 #include "tracer/render/random.hpp"
 #include "tracer/render/render_settings.hpp"
 #include "tracer/render/renderer.hpp"
+#include "tracer/texture/material.hpp"
 
 namespace pov::trace {
 
@@ -80,6 +81,13 @@ private:
         RGB reflectivity{0.0};
         double exponent_inv = 1.0;  // POV-Ray's Reflect_Exp = 1 / exponent
         const Finish* finish = nullptr;
+        Vec3 normal{0.0};  // the layer's (perturbed) normal
+    };
+    // The patterned textures above the one being shaded, outermost first (their pattern
+    // warps turn the normals of the layers below).
+    struct TextureWarps {
+        std::array<const tex::PatternEval*, 8> pattern{};
+        size_t count = 0;
     };
 
     TraceColour sample_pinhole(double x, double y, TraceContext& ctx) const;
@@ -94,11 +102,16 @@ private:
     TraceColour shade_surface(const Ray& ray, const SurfaceHit& hit, const SurfaceInfo& info,
                               TraceContext& ctx, int level, double weight,
                               const InteriorStack& media) const;
+    TraceColour shade_texture(const Ray& ray, const SurfaceHit& hit, const SurfaceInfo& info,
+                              const tex::TextureEval& texture, const Vec3& epoint, const Vec3& normal,
+                              TextureWarps& warps, TraceContext& ctx, int level, double weight,
+                              const InteriorStack& media) const;
     TraceColour refract(const Ray& ray, const SurfaceHit& hit, const Vec3& normal,
                         TraceContext& ctx, int level, double weight, const InteriorStack& media,
                         bool& total_internal_reflection) const;
-    TraceColour reflect(const Ray& ray, const Vec3& point, const Vec3& normal, TraceContext& ctx,
-                        int level, double weight, const InteriorStack& media) const;
+    // `raw_normal`: the unperturbed normal facing the ray (keeps the ray above the surface).
+    TraceColour reflect(const Ray& ray, const Vec3& point, const Vec3& normal, const Vec3& raw_normal,
+                        TraceContext& ctx, int level, double weight, const InteriorStack& media) const;
 
     // Diffuse, phong and specular from every light for one texture layer.
     // `shadow_cache` holds per light the filtered light colour once tested (-1 = untested).

@@ -35,6 +35,25 @@ bool highlight_may_add(const Finish& fin, const Vec3& mirror, const Vec3& minus_
     return false;
 }
 
+// Product over layers of (f C + t) (POV-Ray's ComputeShadowTexture); caustics fakes
+// focusing by the view angle. A patterned texture blends its two neighbours' filters.
+RGB shadow_filter(const tex::TextureEval& t, const Vec3& p, double caustics, double dv) {
+    if (t.patterned()) {
+        const Vec3 tp = t.pattern->warp(p);
+        const tex::MapPick m = tex::search_map(t.values, t.pattern->value(tp));
+        RGB f = shadow_filter(*t.children[size_t(m.cur)], tp, caustics, dv);
+        if (m.prev != m.cur) f = m.f * f + (1.0 - m.f) * shadow_filter(*t.children[size_t(m.prev)], tp, caustics, dv);
+        return f;
+    }
+    RGB f(1.0);
+    for (const tex::LayerEval& layer : t.layers) {
+        const RGBFT c = layer.pigment->eval(p);
+        f *= c.filter * c.rgb + RGB(c.transmit);
+        if (caustics != 0.0) f *= 1.0 + std::pow(dv, caustics);
+    }
+    return f;
+}
+
 }  // namespace
 
 Vec3 area_offset(const AreaLight& al, int n1, int n2, const Vec3& axis1, const Vec3& axis2, int u, int v,
@@ -223,19 +242,10 @@ RGB Integrator::point_shadow(const Vec3& point, const Vec3& dir, double depth,
     const bool clear = scene_.shadow_hits(ray, kShadowTolerance, tmax, [&](const SurfaceHit& h) {
         const SurfaceInfo& info = *h.info;
         const bool leaving = glm::dot(h.normal, dir) > 0.0;
-        const Texture* tex = (leaving && info.interior_texture) ? info.interior_texture
-                                                                : info.texture;
-        // Product over layers of (f C + t); caustics fakes focusing by the view angle.
-        RGB f(1.0);
+        const tex::TextureEval* tex = (leaving && info.interior_tex) ? info.interior_tex : info.tex;
         const double caustics = info.interior->caustics;
-        for (const TextureLayer& layer : tex->layers) {
-            const RGBFT c = layer.pigment->eval(h.point);
-            f *= c.filter * c.rgb + RGB(c.transmit);
-            if (caustics != 0.0) {
-                const double dv = std::abs(glm::dot(leaving ? -h.normal : h.normal, dir));
-                f *= 1.0 + std::pow(dv, caustics);
-            }
-        }
+        const double dv = caustics != 0.0 ? std::abs(glm::dot(leaving ? -h.normal : h.normal, dir)) : 0.0;
+        const RGB f = shadow_filter(*tex, h.point, caustics, dv);
         if (is_black(f)) {
             blocked = true;  // opaque blocker: the light is gone whatever else is in the way
             return false;

@@ -128,14 +128,41 @@ TraceColour Integrator::shade(const Ray& ray, const SurfaceHit& hit, TraceContex
 TraceColour Integrator::shade_surface(const Ray& ray, const SurfaceHit& hit, const SurfaceInfo& info,
                                       TraceContext& ctx, int level, double weight,
                                       const InteriorStack& media) const {
+    // Geometry gives normals pointing out of the solid; shading wants them facing the ray.
+    const bool leaving = glm::dot(hit.normal, ray.dir) > 0.0;
+    const Vec3 normal = leaving ? -hit.normal : hit.normal;
+    const tex::TextureEval* texture = (leaving && info.interior_tex != nullptr) ? info.interior_tex : info.tex;
+    TextureWarps warps;
+    return shade_texture(ray, hit, info, *texture, hit.point, normal, warps, ctx, level, weight, media);
+}
+
+// POV-Ray's ComputeOneTextureColour: a patterned texture (texture_map, checker of textures,
+// ...) shades its two neighbouring textures fully and blends the results; the children see
+// the point as this texture's pattern warped it, and their normals are warped through it.
+TraceColour Integrator::shade_texture(const Ray& ray, const SurfaceHit& hit, const SurfaceInfo& info,
+                                      const tex::TextureEval& texture, const Vec3& epoint,
+                                      const Vec3& normal, TextureWarps& warps, TraceContext& ctx,
+                                      int level, double weight, const InteriorStack& media) const {
+    if (texture.patterned()) {
+        const tex::PatternEval& pat = *texture.pattern;
+        const Vec3 tp = pat.warp(epoint);
+        const tex::MapPick m = tex::search_map(texture.values, pat.value(tp));
+        const bool pushed = warps.count < warps.pattern.size();
+        if (pushed) warps.pattern[warps.count++] = &pat;
+        TraceColour c = shade_texture(ray, hit, info, *texture.children[size_t(m.cur)], tp, normal, warps, ctx,
+                                      level, weight, media);
+        if (m.prev != m.cur) {
+            const TraceColour c2 = shade_texture(ray, hit, info, *texture.children[size_t(m.prev)], tp, normal,
+                                                 warps, ctx, level, weight, media);
+            c.rgb = m.f * c.rgb + (1.0 - m.f) * c2.rgb;
+            c.transmit = m.f * c.transmit + (1.0 - m.f) * c2.transmit;
+        }
+        if (pushed) --warps.count;
+        return c;
+    }
+
     const Vec3& d = ray.dir;
     const Vec3& p = hit.point;
-    // Geometry gives normals pointing out of the solid; shading wants them facing the ray.
-    const bool leaving = glm::dot(hit.normal, d) > 0.0;
-    const Vec3 normal = leaving ? -hit.normal : hit.normal;
-    const Texture* texture =
-        (leaving && info.interior_texture != nullptr) ? info.interior_texture : info.texture;
-
     TraceColour result;
     RGB filter(1.0);  // accumulated filter of the layers above (filCol)
     double trans = 1.0;
@@ -145,8 +172,8 @@ TraceColour Integrator::shade_surface(const Ray& ray, const SurfaceHit& hit, con
     alignas(LayerReflection) unsigned char refl_storage[kInlineLayers * sizeof(LayerReflection)];
     std::vector<LayerReflection> refl_big;
     LayerReflection* refl = reinterpret_cast<LayerReflection*>(refl_storage);
-    if (texture->layers.size() > kInlineLayers) {
-        refl_big.resize(texture->layers.size());
+    if (texture.layers.size() > kInlineLayers) {
+        refl_big.resize(texture.layers.size());
         refl = refl_big.data();
     }
     std::array<RGB, 16> cache_small;
@@ -158,18 +185,29 @@ TraceColour Integrator::shade_surface(const Ray& ray, const SurfaceHit& hit, con
     }
     for (size_t i = 0; i < lights_.size(); ++i) shadow_cache[i] = RGB(-1.0);
 
-    const double cos_incidence = -glm::dot(d, normal);
     const uint64_t key = medium_key(hit.solid_id, info.interior);
     size_t layer_count = 0;
-    for (const TextureLayer& layer : texture->layers) {
+    Vec3 top_normal = normal;
+    for (const tex::LayerEval& layer : texture.layers) {
         if (!(trans > adc_bailout_)) break;
         const Finish& fin = *layer.finish;
-        const RGBFT c = layer.pigment->eval(p);
+        // This layer's normal: perturbed in the pattern spaces of the textures above it.
+        Vec3 lay_normal = normal;
+        if (layer.normal) {
+            for (size_t w = 0; w < warps.count; ++w) lay_normal = warps.pattern[w]->warp_normal(lay_normal, false);
+            layer.normal->perturb(lay_normal, epoint);
+            if (layer.normal->no_bump_scale) lay_normal = glm::normalize(lay_normal);
+            for (size_t w = warps.count; w-- > 0;) lay_normal = warps.pattern[w]->unwarp_normal(lay_normal, false);
+        }
+        if (layer_count == 0) top_normal = lay_normal;
+        const RGBFT c = layer.pigment->eval(epoint);
+        const double cos_incidence = -glm::dot(d, lay_normal);
 
         // Reflectivity of this layer, kept for after the transmitted ray.
         LayerReflection& lr = *new (&refl[layer_count++]) LayerReflection;
         lr.weight = weight * trans;
         lr.finish = &fin;
+        lr.normal = lay_normal;
         const Reflection& rf = fin.reflection;
         if (!rf.fresnel && rf.min == RGB(0.0) && rf.max == RGB(0.0) && rf.falloff == 1.0) {
             // No reflection: reflectivity() would give frac * 0 + (1 - frac) * 0 = 0 (or
@@ -192,7 +230,7 @@ TraceColour Integrator::shade_surface(const Ray& ray, const SurfaceHit& hit, con
                     c.rgb * fin.emission * att;
         if (fin.diffuse != 0.0 || fin.diffuse_back != 0.0 || fin.specular != 0.0 ||
             fin.phong != 0.0)
-            local += lights_for_layer(fin, p, d, normal, c.rgb, att, info, media, ctx,
+            local += lights_for_layer(fin, p, d, lay_normal, c.rgb, att, info, media, ctx,
                                       shadow_cache);
         result.rgb += local * filter;
 
@@ -207,7 +245,7 @@ TraceColour Integrator::shade_surface(const Ray& ray, const SurfaceHit& hit, con
     if (trans > adc_bailout_) {
         const double w1 = max3(glm::abs(filter));
         const TraceColour t =
-            refract(ray, hit, normal, ctx, level, weight * w1, media, tir);
+            refract(ray, hit, top_normal, ctx, level, weight * w1, media, tir);
         RGB att(1.0);
         // Fade only on exit surfaces: the incoming ray travelled inside this interior.
         if (media.contains(key)) att = interior_fade(*info.interior, hit.t);
@@ -219,28 +257,37 @@ TraceColour Integrator::shade_surface(const Ray& ray, const SurfaceHit& hit, con
         }
     }
 
-    // Reflections of every layer; after total internal reflection the layers sharing the
-    // top normal (all of them: no normal perturbation yet) are skipped.
-    if (!tir) {
-        for (size_t i = 0; i < layer_count; ++i) {
-            const LayerReflection& lr = refl[i];
-            if (lr.reflectivity == RGB(0.0)) continue;
-            const TraceColour r = reflect(ray, p, normal, ctx, level, lr.weight, media);
-            if (lr.exponent_inv != 1.0)
-                result.rgb += lr.reflectivity * glm::pow(r.rgb, RGB(lr.exponent_inv));
-            else
-                result.rgb += lr.reflectivity * r.rgb;
-        }
+    // Reflections of every layer; after total internal reflection the layers whose normal
+    // is the top layer's are skipped (that reflection was the TIR ray).
+    for (size_t i = 0; i < layer_count; ++i) {
+        const LayerReflection& lr = refl[i];
+        if (lr.reflectivity == RGB(0.0)) continue;
+        if (tir && std::abs(top_normal.x - lr.normal.x) <= kEpsilon &&
+            std::abs(top_normal.y - lr.normal.y) <= kEpsilon && std::abs(top_normal.z - lr.normal.z) <= kEpsilon)
+            continue;
+        const TraceColour r = reflect(ray, p, lr.normal, normal, ctx, level, lr.weight, media);
+        if (lr.exponent_inv != 1.0)
+            result.rgb += lr.reflectivity * glm::pow(r.rgb, RGB(lr.exponent_inv));
+        else
+            result.rgb += lr.reflectivity * r.rgb;
     }
     return result;
 }
 
 TraceColour Integrator::reflect(const Ray& ray, const Vec3& point, const Vec3& normal,
-                                TraceContext& ctx, int level, double weight,
+                                const Vec3& raw_normal, TraceContext& ctx, int level, double weight,
                                 const InteriorStack& media) const {
     Ray r;
     r.origin = point;
-    r.dir = glm::normalize(ray.dir - 2.0 * glm::dot(ray.dir, normal) * normal);
+    Vec3 dir = ray.dir - 2.0 * glm::dot(ray.dir, normal) * normal;
+    // A perturbed normal can send the ray below the surface (POV-Ray's ComputeReflection
+    // fix): reflect about the true normal instead, or once more about it.
+    const double below = glm::dot(dir, raw_normal);
+    if (below < 0.0) {
+        if (glm::dot(dir, normal) < 0.0) dir = ray.dir - 2.0 * glm::dot(ray.dir, raw_normal) * raw_normal;
+        else dir += (-2.0 * below) * raw_normal;
+    }
+    r.dir = glm::normalize(dir);
     ++ctx.counts->reflected;
     // Reflected rays never see the background's alpha (POV-Ray clears alphaBackground).
     const bool alpha = ctx.alpha_background;
@@ -266,7 +313,7 @@ TraceColour Integrator::refract(const Ray& ray, const SurfaceHit& hit, const Vec
     if (!refract_direction(ray.dir, normal, eta, r.dir)) {
         // Total internal reflection: traced with the media of the incoming ray.
         tir = true;
-        return reflect(ray, hit.point, normal, ctx, level, weight, media);
+        return reflect(ray, hit.point, normal, normal, ctx, level, weight, media);
     }
     ++ctx.counts->refracted;
     return trace(r, ctx, level, weight, beyond, RayKind::Refracted, false);

@@ -40,8 +40,12 @@ TEST_CASE("POV-Ray's standard include files load", "[includes]") {
     // a colour macro from colors.inc (uses #switch/#range, ?: and .red)
     auto h = parse("#include \"colors.inc\"\nsphere { 0, 1 pigment { rgb CH2RGB(120) } }");
     CHECK(h.scene.objects[0].texture->layers[0].pigment->color.rgb.g == Approx(1.0));
-    // textures.inc textures with unsupported patterns are errors only when used
-    CHECK(parse_error("#include \"textures.inc\"\nsphere { 0, 1 pigment { Jade } }").find("is not supported yet") != std::string::npos);
+    // textures.inc's pigments are patterns with colour maps (Jade: marble, turbulence 1.8)
+    auto j = parse("#include \"textures.inc\"\nsphere { 0, 1 pigment { Jade } }");
+    const auto& jade = *j.scene.objects[0].texture->layers[0].pigment;
+    CHECK(jade.pattern.type == pov::PatternType::marble);
+    CHECK(jade.pattern.turbulence.amount.x == Approx(1.8));
+    CHECK(jade.map.entries.size() >= 2);
 }
 
 TEST_CASE("include search: scene folder, +L paths, .inc added", "[includes]") {

@@ -197,8 +197,10 @@ TEST_CASE("textures: layering, object pigment/finish, transforms, #default", "[o
     auto r = parse("union { sphere { 0, 1 pigment { checker rgb 1 rgb 0 } } translate <3, 0, 0> pigment { gradient y } }");
     const auto& u = only(r);
     const auto& child = std::get<pov::Csg>(u.geometry).children[0];
-    CHECK(child.texture->layers[0].pigment->transform.point(Vec3(0)) == Vec3(3, 0, 0));
-    CHECK(u.texture->layers[0].pigment->transform.identity);
+    const auto& cw = child.texture->layers[0].pigment->pattern.warps;
+    REQUIRE(cw.size() == 1);
+    CHECK(cw[0].transform.point(Vec3(0)) == Vec3(3, 0, 0));
+    CHECK(u.texture->layers[0].pigment->pattern.warps.empty());
 
     // untextured objects get the #default texture in force; CSG children stay null (inherit)
     auto d = parse("#default { finish { ambient 0.3 } pigment { rgb 0.5 } } union { sphere { 0, 1 } sphere { x, 1 } }");
@@ -238,10 +240,13 @@ sphere { 0, 1 material { texture { pigment { rgbf <1, 1, 1, 0.9> } finish { F sp
 }
 
 TEST_CASE("unsupported patterns are errors only when used", "[objects][textures][errors]") {
-    CHECK_NOTHROW(parse("#declare P = pigment { marble turbulence 0.5 color_map { [0 rgb 0] [1 rgb 1] } }\nsphere { 0, 1 }"));
-    const std::string e = parse_error("#declare P = pigment { marble }\n#declare Q = P;\nsphere { 0, 1 pigment { Q } }");
-    CHECK(e.find("test.pov:1:24: error: pigment pattern 'marble' is not supported yet") != std::string::npos);
-    CHECK(parse_error("sphere { 0, 1 normal { bumps 0.5 } }").find("normal pattern 'bumps' is not supported yet") != std::string::npos);
+    CHECK_NOTHROW(parse("#declare P = pigment { mandel 20 color_map { [0 rgb 0] [1 rgb 1] } }\nsphere { 0, 1 }"));
+    const std::string e = parse_error("#declare P = pigment { mandel 20 }\n#declare Q = P;\nsphere { 0, 1 pigment { Q } }");
+    CHECK(e.find("test.pov:1:24: error: pigment pattern 'mandel' is not supported yet") != std::string::npos);
+    CHECK(parse_error("sphere { 0, 1 normal { facets 0.5 } }").find("normal pattern 'facets' is not supported yet") != std::string::npos);
+    // inside a pigment_map entry and a texture_map entry
+    CHECK(parse_error("sphere { 0, 1 pigment { bozo pigment_map { [0 rgb 1] [1 mandel 20 scale 2] } } }").find("test.pov:1:57: error: pigment pattern 'mandel' is not supported yet") != std::string::npos);
+    CHECK(parse_error("sphere { 0, 1 texture { bozo texture_map { [0 pigment { rgb 1 }] [1 pigment { julia <0, 0>, 10 }] } } }").find("pigment pattern 'julia' is not supported yet") != std::string::npos);
     CHECK(parse_error("sphere { 0, 1 finish { irid { 0.3 } } }").find("finish 'irid' is not supported yet") != std::string::npos);
     CHECK(parse("sphere { 0, 1 normal { } }").scene.objects[0].texture->layers[0].normal == nullptr);
     // shapes not supported yet: declaring is fine, using is the error

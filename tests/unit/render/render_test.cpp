@@ -142,9 +142,10 @@ Scene busy_scene() {
     auto chk = std::make_shared<Texture>();
     TextureLayer layer;
     auto pig = std::make_shared<Pigment>();
-    pig->kind = PatternKind::Checker;
-    pig->checker[0] = RGBFT(RGB(1));
-    pig->checker[1] = RGBFT(RGB(0.1, 0.3, 0.1));
+    pig->pattern.type = PatternType::checker;
+    pig->pattern.frequency = 0.0;
+    pig->map_kind = Pigment::MapKind::Color;
+    pig->map.entries = {{0.0, RGBFT(RGB(1))}, {1.0, RGBFT(RGB(0.1, 0.3, 0.1))}};
     layer.pigment = pig;
     layer.finish = std::make_shared<Finish>();
     chk->layers.push_back(layer);

@@ -1,0 +1,757 @@
+// Patterns and what is built on them: pigment, normal and patterned texture bodies, pattern
+// modifiers, warps, and the blend maps (colour_map, pigment_map, normal_map, slope_map,
+// texture_map). POV-Ray 3.7 parser/parstxtr.cpp (Parse_Pattern, Parse_Warp) and
+// parser/express.cpp (Parse_Blend_Map, Parse_Blend_List, Parse_Colour_Map).
+#include <cmath>
+#include <cstdio>
+
+#include "parser/parser.hpp"
+
+namespace pov::parse {
+
+namespace {
+constexpr std::size_t kMaxMapEntries = 256;  // POV-Ray's MAX_BLEND_MAP_ENTRIES
+
+// Pattern keywords POV-Ray has that povtrace does not draw yet: parsed over, reported where used.
+bool is_unsupported_pattern_keyword(Kw k) {
+    switch (k) {
+        case Kw::k_average: case Kw::k_function: case Kw::k_image_map: case Kw::k_image_pattern:
+        case Kw::k_julia: case Kw::k_magnet: case Kw::k_mandel: case Kw::k_pavement: case Kw::k_slope:
+        case Kw::k_tiling: case Kw::k_density_file: case Kw::k_object: case Kw::k_pigment_pattern:
+        case Kw::k_bump_map: case Kw::k_material_map: case Kw::k_tiles: case Kw::k_uv_mapping:
+        case Kw::k_toroidal:
+            return true;
+        default: return false;
+    }
+}
+
+// The tokens of an entry being skipped: nested blocks and brackets up to (not including) the
+// `]` that closes it.
+}  // namespace
+
+void Parser::skip_to_entry_end() {
+    int depth = 0;
+    for (;;) {
+        const Token& p = peek();
+        if (p.kind == TokKind::End) error(p, "unexpected end of file: missing ']'");
+        if (depth == 0 && p.is(']')) return;
+        Token t = next();
+        if (t.is('{') || t.is('[')) ++depth;
+        if (t.is('}') || t.is(']')) --depth;
+    }
+}
+
+// Sets the pattern type and the parameters written right after its keyword (gradient's
+// vector, spiral arms). False if `t` is no pattern keyword povtrace knows.
+bool Parser::parse_pattern_keyword(const Token& t, Pattern& pat) {
+    if (t.kind != TokKind::Keyword) return false;
+    const PatternType type = pattern_from_name(t.text);
+    if (type == PatternType::Count) return false;
+    const PatternInfo& info = pattern_info(type);
+    pat.type = type;
+    pat.wave = info.wave;
+    if (info.flags & kNoFreq) pat.frequency = 0.0;
+    switch (type) {
+        case PatternType::gradient: {
+            const Vec3 v = parse_vector3();
+            const double len = glm::length(v);
+            pat.gradient = len > 0.0 ? v / len : v;
+            break;
+        }
+        case PatternType::spiral1: case PatternType::spiral2:
+            pat.arms = int(std::trunc(parse_float()));
+            break;
+        case PatternType::agate:
+            pat.has_turbulence = true;  // agate always reads the turbulence parameters
+            pat.agate_turb = 1.0;
+            break;
+        case PatternType::brick:
+            pat.brick_size = Vec3(8.0, 3.0, 4.5);
+            pat.mortar = 0.5;
+            break;
+        case PatternType::crackle:
+            pat.crackle_form = Vec3(-1.0, 1.0, 0.0);
+            pat.crackle_metric = 2.0;
+            pat.crackle_offset = 0.0;
+            pat.crackle_solid = false;
+            break;
+        case PatternType::quilted: pat.control0 = pat.control1 = 1.0; break;
+        case PatternType::facets: pat.facets_size = 0.1; pat.facets_coords = 0.0; pat.facets_metric = 2.0; break;
+        default: break;
+    }
+    return true;
+}
+
+Warp Parser::parse_warp_block(const Token& kw) {
+    const Token open = expect('{', "after warp");
+    BarrierScope blocks(*this, false);
+    DepthGuard guard(*this, open);
+    Warp w;
+    Token t = next();
+    auto orientation_and_exp = [&](bool major) {
+        w.vector = Vec3(0.0, 0.0, 1.0);
+        for (;;) {
+            const Token& p = peek();
+            if (p.is(Kw::k_orientation)) {
+                next();
+                const Vec3 o = parse_vector3();
+                const double len = glm::length(o);
+                w.vector = len > 0.0 ? o / len : o;
+            } else if (p.is(Kw::k_dist_exp)) {
+                next();
+                w.dist_exp = parse_float();
+            } else if (major && p.is(Kw::k_major_radius)) {
+                next();
+                w.major_radius = parse_float();
+            } else {
+                break;
+            }
+        }
+    };
+    switch (t.kind == TokKind::Keyword ? t.kw : Kw::k_end) {
+        case Kw::k_turbulence:
+            w.kind = Warp::Kind::Turbulence;
+            w.turb.amount = parse_vector3();
+            for (;;) {
+                if (accept(Kw::k_octaves)) w.turb.octaves = std::clamp(int(std::trunc(parse_float())), 1, 10);
+                else if (accept(Kw::k_omega)) w.turb.omega = parse_float();
+                else if (accept(Kw::k_lambda)) w.turb.lambda = parse_float();
+                else break;
+            }
+            break;
+        case Kw::k_repeat: {
+            w.kind = Warp::Kind::Repeat;
+            const Vec3 v = parse_vector3();
+            int axes = (v.x != 0.0) + (v.y != 0.0) + (v.z != 0.0);
+            if (axes == 0) error(t, "no axis specified in repeat");
+            if (axes > 1) error(t, "can only repeat along 1 axis");
+            w.vector = v;
+            w.flip = Vec3(1.0);
+            for (;;) {
+                if (accept(Kw::k_offset)) {
+                    w.offset = parse_vector3();
+                } else if (accept(Kw::k_flip)) {
+                    const Vec3 f = parse_vector3();
+                    for (int i = 0; i < 3; ++i) w.flip[i] = f[i] != 0.0 ? -1.0 : 1.0;
+                } else {
+                    break;
+                }
+            }
+            break;
+        }
+        case Kw::k_black_hole:
+            w.kind = Warp::Kind::BlackHole;
+            w.vector = parse_vector3();
+            optional_comma();
+            w.radius = parse_float();
+            for (;;) {
+                if (accept(Kw::k_strength)) w.strength = parse_float();
+                else if (accept(Kw::k_falloff)) w.falloff = parse_float();
+                else if (accept(Kw::k_inverse)) w.inverse = true;
+                else if (accept(Kw::k_repeat)) w.offset = parse_vector3();
+                else if (accept(Kw::k_turbulence)) w.turb.amount = parse_vector3();
+                else if (peek().is(Kw::k_type)) error(peek(), "black_hole type is not supported yet");
+                else break;
+            }
+            break;
+        case Kw::k_cylindrical: w.kind = Warp::Kind::Cylindrical; orientation_and_exp(false); break;
+        case Kw::k_spherical: w.kind = Warp::Kind::Spherical; orientation_and_exp(false); break;
+        case Kw::k_toroidal: w.kind = Warp::Kind::Toroidal; orientation_and_exp(true); break;
+        case Kw::k_planar: {
+            w.kind = Warp::Kind::Planar;
+            w.vector = Vec3(0.0, 0.0, 1.0);
+            if (starts_expression(peek())) {
+                const Vec3 o = parse_vector3();
+                const double len = glm::length(o);
+                w.vector = len > 0.0 ? o / len : o;
+                optional_comma();
+                w.plane_offset = parse_float();
+            }
+            break;
+        }
+        case Kw::k_cubic: error(t, "warp cubic is not supported yet");
+        default: error(t, "expected a warp type (turbulence, repeat, black_hole, cylindrical, spherical, toroidal, planar)");
+    }
+    expect('}', "to close the warp");
+    (void)kw;
+    return w;
+}
+
+// A pattern modifier for any pattern use. False if `t` is none.
+bool Parser::parse_pattern_modifier(const Token& t, Pattern& pat) {
+    Transform tr;
+    if (parse_transform_item(t, tr)) {
+        pat.add_transform(tr);
+        return true;
+    }
+    if (t.kind != TokKind::Keyword) return false;
+    auto only = [&](PatternType want, const char* what) {
+        if (pat.type != want) error(t, t.text + " can only be used with " + what);
+    };
+    switch (t.kw) {
+        case Kw::k_turbulence: pat.has_turbulence = true; pat.turbulence.amount = parse_vector3(); return true;
+        case Kw::k_octaves:
+            pat.has_turbulence = true;
+            pat.turbulence.octaves = std::clamp(int(std::trunc(parse_float())), 1, 10);
+            return true;
+        case Kw::k_omega: pat.has_turbulence = true; pat.turbulence.omega = parse_float(); return true;
+        case Kw::k_lambda: pat.has_turbulence = true; pat.turbulence.lambda = parse_float(); return true;
+        case Kw::k_frequency: pat.frequency = parse_float(); return true;
+        case Kw::k_phase: pat.phase = parse_float(); return true;
+        case Kw::k_ramp_wave: pat.wave = WaveType::Ramp; return true;
+        case Kw::k_triangle_wave: pat.wave = WaveType::Triangle; return true;
+        case Kw::k_sine_wave: pat.wave = WaveType::Sine; return true;
+        case Kw::k_scallop_wave: pat.wave = WaveType::Scallop; return true;
+        case Kw::k_cubic_wave: pat.wave = WaveType::Cubic; return true;
+        case Kw::k_poly_wave:
+            pat.wave = WaveType::Poly;
+            pat.exponent = optional_float(pat.exponent);
+            return true;
+        case Kw::k_noise_generator: {
+            const int g = parse_int("noise_generator", 0, 3);
+            pat.noise_generator = g;
+            return true;
+        }
+        case Kw::k_agate_turb:
+            only(PatternType::agate, "agate");
+            pat.agate_turb = parse_float();
+            pat.has_turbulence = true;
+            return true;
+        case Kw::k_brick_size: only(PatternType::brick, "brick"); pat.brick_size = parse_vector3(); return true;
+        case Kw::k_mortar: only(PatternType::brick, "brick"); pat.mortar = parse_float(); return true;
+        case Kw::k_form: only(PatternType::crackle, "crackle"); pat.crackle_form = parse_vector3(); return true;
+        case Kw::k_offset: only(PatternType::crackle, "crackle"); pat.crackle_offset = parse_float(); return true;
+        case Kw::k_solid: only(PatternType::crackle, "crackle"); pat.crackle_solid = true; return true;
+        case Kw::k_metric:
+            if (pat.type == PatternType::facets) pat.facets_metric = parse_vector3().x;
+            else { only(PatternType::crackle, "crackle or facets"); pat.crackle_metric = parse_vector3().x; }
+            return true;
+        case Kw::k_control0: only(PatternType::quilted, "quilted"); pat.control0 = parse_float(); return true;
+        case Kw::k_control1: only(PatternType::quilted, "quilted"); pat.control1 = parse_float(); return true;
+        case Kw::k_coords: only(PatternType::facets, "facets"); pat.facets_coords = parse_float(); return true;
+        case Kw::k_size: only(PatternType::facets, "facets"); pat.facets_size = parse_float(); return true;
+        case Kw::k_warp: {
+            Warp w = parse_warp_block(t);
+            pat.warps.insert(pat.warps.begin(), w);  // a warp becomes the head of the list
+            return true;
+        }
+        default: return false;
+    }
+}
+
+// ---- colour maps ------------------------------------------------------------------------
+
+namespace {
+// POV-Ray takes map entries as written and searches them in that order (Search_Blend_Map);
+// entries out of order are legal but almost always a mistake (woods.inc has some): warned.
+void check_entry_order(Parser& p, const Token& at, double prev, double v, const char* map) {
+    if (v < prev) {
+        char buf[160];
+        std::snprintf(buf, sizeof buf, "%s entry %g after %g: entries are not in ascending order", map, v, prev);
+        p.warning(at, buf);
+    }
+}
+}  // namespace
+
+std::shared_ptr<const ColorMap> Parser::parse_color_map_block() {
+    const Token open = expect('{', "after color_map");
+    BarrierScope blocks(*this, false);
+    DepthGuard guard(*this, open);
+    ColorMap map;
+    for (;;) {
+        Token t = next();
+        if (t.is('}')) break;
+        if (t.kind == TokKind::Ident && t.sym && std::holds_alternative<std::shared_ptr<const ColorMap>>(t.sym->data)) {
+            map = *std::get<std::shared_ptr<const ColorMap>>(t.sym->data);
+            continue;
+        }
+        if (!t.is('[')) error(t, "expected '[' to start a color_map entry");
+        const Token& at = peek();
+        const Token vt = at;
+        const double v1 = parse_float();
+        optional_comma();
+        const Token& p = peek();
+        const bool two = p.kind == TokKind::Number || p.is('(') ||
+                         (p.kind == TokKind::Ident && p.sym && std::holds_alternative<double>(p.sym->data));
+        auto add = [&](double v, const RGBFT& c) {
+            if (map.entries.size() >= kMaxMapEntries)
+                error(t, "too many entries in color_map (at most " + std::to_string(kMaxMapEntries) + ")");
+            if (!map.entries.empty()) check_entry_order(*this, vt, map.entries.back().value, v, "color_map");
+            map.entries.push_back({v, c});
+        };
+        if (two) {
+            // old two-value form: [a, b color c1 color c2]
+            const double v2 = parse_float();
+            optional_comma();
+            const RGBFT c1 = parse_color();
+            optional_comma();
+            const RGBFT c2 = parse_color();
+            add(v1, c1);
+            add(v2, c2);
+        } else {
+            add(v1, parse_color());
+        }
+        expect(']', "to close a color_map entry");
+    }
+    if (map.entries.empty()) error(open, "a color_map needs at least one entry");
+    return std::make_shared<ColorMap>(std::move(map));
+}
+
+// `[value item]...` of pigment_map, normal_map, texture_map and slope_map; `item` parses the
+// entry's contents (up to the `]`).
+template <class F>
+void Parser::parse_map_entries(const Token& open, const char* name, F&& item) {
+    std::size_t n = 0;
+    double prev = 0.0;
+    for (;;) {
+        Token t = next();
+        if (t.is('}')) break;
+        if (!t.is('[')) error(t, std::string("expected '[' to start a ") + name + " entry");
+        if (n >= kMaxMapEntries)
+            error(t, std::string("too many entries in ") + name + " (at most " + std::to_string(kMaxMapEntries) + ")");
+        const Token vt = peek();
+        const double v = parse_float();
+        optional_comma();
+        if (n > 0) check_entry_order(*this, vt, prev, v, name);
+        prev = v;
+        item(v);
+        ++n;
+        expect(']', (std::string("to close a ") + name + " entry").c_str());
+    }
+    if (n == 0) error(open, std::string("a ") + name + " needs at least one entry");
+}
+
+std::shared_ptr<const BlendMapVal> Parser::parse_blend_map_value(const Token& kw) {
+    const Token open = expect('{', ("after " + kw.text).c_str());
+    BarrierScope blocks(*this, false);
+    DepthGuard guard(*this, open);
+    auto m = std::make_shared<BlendMapVal>();
+    switch (kw.kw) {
+        case Kw::k_pigment_map:
+            m->kind = BlendMapVal::Kind::Pigment;
+            parse_map_entries(open, "pigment_map", [&](double v) {
+                Pigment e = *default_layer().pigment;
+                e.where = loc_of(peek());
+                parse_pigment_body(e, true);
+                m->pigments.push_back({v, std::make_shared<Pigment>(std::move(e))});
+            });
+            break;
+        case Kw::k_normal_map:
+            m->kind = BlendMapVal::Kind::Normal;
+            parse_map_entries(open, "normal_map", [&](double v) {
+                NormalPerturbation e;
+                parse_normal_body(e, true);
+                const bool flat = e.pattern.is_plain() && e.unsupported.empty();
+                m->normals.push_back({v, flat ? nullptr : std::make_shared<NormalPerturbation>(std::move(e))});
+            });
+            break;
+        case Kw::k_texture_map:
+            m->kind = BlendMapVal::Kind::Texture;
+            parse_map_entries(open, "texture_map", [&](double v) {
+                Texture e;
+                e.layers.push_back(default_layer());
+                parse_texture_body(e, true);
+                m->textures.push_back({v, std::make_shared<Texture>(std::move(e))});
+            });
+            break;
+        default:
+            m->kind = BlendMapVal::Kind::Slope;
+            parse_map_entries(open, "slope_map", [&](double v) { m->slopes.push_back({v, parse_vector2()}); });
+            break;
+    }
+    return m;
+}
+
+namespace {
+// `{ Identifier }` as a whole map block: the declared map of that kind, or null.
+const BlendMapVal* map_identifier(Parser& p, BlendMapVal::Kind kind, const char* name) {
+    const Token& id = p.peek();
+    if (id.kind != TokKind::Ident || !id.sym) return nullptr;
+    const auto* m = std::get_if<std::shared_ptr<const BlendMapVal>>(&id.sym->data);
+    if (!m) return nullptr;
+    Token t = p.next();
+    if ((*m)->kind != kind) p.error(t, std::string("expected a ") + name + " identifier");
+    p.expect('}', (std::string("to close the ") + name).c_str());
+    return m->get();
+}
+}  // namespace
+
+// ---- pigments -----------------------------------------------------------------------------
+
+namespace {
+void mark_unsupported(Pigment& p, const Token& t, const std::string& what) {
+    if (!p.unsupported.empty()) return;
+    p.unsupported = what;
+    p.where = loc_of(t);
+}
+}  // namespace
+
+std::shared_ptr<const Pigment> Parser::parse_pigment_block(const Pigment& base) {
+    const Token open = expect('{', "after pigment");
+    BarrierScope blocks(*this, false);
+    DepthGuard guard(*this, open);
+    Pigment p = base;
+    if (p.where.line == 0) p.where = loc_of(open);
+    parse_pigment_body(p, false);
+    return std::make_shared<Pigment>(std::move(p));
+}
+
+void Parser::parse_pigment_list(Pigment& p, int count) {
+    const ColorMap defaults = default_color_map(p.pattern.type);
+    p.map = ColorMap{};
+    p.pigments.clear();
+    if (peek().is(Kw::k_pigment)) {
+        p.map_kind = Pigment::MapKind::Pigment;
+        int i = 0;
+        while (i < count && peek().is(Kw::k_pigment)) {
+            next();
+            p.pigments.push_back({double(i), parse_pigment_block(*default_layer().pigment)});
+            optional_comma();
+            ++i;
+        }
+        for (; i < count; ++i) p.pigments.push_back({double(i), default_layer().pigment});
+        return;
+    }
+    p.map_kind = Pigment::MapKind::Color;
+    int i = 0;
+    while (i < count && starts_color(peek()) && !(peek().kind == TokKind::Ident && peek().sym &&
+                                                  !std::holds_alternative<VecVal>(peek().sym->data) &&
+                                                  !std::holds_alternative<double>(peek().sym->data))) {
+        p.map.entries.push_back({double(i), parse_color()});
+        optional_comma();
+        ++i;
+    }
+    for (; i < count; ++i) p.map.entries.push_back({double(i), defaults.entries[std::size_t(i)].color});
+}
+
+void Parser::parse_pigment_body(Pigment& p, bool entry) {
+    for (;;) {
+        if (entry && peek().is(']')) return;
+        Token t = next();
+        if (t.is('}')) {
+            if (entry) error(t, "expected ']' to close the map entry");
+            return;
+        }
+        if (t.kind == TokKind::End) error(t, "unexpected end of file: missing '}'");
+        if (t.kind == TokKind::Ident && t.sym) {
+            if (auto* pp = std::get_if<std::shared_ptr<const Pigment>>(&t.sym->data)) {
+                p = **pp;
+                continue;
+            }
+        }
+        const bool pattern_kw = t.kind == TokKind::Keyword && pattern_from_name(t.text) != PatternType::Count;
+        if (t.kind == TokKind::Ident || t.kind == TokKind::Number || t.is('<') || t.is('(') ||
+            (t.kind == TokKind::Keyword && starts_color(t) && !pattern_kw && !is_unsupported_pattern_keyword(t.kw))) {
+            unget(t);
+            p.color = parse_color();
+            p.pattern = Pattern{};
+            p.map_kind = Pigment::MapKind::Default;
+            continue;
+        }
+        if (t.kind != TokKind::Keyword) error(t, "unexpected token in pigment");
+        if (is_unsupported_pattern_keyword(t.kw)) {
+            mark_unsupported(p, t, t.text);
+            if (entry) skip_to_entry_end();
+            else skip_rest_of_block(1);
+            return;
+        }
+        if (pattern_kw) {
+            const Pattern keep = p.pattern;
+            p.pattern.type = PatternType::Plain;
+            parse_pattern_keyword(t, p.pattern);
+            // transforms and warps written before the pattern keyword stay
+            p.pattern.warps = keep.warps;
+            if (pattern_info(p.pattern.type).flags & kNormalOnly) error(t, t.text + " can only be used in a normal");
+            if (pattern_info(p.pattern.type).flags & kTodo) mark_unsupported(p, t, t.text);
+            if (const int n = pattern_info(p.pattern.type).list_items()) parse_pigment_list(p, n);
+            else if (p.map_kind == Pigment::MapKind::Color && p.map.entries.empty()) p.map_kind = Pigment::MapKind::Default;
+            continue;
+        }
+        if (parse_pattern_modifier(t, p.pattern)) continue;
+        switch (t.kw) {
+            case Kw::k_color_map: case Kw::k_colour_map:
+                if (pattern_info(p.pattern.type).list_items()) error(t, "cannot use color_map with this pattern type");
+                p.map = *parse_color_map_block();
+                p.map_kind = Pigment::MapKind::Color;
+                continue;
+            case Kw::k_pigment_map: {
+                if (pattern_info(p.pattern.type).list_items()) error(t, "cannot use pigment_map with this pattern type");
+                const Token open = expect('{', "after pigment_map");
+                BarrierScope blocks(*this, false);
+                DepthGuard guard(*this, open);
+                p.pigments.clear();
+                if (const BlendMapVal* m = map_identifier(*this, BlendMapVal::Kind::Pigment, "pigment_map")) {
+                    p.pigments = m->pigments;
+                } else {
+                    parse_map_entries(open, "pigment_map", [&](double v) {
+                        Pigment e = *default_layer().pigment;
+                        e.where = loc_of(peek());
+                        parse_pigment_body(e, true);
+                        p.pigments.push_back({v, std::make_shared<Pigment>(std::move(e))});
+                    });
+                }
+                p.map_kind = Pigment::MapKind::Pigment;
+                continue;
+            }
+            case Kw::k_quick_color: case Kw::k_quick_colour:
+                parse_color();  // POV-Ray uses it only for +Q5 and below
+                continue;
+            default: break;
+        }
+        error(t, "unexpected '" + t.text + "' in pigment");
+    }
+}
+
+// ---- normals ------------------------------------------------------------------------------
+
+std::shared_ptr<const NormalPerturbation> Parser::parse_normal_block(const NormalPerturbation* base) {
+    const Token open = expect('{', "after normal");
+    BarrierScope blocks(*this, false);
+    DepthGuard guard(*this, open);
+    NormalPerturbation n = base ? *base : NormalPerturbation{};
+    parse_normal_body(n, false);
+    if (n.pattern.is_plain() && n.unsupported.empty()) return nullptr;
+    return std::make_shared<NormalPerturbation>(std::move(n));
+}
+
+void Parser::parse_normal_body(NormalPerturbation& n, bool entry) {
+    auto unsupported = [&](const Token& t) {
+        if (n.unsupported.empty()) {
+            n.unsupported = t.text;
+            n.where = loc_of(t);
+        }
+    };
+    for (;;) {
+        if (entry && peek().is(']')) return;
+        Token t = next();
+        if (t.is('}')) {
+            if (entry) error(t, "expected ']' to close the map entry");
+            return;
+        }
+        if (t.kind == TokKind::End) error(t, "unexpected end of file: missing '}'");
+        if (t.kind == TokKind::Ident && t.sym) {
+            if (auto* np = std::get_if<std::shared_ptr<const NormalPerturbation>>(&t.sym->data)) {
+                n = *np ? **np : NormalPerturbation{};
+                continue;
+            }
+        }
+        if (t.kind == TokKind::Number || t.kind == TokKind::Ident || t.is('(') || t.is('-')) {
+            unget(t);
+            n.amount = parse_float();  // the bump size after a pattern or identifier
+            continue;
+        }
+        if (t.kind != TokKind::Keyword) error(t, "unexpected token in normal");
+        if (is_unsupported_pattern_keyword(t.kw)) {
+            unsupported(t);
+            if (entry) skip_to_entry_end();
+            else skip_rest_of_block(1);
+            return;
+        }
+        if (pattern_from_name(t.text) != PatternType::Count) {
+            const auto keep = n.pattern.warps;
+            n.pattern = Pattern{};
+            parse_pattern_keyword(t, n.pattern);
+            n.pattern.warps = keep;
+            n.normals.clear();
+            n.slope_map.clear();
+            if (pattern_info(n.pattern.type).flags & kTodo) unsupported(t);
+            if (const int count = pattern_info(n.pattern.type).list_items()) {
+                int i = 0;
+                while (i < count && peek().is(Kw::k_normal)) {
+                    next();
+                    n.normals.push_back({double(i), parse_normal_block(nullptr)});
+                    optional_comma();
+                    ++i;
+                }
+                if (i > 0)
+                    for (; i < count; ++i) n.normals.push_back({double(i), nullptr});
+            }
+            optional_comma();
+            if (starts_expression(peek()) && !peek().is('<')) n.amount = parse_float();
+            continue;
+        }
+        if (parse_pattern_modifier(t, n.pattern)) continue;
+        switch (t.kw) {
+            case Kw::k_bump_size: n.amount = parse_float(); continue;
+            case Kw::k_accuracy: n.accuracy = parse_float(); continue;
+            case Kw::k_no_bump_scale: n.no_bump_scale = optional_bool(); continue;
+            case Kw::k_slope_map: {
+                const Token open = expect('{', "after slope_map");
+                BarrierScope blocks(*this, false);
+                DepthGuard guard(*this, open);
+                n.slope_map.clear();
+                if (const BlendMapVal* m = map_identifier(*this, BlendMapVal::Kind::Slope, "slope_map"))
+                    n.slope_map = m->slopes;
+                else
+                    parse_map_entries(open, "slope_map", [&](double v) { n.slope_map.push_back({v, parse_vector2()}); });
+                continue;
+            }
+            case Kw::k_normal_map: {
+                if (pattern_info(n.pattern.type).list_items()) error(t, "cannot use normal_map with this pattern type");
+                const Token open = expect('{', "after normal_map");
+                BarrierScope blocks(*this, false);
+                DepthGuard guard(*this, open);
+                n.normals.clear();
+                if (const BlendMapVal* m = map_identifier(*this, BlendMapVal::Kind::Normal, "normal_map")) {
+                    n.normals = m->normals;
+                    continue;
+                }
+                parse_map_entries(open, "normal_map", [&](double v) {
+                    NormalPerturbation e;
+                    parse_normal_body(e, true);
+                    const bool flat = e.pattern.is_plain() && e.unsupported.empty();
+                    n.normals.push_back({v, flat ? nullptr : std::make_shared<NormalPerturbation>(std::move(e))});
+                });
+                continue;
+            }
+            case Kw::k_color_map: case Kw::k_colour_map: case Kw::k_pigment_map:
+                error(t, t.text + " cannot be used in a normal");
+            default: break;
+        }
+        error(t, "unexpected '" + t.text + "' in normal");
+    }
+}
+
+// ---- textures -----------------------------------------------------------------------------
+
+namespace {
+std::shared_ptr<const Pigment> unsupported_pigment(const Token& t, const std::string& what) {
+    auto p = std::make_shared<Pigment>();
+    p->unsupported = what;
+    p->where = loc_of(t);
+    return p;
+}
+}  // namespace
+
+std::shared_ptr<const Texture> Parser::parse_texture_block() {
+    const Token open = expect('{', "after texture");
+    BarrierScope blocks(*this, false);
+    DepthGuard guard(*this, open);
+    Texture tex;
+    tex.layers.push_back(default_layer());
+    parse_texture_body(tex, false);
+    return std::make_shared<Texture>(std::move(tex));
+}
+
+void Parser::parse_texture_body(Texture& tex, bool entry) {
+    for (;;) {
+        if (entry && peek().is(']')) return;
+        Token t = next();
+        if (t.is('}')) {
+            if (entry) error(t, "expected ']' to close the map entry");
+            return;
+        }
+        if (t.kind == TokKind::End) error(t, "unexpected end of file: missing '}'");
+        if (t.kind == TokKind::Ident && t.sym) {
+            if (auto* tp = std::get_if<std::shared_ptr<const Texture>>(&t.sym->data)) {
+                tex = **tp;
+                continue;
+            }
+        }
+        if (t.kind != TokKind::Keyword)
+            error(t, "unexpected " + std::string(t.kind == TokKind::Ident ? "identifier '" + t.text + "'" : "token") +
+                         " in texture");
+        Transform tr;
+        if (parse_transform_item(t, tr)) {
+            transform_layers(tex, tr);
+            continue;
+        }
+        if (!tex.patterned()) {
+            TextureLayer& top = tex.layers.front();
+            switch (t.kw) {
+                case Kw::k_pigment: top.pigment = parse_pigment_block(*top.pigment); continue;
+                case Kw::k_finish: top.finish = parse_finish_block(*top.finish); continue;
+                case Kw::k_normal: top.normal = parse_normal_block(top.normal.get()); continue;
+                default: break;
+            }
+        } else if (t.is(Kw::k_pigment) || t.is(Kw::k_finish) || t.is(Kw::k_normal)) {
+            error(t, t.text + " cannot be added to a patterned texture");
+        }
+        if (is_unsupported_pattern_keyword(t.kw)) {
+            // patterned textures povtrace does not draw yet (material_map, tiles, ...)
+            if (entry) skip_to_entry_end();
+            else skip_rest_of_block(1);
+            tex = Texture{};
+            tex.layers.assign(1, default_layer());
+            tex.layers.front().pigment = unsupported_pigment(t, "texture " + t.text);
+            return;
+        }
+        if (pattern_from_name(t.text) != PatternType::Count) {
+            auto pat = std::make_shared<Pattern>();
+            if (tex.pattern) pat->warps = tex.pattern->warps;
+            parse_pattern_keyword(t, *pat);
+            if (pattern_info(pat->type).flags & kNormalOnly) error(t, t.text + " can only be used in a normal");
+            if (pattern_info(pat->type).flags & kTodo) {
+                tex.layers.assign(1, default_layer());
+                tex.layers.front().pigment = unsupported_pigment(t, "texture " + t.text);
+            }
+            tex.map.clear();
+            if (const int count = pattern_info(pat->type).list_items()) {
+                int i = 0;
+                while (i < count && peek().is(Kw::k_texture)) {
+                    next();
+                    tex.map.push_back({double(i), parse_texture_block()});
+                    optional_comma();
+                    ++i;
+                }
+                auto dflt = std::make_shared<Texture>();
+                dflt->layers.push_back(default_layer());
+                for (; i < count; ++i) tex.map.push_back({double(i), dflt});
+            }
+            tex.pattern = pat;
+            continue;
+        }
+        if (tex.patterned()) {
+            auto pat = std::make_shared<Pattern>(*tex.pattern);
+            if (parse_pattern_modifier(t, *pat)) {
+                tex.pattern = pat;
+                continue;
+            }
+            if (t.is(Kw::k_texture_map)) {
+                if (pattern_info(pat->type).list_items()) error(t, "cannot use texture_map with this pattern type");
+                const Token open = expect('{', "after texture_map");
+                BarrierScope blocks(*this, false);
+                DepthGuard guard(*this, open);
+                tex.map.clear();
+                if (const BlendMapVal* m = map_identifier(*this, BlendMapVal::Kind::Texture, "texture_map")) {
+                    tex.map = m->textures;
+                    continue;
+                }
+                parse_map_entries(open, "texture_map", [&](double v) {
+                    Texture e;
+                    e.layers.push_back(default_layer());
+                    parse_texture_body(e, true);
+                    tex.map.push_back({v, std::make_shared<Texture>(std::move(e))});
+                });
+                continue;
+            }
+        }
+        error(t, "unexpected '" + t.text + "' in texture");
+    }
+}
+
+// Transforms a texture written in world space along with the object it is on (POV-Ray's
+// Transform_Textures): the patterns of a plain texture's pigment and normal, or a patterned
+// texture's own pattern (its entries see the point as that pattern moved it).
+void transform_layers(Texture& tex, const Transform& t) {
+    if (tex.pattern) {
+        auto p = std::make_shared<Pattern>(*tex.pattern);
+        p->add_transform(t);
+        tex.pattern = p;
+        return;
+    }
+    for (auto& l : tex.layers) {
+        if (l.pigment && !l.pigment->solid()) {
+            auto p = std::make_shared<Pigment>(*l.pigment);
+            p->pattern.add_transform(t);
+            l.pigment = p;
+        }
+        if (l.normal) {
+            auto n = std::make_shared<NormalPerturbation>(*l.normal);
+            n->pattern.add_transform(t);
+            l.normal = n;
+        }
+    }
+}
+
+}  // namespace pov::parse

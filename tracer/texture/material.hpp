@@ -1,0 +1,94 @@
+#pragma once
+// The render form of appearance: pigments, normals and textures prepared once per scene from
+// the plain scene values (scene/texture.hpp) into evaluators that own their pattern, warps
+// and maps. POV-Ray 3.7's Compute_Pigment (texture/pigment.cpp), Perturb_Normal
+// (texture/normal.cpp) and the texture tree of ComputeOneTextureColour (render/trace.cpp).
+#include <deque>
+#include <map>
+#include <memory>
+#include <vector>
+
+#include "scene/texture.hpp"
+#include "tracer/texture/pattern_eval.hpp"
+
+namespace pov::tex {
+
+// POV-Ray's Search_Blend_Map over ascending values: at or above the last value the last
+// entry; otherwise the first entry whose value is >= v and the one before it, with the
+// fraction of the way between them (0 and prev == cur on an exact hit or below the first).
+struct MapPick {
+    int prev = 0, cur = 0;
+    double f = 0.0;  // weight of cur
+};
+MapPick search_map(const std::vector<double>& values, double v);
+
+// What a shading point offers the evaluators (the shading frame).
+struct ShadingPoint {
+    Vec3 point{0.0};        // world
+    Vec3 raw_normal{0.0};   // unit, facing the ray
+    Vec3 geometric_normal{0.0};
+    Vec2 uv{0.0};
+    bool has_uv = false;
+};
+
+struct PigmentEval {
+    bool solid = true;
+    RGBFT color;                 // solid
+    PatternEval pat;
+    std::vector<double> values;  // map values (float precision)
+    std::vector<RGBFT> colors;   // colour map; empty: pigment map
+    std::vector<const PigmentEval*> pigments;
+    bool opaque = true;          // every colour it can return has filter = transmit = 0
+
+    RGBFT eval(const Vec3& world) const { return solid ? color : eval_patterned(world); }
+    RGBFT eval_patterned(const Vec3& world) const;
+};
+
+struct NormalEval {
+    PatternEval pat;
+    double amount = 0.5;    // float precision
+    double accuracy = 0.02;
+    bool no_bump_scale = false;
+    std::vector<double> slope_values;
+    std::vector<Vec2> slopes;
+    std::vector<double> values;               // normal_map / list
+    std::vector<const NormalEval*> normals;   // null entry: no perturbation
+
+    // POV-Ray's Perturb_Normal: `n` (unit, facing the ray) perturbed at world point p.
+    void perturb(Vec3& n, const Vec3& world) const;
+};
+
+struct LayerEval {
+    const PigmentEval* pigment = nullptr;
+    const NormalEval* normal = nullptr;  // null: flat
+    const Finish* finish = nullptr;
+};
+
+struct TextureEval {
+    std::vector<LayerEval> layers;  // plain texture, top first
+    const PatternEval* pattern = nullptr;  // patterned texture
+    std::vector<double> values;
+    std::vector<const TextureEval*> children;
+    bool opaque = false;  // shadows: some layer is opaque everywhere (every child, if patterned)
+    bool patterned() const { return pattern != nullptr; }
+};
+
+// Owns the evaluators of a scene; each scene value is prepared once (shared textures stay
+// shared).
+class TexturePool {
+public:
+    explicit TexturePool(int noise_generator = 2) : noise_generator_(noise_generator) {}
+    const TextureEval* texture(const Texture& t);
+    const PigmentEval* pigment(const Pigment& p);
+    const NormalEval* normal(const NormalPerturbation& n);
+
+private:
+    int noise_generator_;
+    std::deque<TextureEval> textures_;
+    std::deque<PigmentEval> pigments_;
+    std::deque<NormalEval> normals_;
+    std::deque<PatternEval> patterns_;
+    std::map<const void*, const void*> done_;
+};
+
+}  // namespace pov::tex

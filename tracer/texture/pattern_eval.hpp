@@ -1,0 +1,76 @@
+#pragma once
+// The render form of a pattern: POV-Ray 3.7's Warp_EPoint and Evaluate_TPat
+// (pattern/warps.cpp, pattern/pattern.cpp) over parameters prepared once per scene.
+#include <vector>
+
+#include "scene/pattern.hpp"
+
+namespace pov::tex {
+
+struct PatternEval;
+// A pattern's raw value at a warped point (before frequency, phase and wave).
+using PatternFn = double (*)(const Vec3& p, const PatternEval& pat);
+// A closed-form normal perturbation (bumps, dents, ...): adds to `n` at the warped point.
+using NormalFn = void (*)(const Vec3& p, const PatternEval& pat, double amount, Vec3& n);
+
+// Per pattern: its raw function, and its normal closed form if it has one. Index =
+// PatternType; null where the pattern is not drawn (yet).
+struct PatternFunctions {
+    PatternFn value = nullptr;
+    NormalFn normal = nullptr;
+};
+const PatternFunctions& pattern_functions(PatternType t);
+
+struct WarpEval {
+    Warp::Kind kind;
+    Mat4 inv{1.0};     // Transform: world -> pattern
+    Mat4 m{1.0};       // Transform: pattern -> world (for normals)
+    Warp w;            // the other kinds' parameters
+    int axis = 0;      // Repeat
+    float width = 1.0f;
+};
+
+struct PatternEval {
+    PatternType type = PatternType::Plain;
+    PatternFn fn = nullptr;
+    NormalFn normal_fn = nullptr;
+    // parameters, as the pattern functions read them
+    Vec3 vec{0.0};          // gradient axis; brick size; crackle form
+    double mortar = 0.5;    // brick (float, minus 2e-10, as POV-Ray's parser stores it)
+    double metric = 2.0, offset = 0.0;  // crackle
+    bool solid = false;                 // crackle
+    double c0 = 1.0, c1 = 1.0;          // quilted
+    int arms = 0;
+    double agate_turb = 1.0;
+    double facets_size = 0.1, facets_coords = 0.0, facets_metric = 2.0;
+    int noise_generator = 2;  // resolved (never 0)
+    // value pipeline
+    double frequency = 1.0, phase = 0.0;  // float precision, as POV-Ray keeps them
+    WaveType wave = WaveType::Ramp;
+    double exponent = 1.0;
+    // classic turbulence (last in the warp list)
+    bool turbulence = false;     // displaces the point (not for marble/wood)
+    bool has_turb_params = false;  // the pattern reads them (agate, marble, wood, spirals)
+    TurbulenceParams turb;
+    std::vector<WarpEval> warps;
+    bool any_transform_warp = false;
+
+    PatternEval() = default;
+    PatternEval(const Pattern& p, int scene_noise_generator);
+
+    // The world point moved through the warp list (POV-Ray's Warp_EPoint).
+    Vec3 warp(const Vec3& world) const;
+    // Raw value, then frequency/phase, then the wave (Evaluate_TPat) at a warped point.
+    double value(const Vec3& warped) const;
+    double operator()(const Vec3& world) const { return value(warp(world)); }
+    // A normal into pattern space and back (Warp_Normal / UnWarp_Normal).
+    Vec3 warp_normal(const Vec3& n, bool no_scale) const;
+    Vec3 unwarp_normal(const Vec3& n, bool no_scale) const;
+};
+
+// The wave step on a value already in [0, 1) (exposed for tests).
+double apply_wave(double v, WaveType wave, double exponent);
+// Frequency/phase step then wave (POV-Ray's Evaluate_TPat tail).
+double shape_value(double raw, const PatternEval& pat);
+
+}  // namespace pov::tex
