@@ -75,7 +75,9 @@ target_link_libraries(povtrace_geometry PUBLIC povtrace_scene)
 # tracer/texture/: patterns, noise, image maps (no OpenImageIO: images are read through the module)
 file(GLOB_RECURSE TEXTURE_SOURCES CONFIGURE_DEPENDS tracer/texture/*.cpp)
 add_library(povtrace_texture STATIC ${TEXTURE_SOURCES})
-target_link_libraries(povtrace_texture PUBLIC povtrace_scene)
+find_package(ZLIB REQUIRED)
+target_link_libraries(povtrace_texture PUBLIC povtrace_scene ZLIB::ZLIB ${CMAKE_DL_LIBS})
+target_compile_definitions(povtrace_texture PRIVATE POVTRACE_PLUGIN_DIR="${CMAKE_BINARY_DIR}")
 
 # tracer/render/: the Whitted integrator, sampling, the tiled image loop
 file(GLOB_RECURSE RENDER_SOURCES CONFIGURE_DEPENDS tracer/render/*.cpp)
@@ -91,7 +93,8 @@ add_library(povtrace_cli STATIC ${CLI_LIB_SOURCES})
 target_link_libraries(povtrace_cli PUBLIC povtrace_parser povtrace_render ZLIB::ZLIB ${CMAKE_DL_LIBS})
 target_compile_definitions(povtrace_cli PRIVATE POVTRACE_PLUGIN_DIR="${CMAKE_BINARY_DIR}")
 
-add_library(povtrace_oiio MODULE tracer/cli/oiio/oiio_writer.cpp)
+add_library(povtrace_oiio MODULE tracer/cli/oiio/oiio_writer.cpp tracer/cli/oiio/oiio_reader.cpp)
+target_include_directories(povtrace_oiio PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(povtrace_oiio PRIVATE PkgConfig::OIIO)
 set_target_properties(povtrace_oiio PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}
                       CXX_VISIBILITY_PRESET hidden)

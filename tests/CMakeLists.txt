@@ -43,3 +43,7 @@ endif()
 if(TARGET povtrace_cli_tests)
   add_dependencies(povtrace_cli_tests povtrace)
 endif()
+# The texture tests read images through the OpenImageIO module.
+if(TARGET povtrace_texture_tests)
+  add_dependencies(povtrace_texture_tests povtrace_oiio)
+endif()
