@@ -129,6 +129,21 @@ std::optional<ImageData> load_image(const std::string& path, std::string& error)
         if (alpha >= 0) d[3] = s[alpha];
     }
 
+    // Radiance RGBE: POV-Ray (hdr.cpp SetRGBE) takes each 8-bit mantissa c as c + 0.5, i.e.
+    // (c + 0.5) * 2^(e-136), where OpenImageIO gives c * 2^(e-136). The shared exponent e is
+    // recovered from the largest channel, whose mantissa a normalised file keeps in 128..255.
+    if (img.format == "hdr") {
+        for (size_t i = 0; i < n; ++i) {
+            float* d = &img.pixels[i * 4];
+            const float m = std::max({d[0], d[1], d[2]});
+            if (!(m > 0.0f) || !std::isfinite(m)) continue;
+            int k;
+            std::frexp(m, &k);  // m = f * 2^k, f in [0.5, 1): 2^(e-136) = 2^(k-8)
+            const float half_step = std::ldexp(0.5f, k - 8);
+            for (int c = 0; c < 3; ++c) d[c] += half_step;
+        }
+    }
+
     // A PNG's sRGB and gAMA chunks and palette indices, from the file itself.
     if (img.format == "png") {
         std::string perr;
