@@ -166,6 +166,14 @@ ImageMap make_image_map(const ImageData& image, bool premultiplied) {
     return m;
 }
 
+std::optional<ImageMap> load_image_map(const std::string& path, const ImageGammaOptions& options, std::string& error) {
+    auto img = load_image(path, error);
+    if (!img) return std::nullopt;
+    const ImageDecoding d = resolve_image_decoding(*img, options);
+    decode_image(*img, d, false);
+    return make_image_map(*img, d.premultiplied);
+}
+
 bool set_index_filter(ImageMap& m, int index, double v) {
     if (!m.indexed || index < 0 || index >= int(m.colour_map.size())) return false;
     m.colour_map[size_t(index)][3] = float(v);

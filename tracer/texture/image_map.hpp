@@ -45,6 +45,11 @@ struct ImageMap {
 // `premultiplied` is ImageDecoding::premultiplied.
 ImageMap make_image_map(const ImageData& image, bool premultiplied);
 
+// load_image + resolve_image_decoding + decode_image + make_image_map in one call: the image
+// file as POV-Ray 3.7 would hold it for an image_map (options.colour_context = true) or a
+// bump_map / image_pattern (false). nullopt and a one-line message if the file cannot be read.
+std::optional<ImageMap> load_image_map(const std::string& path, const ImageGammaOptions& options, std::string& error);
+
 // `filter N v`, `transmit N v` (colour-mapped images only: false if not indexed or N out of
 // range, which POV-Ray reports as errors) and `filter all v`, `transmit all v`.
 bool set_index_filter(ImageMap& m, int index, double v);

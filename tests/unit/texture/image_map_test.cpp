@@ -30,18 +30,15 @@ struct Case {
 
 ImageMap prepare(const Case& c) {
     std::string err;
-    auto img = load_image(kFolder + c.file, err);
-    INFO(c.file << ": " << err);
-    REQUIRE(img);
     ImageGammaOptions o;
     o.type = c.type;
     o.working_gamma = 1.0;
     if (c.gamma1) o.user_gamma = GammaCurve::power(1.0);
-    const ImageDecoding d = resolve_image_decoding(*img, o);
-    decode_image(*img, d, false);
-    ImageMap m = make_image_map(*img, d.premultiplied);
-    if (c.setup) c.setup(m);
-    return m;
+    auto m = load_image_map(kFolder + c.file, o, err);
+    INFO(c.file << ": " << err);
+    REQUIRE(m);
+    if (c.setup) c.setup(*m);
+    return *m;
 }
 
 std::map<int, Case> cases() {
@@ -137,6 +134,12 @@ TEST_CASE("image_map and image_pattern match POV-Ray 3.7", "[image]") {
     }
     CHECK(rows == 51 * 40);
     std::printf("image_map: %d POV-Ray values, largest difference %.3g\n", rows, worst);
+}
+
+TEST_CASE("load_image_map reports unreadable files", "[image]") {
+    std::string err;
+    CHECK_FALSE(load_image_map(kFolder + "no-such-file.png", ImageGammaOptions{}, err));
+    CHECK(err.find("no-such-file.png") != std::string::npos);
 }
 
 TEST_CASE("filter and transmit per index need a palette image", "[image]") {
