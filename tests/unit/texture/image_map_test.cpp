@@ -158,6 +158,37 @@ TEST_CASE("filter and transmit per index need a palette image", "[image]") {
     CHECK_FALSE(set_index_transmit(m, -1, 0.5));
 }
 
+TEST_CASE("bump_map normals match POV-Ray 3.7 (diffuse brightness under a parallel light)", "[image]") {
+    std::ifstream in(kFolder + "povray_bump_values.txt");
+    REQUIRE(in);
+    ImageGammaOptions o;
+    o.user_gamma = GammaCurve::power(1.0);
+    o.colour_context = false;
+    std::string err;
+    const auto base = load_image_map(kFolder + "rgb.png", o, err);
+    REQUIRE(base);
+    std::string plane;
+    double a, b, bump, value;
+    int interp, rows = 0;
+    double worst = 0.0;
+    while (in >> plane >> a >> b >> bump >> interp >> value) {
+        ImageMap m = *base;
+        m.interpolate = interp;
+        const bool z = plane == "z";
+        const Vec3 p = z ? Vec3(a, b, 0) : Vec3(a, 0, b);
+        const Vec3 n = glm::normalize(image_bump_normal(m, p, z ? Vec3(0, 0, 1) : Vec3(0, 1, 0), bump));
+        const Vec3 light = glm::normalize(z ? Vec3(1000, 500, 2000) : Vec3(700, 1000, -300));
+        const double ours = std::max(0.0, glm::dot(n, light));
+        INFO(plane << " " << a << " " << b << " bump " << bump << " interpolate " << interp << ": ours " << ours
+                   << ", POV-Ray " << value);
+        worst = std::max(worst, std::fabs(ours - value));
+        CHECK(std::fabs(ours - value) < 5e-4);  // POV-Ray's output is half float
+        ++rows;
+    }
+    CHECK(rows == 96);
+    std::printf("bump_map: %d POV-Ray renders, largest difference %.3g\n", rows, worst);
+}
+
 TEST_CASE("bump_map tilts the normal by the image's grey slope", "[image]") {
     // A 3x1 image dark-mid-bright from left to right; planar map on x, y.
     ImageData img;
