@@ -11,6 +11,7 @@
 #include <new>
 
 #include "tracer/texture/image_module_abi.h"
+#include "tracer/texture/gif_palette.hpp"
 #include "tracer/texture/png_palette.hpp"
 
 namespace pov::tex {
@@ -156,6 +157,22 @@ std::optional<ImageData> load_image(const std::string& path, std::string& error)
                 img.indices = std::move(png->indices);
                 img.palette = std::move(png->palette);
             }
+        }
+    }
+    // A GIF's palette indices, from the file itself (first image, when it covers the screen
+    // as OpenImageIO gives it).
+    if (img.format == "gif") {
+        std::string gerr;
+        if (auto gif = read_gif_indices(path, gerr); gif && gif->width == img.width && gif->height == img.height) {
+            img.indexed = true;
+            img.indices = std::move(gif->indices);
+            img.palette = std::move(gif->palette);
+            // The pixels as POV-Ray sees them: palette colours (OpenImageIO blackens the
+            // transparent index), alpha only if the palette has a transparent entry.
+            img.has_alpha = false;
+            for (const auto& e : img.palette) img.has_alpha = img.has_alpha || e[3] < 1.0f;
+            for (size_t i = 0; i < n; ++i)
+                for (int c = 0; c < 4; ++c) img.pixels[i * 4 + size_t(c)] = img.palette[img.indices[i]][size_t(c)];
         }
     }
     return img;

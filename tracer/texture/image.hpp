@@ -3,8 +3,9 @@
 //
 // Reading goes through OpenImageIO in the module libpovtrace_oiio.so, loaded (dlopen) on the
 // first call only: the executable does not link OpenImageIO (about a second of start-up).
-// PNG files are also read directly (tracer/texture/png_palette.cpp) for their sRGB/gAMA
-// chunks and palette indices, which OpenImageIO does not expose.
+// PNG and GIF files are also read directly (tracer/texture/png_palette.cpp, gif_palette.cpp)
+// for PNG's sRGB/gAMA chunks and both formats' palette indices, which OpenImageIO does not
+// expose.
 //
 // POV-Ray 3.7's rules for the gamma and alpha of image files are applied by
 // resolve_image_decoding() / decode_image().
@@ -34,9 +35,9 @@ struct ImageData {
     std::string colorspace;              // OpenImageIO's oiio:ColorSpace (information only)
 
     // Palette images: the indices (width*height, top row first) and the palette as RGBA as
-    // stored (alpha from a PNG tRNS chunk, else 1). Filled for indexed PNG (bit depths 1..8);
-    // for GIF and colour-mapped TGA/BMP OpenImageIO gives colours only: palette_in_file is
-    // then true but `indexed` false.
+    // stored (alpha from a PNG tRNS chunk or a GIF's transparent index, else 1). Filled for
+    // non-interlaced indexed PNG (bit depths 1..8) and GIF (first image); for colour-mapped
+    // TGA/BMP OpenImageIO gives colours only: palette_in_file is then true, `indexed` false.
     bool palette_in_file = false;
     bool indexed = false;
     std::vector<uint8_t> indices;

@@ -74,6 +74,13 @@ std::map<int, Case> cases() {
                  set_all_transmit(m, 0.1);
              }};
     k[41] = {"rgb.png", ImageFileType::Png, false, nullptr};  // sRGB by default
+    k[43] = {"indexed.gif", ImageFileType::Gif, true, nullptr};
+    k[44] = {"indexed.gif", ImageFileType::Gif, true, [](ImageMap& m) {
+                 REQUIRE(set_index_filter(m, 0, 0.4));
+                 REQUIRE(set_index_transmit(m, 1, 0.3));
+                 m.interpolate = 2;
+             }};
+    k[45] = {"indexed.gif", ImageFileType::Gif, false, nullptr};  // sRGB by default
     k[42] = {"rgba.png", ImageFileType::Png, false, [](ImageMap& m) { m.interpolate = 2; }};
     // image_pattern cases (POV-Ray's Parse_Image_Pattern: Use = colour unless use_index/use_alpha).
     k[50] = {"rgba.png", ImageFileType::Png, true, nullptr};
@@ -132,7 +139,7 @@ TEST_CASE("image_map and image_pattern match POV-Ray 3.7", "[image]") {
             CHECK(e < 2e-6);
         }
     }
-    CHECK(rows == 51 * 40);
+    CHECK(rows == 54 * 40);
     std::printf("image_map: %d POV-Ray values, largest difference %.3g\n", rows, worst);
 }
 

@@ -6,6 +6,7 @@
 #include <unistd.h>
 #include <zlib.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -170,8 +171,13 @@ TEST_CASE("grey, 16-bit, float and lossy formats", "[image]") {
     // GIF: a palette; these 12 colours fit in it exactly.
     const ImageData gif = load_ok(oiiotool("rgb.ppm", "rgb.gif"));
     CHECK(gif.palette_in_file);
-    CHECK_FALSE(gif.indexed);  // OpenImageIO gives no GIF indices
     check_rgb(gif, 1e-7);
+    // The indices, read from the file, point at the same colours.
+    REQUIRE(gif.indexed);
+    for (int i = 0; i < 12; ++i)
+        for (int c = 0; c < 3; ++c) CHECK(gif.palette[gif.indices[size_t(i)]][size_t(c)] == Approx(kRgb[i][c] / 255.0));
+    // oiiotool marks index 0 transparent (unused by these pixels): the pixels stay opaque.
+    for (int i = 0; i < 12; ++i) CHECK(gif.at(i % 4, i / 4)[3] == 1.0f);
 }
 
 TEST_CASE("alpha is read as stored, not premultiplied", "[image]") {
@@ -228,6 +234,99 @@ TEST_CASE("indexed PNG: colours from OpenImageIO, indices and palette from the f
                 for (int c = 0; c < 3; ++c) CHECK(img.at(x, y)[c] == Approx(plte[size_t(3 * k + c)] / 255.0));
                 CHECK(img.at(x, y)[3] == Approx(img.palette[size_t(k)][3]));
             }
+    }
+}
+
+namespace {
+// A GIF with a global 4-colour table, written byte by byte: LZW codes of 3 bits (a clear code
+// before every two literals keeps the width), optionally interlaced and with a transparent
+// index. `rows` are in display order.
+std::vector<unsigned char> make_gif(int w, int h, const std::vector<int>& idx, bool interlaced, int transparent) {
+    std::vector<unsigned char> g = {'G', 'I', 'F', '8', '9', 'a'};
+    auto le16 = [&](int v) {
+        g.push_back(static_cast<unsigned char>(v & 255));
+        g.push_back(static_cast<unsigned char>(v >> 8));
+    };
+    le16(w);
+    le16(h);
+    g.insert(g.end(), {0x81, 0, 0});
+    g.insert(g.end(), {255, 0, 0, 0, 255, 0, 0, 0, 255, 10, 20, 30});
+    if (transparent >= 0) g.insert(g.end(), {0x21, 0xF9, 4, 1, 0, 0, static_cast<unsigned char>(transparent), 0});
+    g.push_back(0x2C);
+    le16(0);
+    le16(0);
+    le16(w);
+    le16(h);
+    g.push_back(interlaced ? 0x40 : 0);
+    g.push_back(2);  // minimum code size
+    std::vector<int> order;  // file row order
+    if (interlaced) {
+        for (int y = 0; y < h; y += 8) order.push_back(y);
+        for (int y = 4; y < h; y += 8) order.push_back(y);
+        for (int y = 2; y < h; y += 4) order.push_back(y);
+        for (int y = 1; y < h; y += 2) order.push_back(y);
+    } else {
+        for (int y = 0; y < h; ++y) order.push_back(y);
+    }
+    std::vector<int> codes;
+    int n = 0;
+    for (int y : order)
+        for (int x = 0; x < w; ++x) {
+            if (n++ % 2 == 0) codes.push_back(4);  // clear
+            codes.push_back(idx[size_t(y * w + x)]);
+        }
+    codes.push_back(5);  // end
+    std::vector<unsigned char> data;
+    size_t bit = 0;
+    for (int c : codes)
+        for (int i = 0; i < 3; ++i, ++bit) {
+            if (bit % 8 == 0) data.push_back(0);
+            data.back() |= static_cast<unsigned char>(((c >> i) & 1) << (bit % 8));
+        }
+    for (size_t i = 0; i < data.size(); i += 255) {
+        const size_t len = std::min<size_t>(255, data.size() - i);
+        g.push_back(static_cast<unsigned char>(len));
+        g.insert(g.end(), data.begin() + long(i), data.begin() + long(i + len));
+    }
+    g.push_back(0);
+    g.push_back(0x3B);
+    return g;
+}
+}  // namespace
+
+TEST_CASE("GIF palette indices, plain and interlaced, with a transparent index", "[image]") {
+    const int w = 3, h = 10;
+    std::vector<int> idx(size_t(w * h));
+    for (int i = 0; i < w * h; ++i) idx[size_t(i)] = (i * 7 + i / 3) % 4;
+    const float colours[4][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {10 / 255.0f, 20 / 255.0f, 30 / 255.0f}};
+    for (bool interlaced : {false, true}) {
+        const fs::path p = dir() / (interlaced ? "interlaced.gif" : "plain.gif");
+        write_bytes(p, make_gif(w, h, idx, interlaced, 2));
+        const ImageData img = load_ok(p);
+        INFO(p.string());
+        REQUIRE(img.indexed);
+        CHECK(img.has_alpha);
+        REQUIRE(img.palette.size() == 4);
+        CHECK(img.palette[2][3] == 0.0f);
+        CHECK(img.palette[1][3] == 1.0f);
+        for (int i = 0; i < w * h; ++i) {
+            CHECK(img.indices[size_t(i)] == idx[size_t(i)]);
+            // Pixels as POV-Ray sees them: the palette's colour, alpha 0 for the transparent index.
+            CHECK(img.at(i % w, i / w)[3] == (idx[size_t(i)] == 2 ? 0.0f : 1.0f));
+            for (int c = 0; c < 3; ++c) {
+                CHECK(img.palette[size_t(idx[size_t(i)])][size_t(c)] == Approx(colours[idx[size_t(i)]][c]));
+                CHECK(img.at(i % w, i / w)[c] == Approx(colours[idx[size_t(i)]][c]));
+            }
+        }
+    }
+    // Truncated GIFs: no crash, an error or a partial image of the right size.
+    const auto bytes = read_bytes(dir() / "plain.gif");
+    for (size_t len = 1; len < bytes.size(); len += 3) {
+        write_bytes(dir() / "cut.gif", std::vector<unsigned char>(bytes.begin(), bytes.begin() + long(len)));
+        std::string err;
+        auto img = load_image((dir() / "cut.gif").string(), err);
+        CHECK((!img || (img->width == w && img->height == h)));
+        CHECK((img || !err.empty()));
     }
 }
 

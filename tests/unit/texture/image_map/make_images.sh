@@ -20,6 +20,22 @@ png = b'\x89PNG\r\n\x1a\n' + chunk(b'IHDR', struct.pack('>IIBBBBB', 5, 2, 2, 3, 
 png += chunk(b'PLTE', bytes([255,0,0, 0,255,0, 0,0,255, 10,20,30])) + chunk(b'tRNS', bytes([0, 128]))
 png += chunk(b'IDAT', zlib.compress(raw)) + chunk(b'IEND', b'')
 open('indexed.png','wb').write(png)
+# indexed.gif: 3x4, global 4-colour table, index 2 transparent; 3-bit LZW codes (a clear code
+# before every two literals keeps the code width).
+w, h = 3, 4
+gi = [(i * 7 + i // 3) % 4 for i in range(w * h)]
+g = b'GIF89a' + struct.pack('<HH', w, h) + bytes([0x81, 0, 0]) + bytes([255,0,0, 0,255,0, 0,0,255, 10,20,30])
+g += bytes([0x21, 0xF9, 4, 1, 0, 0, 2, 0]) + b',' + struct.pack('<HHHH', 0, 0, w, h) + bytes([0, 2])
+codes = []
+for n, k in enumerate(gi):
+    if n % 2 == 0: codes.append(4)
+    codes.append(k)
+codes.append(5)
+bits = ''.join(format(c, '03b')[::-1] for c in codes)
+bits += '0' * (-len(bits) % 8)
+data = bytes(int(bits[i:i+8][::-1], 2) for i in range(0, len(bits), 8))
+g += bytes([len(data)]) + data + bytes([0, 0x3B])
+open('indexed.gif','wb').write(g)
 PY
 oiiotool rgb.ppm alpha.pgm --chappend --chnames R,G,B,A --attrib oiio:UnassociatedAlpha 1 -o rgba.png
 oiiotool rgb.ppm alpha.pgm --chappend --chnames R,G,B,A -o rgba.exr

@@ -78,6 +78,16 @@ Case(41, F)
 #declare F = function { pigment { image_map { png "rgba.png" interpolate 2 } } }
 Case(42, F)
 #undef F
+// 43-45: indexed.gif (global colour table, transparent index 2).
+#declare F = function { pigment { image_map { gif "indexed.gif" gamma 1.0 } } }
+Case(43, F)
+#undef F
+#declare F = function { pigment { image_map { gif "indexed.gif" gamma 1.0 filter 0, 0.4 transmit 1, 0.3 interpolate 2 } } }
+Case(44, F)
+#undef F
+#declare F = function { pigment { image_map { gif "indexed.gif" } } }
+Case(45, F)
+#undef F
 // 50-57: image_pattern.
 #declare F = function { pattern { image_pattern { png "rgba.png" gamma 1.0 } } }
 PatCase(50, F)
