@@ -5,6 +5,7 @@ set -e
 here=$(cd "$(dirname "$0")" && pwd)
 cd "$here"
 ./make_images.sh
-povray +Ipovray_image_map_values.pov +O/dev/null -F +W8 +H8 -D -GA >/tmp/povray_image_map.log 2>&1 \
-    || { cat /tmp/povray_image_map.log; exit 1; }
+log=$(mktemp)
+trap 'rm -f "$log"' EXIT
+povray +Ipovray_image_map_values.pov +O/dev/null -F +W8 +H8 -D -GA >"$log" 2>&1 || { cat "$log"; exit 1; }
 wc -l povray_values.txt
