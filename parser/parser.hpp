@@ -9,6 +9,7 @@
 #include <deque>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -162,6 +163,9 @@ public:
     bool parse_pattern_keyword(const Token& t, Pattern& pat);
     bool parse_pattern_modifier(const Token& t, Pattern& pat);
     Warp parse_warp_block(const Token& kw);
+    // image_map/bump_map/image_pattern { ... } (images.cpp); a bump_map's bump_size goes to
+    // image_bump_size_
+    void parse_image_block(const Token& kw, Pattern& pat);
     // `entry`: the contents of a map entry, up to (not including) its `]`; else a block body
     // up to and including its `}`.
     void parse_pigment_body(Pigment& p, bool entry);
@@ -207,6 +211,8 @@ private:
     void parse_top_level();
 
     const ParseOptions& options_;
+    std::optional<double> image_bump_size_;
+    std::map<std::string, std::shared_ptr<const tex::ImageMap>> image_files_;  // read once: path + decoding
     bool noise_generator_given_ = false;  // global_settings noise_generator written
     std::map<std::string, std::shared_ptr<SourceFile>> files_;  // every file read, kept alive
     std::vector<Source> sources_;

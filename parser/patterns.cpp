@@ -15,10 +15,10 @@ constexpr std::size_t kMaxMapEntries = 256;  // POV-Ray's MAX_BLEND_MAP_ENTRIES
 // Pattern keywords POV-Ray has that povtrace does not draw yet: parsed over, reported where used.
 bool is_unsupported_pattern_keyword(Kw k) {
     switch (k) {
-        case Kw::k_average: case Kw::k_function: case Kw::k_image_map: case Kw::k_image_pattern:
+        case Kw::k_average: case Kw::k_function:
         case Kw::k_julia: case Kw::k_magnet: case Kw::k_mandel: case Kw::k_pavement: case Kw::k_slope:
         case Kw::k_tiling: case Kw::k_density_file: case Kw::k_object: case Kw::k_pigment_pattern:
-        case Kw::k_bump_map: case Kw::k_material_map: case Kw::k_tiles: case Kw::k_uv_mapping:
+        case Kw::k_material_map: case Kw::k_tiles: case Kw::k_uv_mapping:
         case Kw::k_toroidal:
             return true;
         default: return false;
@@ -77,6 +77,9 @@ bool Parser::parse_pattern_keyword(const Token& t, Pattern& pat) {
             break;
         case PatternType::quilted: pat.control0 = pat.control1 = 1.0; break;
         case PatternType::facets: pat.facets_size = 0.1; pat.facets_coords = 0.0; pat.facets_metric = 2.0; break;
+        case PatternType::image_map: case PatternType::image_pattern: case PatternType::bump_map:
+            parse_image_block(t, pat);  // parser/images.cpp
+            break;
         default: break;
     }
     return true;
@@ -554,6 +557,8 @@ void Parser::parse_normal_body(NormalPerturbation& n, bool entry) {
             n.pattern.warps = keep;
             n.normals.clear();
             n.slope_map.clear();
+            if (n.pattern.type == PatternType::image_map) error(t, "image_map can only be used in a pigment (bump_map in a normal)");
+            if (n.pattern.type == PatternType::bump_map && image_bump_size_) n.amount = *image_bump_size_;
             if (pattern_info(n.pattern.type).flags & kTodo) unsupported(t);
             if (const int count = pattern_info(n.pattern.type).list_items()) {
                 int i = 0;
@@ -681,6 +686,7 @@ void Parser::parse_texture_body(Texture& tex, bool entry) {
             if (tex.pattern) pat->warps = tex.pattern->warps;
             parse_pattern_keyword(t, *pat);
             if (pattern_info(pat->type).flags & kNormalOnly) error(t, t.text + " can only be used in a normal");
+            if (pat->type == PatternType::image_map) error(t, "image_map can only be used in a pigment (image_pattern in a texture)");
             if (pattern_info(pat->type).flags & kTodo) {
                 tex.layers.assign(1, default_layer());
                 tex.layers.front().pigment = unsupported_pigment(t, "texture " + t.text);

@@ -6,12 +6,15 @@
 // Adding a pattern: one POVTRACE_PATTERNS line below (keyword, default wave, flags) and one
 // function in tracer/texture/ registered under the same name.
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "scene/math.hpp"
 
 namespace pov {
+
+namespace tex { struct ImageMap; }  // tracer/texture/image_map.hpp: an image read once per scene
 
 // Pattern flags (POV-Ray 3.7 parser/parstxtr.cpp, Parse_Pattern):
 //   kNoFreq   frequency forced to 0 (no frequency/phase/wave step: list patterns, quilted)
@@ -43,6 +46,9 @@ enum PatternFlag : unsigned {
     X(gradient, Ramp, 0)                              \
     X(granite, Ramp, kNoise)                          \
     X(hexagon, Ramp, kNoFreq | kList3)                \
+    X(image_map, Ramp, kNoFreq)                       \
+    X(image_pattern, Ramp, 0)                         \
+    X(bump_map, Ramp, kNoFreq | kNormalOnly)          \
     X(leopard, Ramp, 0)                               \
     X(marble, Triangle, kNoise | kTurbInside)         \
     X(onion, Ramp, 0)                                 \
@@ -125,6 +131,7 @@ struct Pattern {
     double agate_turb = 1.0;
     double facets_size = 0.1, facets_coords = 0.0, facets_metric = 2.0;
     int noise_generator = 0;  // 0: the scene's
+    std::shared_ptr<const tex::ImageMap> image;  // image_map, image_pattern, bump_map (parser/images.cpp)
     // The value pipeline (POV-Ray's Evaluate_TPat).
     double frequency = 1.0;
     double phase = 0.0;

@@ -56,6 +56,8 @@ bool set_index_filter(ImageMap& m, int index, double v);
 bool set_index_transmit(ImageMap& m, int index, double v);
 void set_all_filter(ImageMap& m, double v);
 void set_all_transmit(ImageMap& m, double v);
+// True if every colour the image_map pigment can return has filter = transmit = 0.
+bool image_map_opaque(const ImageMap& m);
 // `repeat <u,v>` (both > 0) and `offset <u,v>`.
 void set_repeat(ImageMap& m, double u, double v);
 void set_offset(ImageMap& m, double u, double v);

@@ -3,6 +3,8 @@
 
 #include <cmath>
 
+#include "tracer/texture/image_map.hpp"
+
 namespace pov::tex {
 
 MapPick search_map(const std::vector<double>& values, double v) {
@@ -46,6 +48,7 @@ constexpr double kPyramid[4][3] = {{0.942809041, -0.333333333, 0.0},
 
 RGBFT PigmentEval::eval_patterned(const Vec3& world) const {
     const Vec3 tp = pat.warp(world);
+    if (pat.type == PatternType::image_map) return image_map_colour(*pat.image, tp);
     const double v = pat.value(tp);
     const MapPick m = search_map(values, v);
     if (!colors.empty()) {
@@ -112,6 +115,10 @@ const PigmentEval* TexturePool::pigment(const Pigment& p) {
     }
     e.solid = false;
     e.pat = PatternEval(p.pattern, noise_generator_);
+    if (p.pattern.type == PatternType::image_map) {
+        e.opaque = image_map_opaque(*p.pattern.image);
+        return &e;
+    }
     if (p.map_kind == Pigment::MapKind::Pigment) {
         e.opaque = true;
         for (const auto& en : p.pigments) {

@@ -81,6 +81,7 @@ PatternEval::PatternEval(const Pattern& p, int scene_noise_generator) {
     facets_size = p.facets_size;
     facets_coords = p.facets_coords;
     facets_metric = p.facets_metric;
+    image = p.image.get();
     noise_generator = p.noise_generator != 0 ? p.noise_generator : scene_noise_generator;
     frequency = double(float(p.frequency));
     phase = double(float(p.phase));

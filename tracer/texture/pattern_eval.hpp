@@ -44,6 +44,7 @@ struct PatternEval {
     double agate_turb = 1.0;
     double facets_size = 0.1, facets_coords = 0.0, facets_metric = 2.0;
     int noise_generator = 2;  // resolved (never 0)
+    const ImageMap* image = nullptr;  // image_map, image_pattern, bump_map (owned by the scene)
     // value pipeline
     double frequency = 1.0, phase = 0.0;  // float precision, as POV-Ray keeps them
     WaveType wave = WaveType::Ramp;

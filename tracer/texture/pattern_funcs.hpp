@@ -18,6 +18,7 @@ void normal_ripples_fn(const Vec3& p, const PatternEval& pat, double amount, Vec
 void normal_waves_fn(const Vec3& p, const PatternEval& pat, double amount, Vec3& n);
 void normal_quilted_fn(const Vec3& p, const PatternEval& pat, double amount, Vec3& n);
 void normal_facets_fn(const Vec3& p, const PatternEval& pat, double amount, Vec3& n);
+void normal_bump_map_fn(const Vec3& p, const PatternEval& pat, double amount, Vec3& n);  // image_pattern.cpp
 
 template <PatternType T> inline constexpr NormalFn special_normal = nullptr;
 template <> inline constexpr NormalFn special_normal<PatternType::bumps> = &normal_bumps_fn;
@@ -27,5 +28,6 @@ template <> inline constexpr NormalFn special_normal<PatternType::ripples> = &no
 template <> inline constexpr NormalFn special_normal<PatternType::waves> = &normal_waves_fn;
 template <> inline constexpr NormalFn special_normal<PatternType::quilted> = &normal_quilted_fn;
 template <> inline constexpr NormalFn special_normal<PatternType::facets> = &normal_facets_fn;
+template <> inline constexpr NormalFn special_normal<PatternType::bump_map> = &normal_bump_map_fn;
 
 }  // namespace pov::tex

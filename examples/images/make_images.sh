@@ -1,0 +1,22 @@
+#!/bin/bash
+# Makes the images the image_map / bump_map / image_pattern examples read (all drawn here with
+# OpenImageIO's oiiotool; no outside images). The files are committed; run again only to change them.
+set -eu
+cd "$(dirname "$0")"
+# a colour gradient times a checker: 64x64, 16-pixel squares
+oiiotool --pattern fill:topleft=1,0.1,0.1:topright=0.1,0.9,0.2:bottomleft=0.1,0.2,1:bottomright=1,0.9,0.1 64x64 3 \
+         --pattern checker:width=16:height=16:color1=1,1,1:color2=0.35,0.35,0.35 64x64 3 --mul \
+         -d uint8 -o tiles.png
+oiiotool tiles.png -d uint8 -o tiles.tga
+oiiotool tiles.png -d uint8 -o tiles.ppm
+oiiotool tiles.png --quality 95 -d uint8 -o tiles.jpg
+# stripes for the sphere and the cylinder: 128x64
+oiiotool --pattern fill:left=0.9,0.2,0.1:right=0.1,0.3,0.9 128x64 3 \
+         --pattern checker:width=8:height=64:color1=1,1,1:color2=0.2,0.2,0.2 128x64 3 --mul \
+         -d uint8 -o stripes.png
+oiiotool stripes.png --quality 95 -d uint8 -o stripes.jpg
+oiiotool stripes.png -d uint8 -o stripes.tga
+# a height field for bump_map: grey rings (PGM)
+oiiotool --pattern checker:width=8:height=8:color1=1:color2=0 64x64 1 --blur 5x5 -d uint8 -o bumps.pgm
+# a mask with alpha for image_pattern and transmit: 32x32 RGBA
+oiiotool --pattern fill:top=1,1,1,1:bottom=1,1,1,0 32x32 4 -d uint8 -o mask.png
