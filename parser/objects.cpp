@@ -389,8 +389,8 @@ bool Parser::parse_object_modifier(const Token& t, ObjectVal& ov, Kw shape) {
         case Kw::k_split_union: optional_bool(); return true;
         case Kw::k_cutaway_textures: return true;
         case Kw::k_uv_mapping:
-            warning_once("uv_mapping", t, "uv_mapping on an object is ignored");
-            return true;
+            // the object's textures would be drawn in 3-D space instead of its uv coordinates
+            error(t, "uv_mapping is not supported yet");
         case Kw::k_smooth:
             return shape == Kw::k_mesh;
         default: break;
