@@ -249,6 +249,7 @@ Val Parser::parse_relation() {
         if (p.kind != TokKind::Punct) return a;
         const char op = p.op;
         if (!(op == '<' || op == 'l' || op == '=' || op == 'n' || op == 'g' || (op == '>' && !g_in_vector))) return a;
+        if (op == '<' && no_less_than_) return a;  // a slope_map value before its <h, s>
         const Token t = next();
         Val b = parse_additive();
         const double x = to_float(a, t), y = to_float(b, t);

@@ -208,6 +208,9 @@ private:
 
     const ParseOptions& options_;
     bool noise_generator_given_ = false;  // global_settings noise_generator written
+public:
+    bool no_less_than_ = false;  // '<' after a float starts a vector, not a comparison
+private:
     std::map<std::string, std::shared_ptr<SourceFile>> files_;  // every file read, kept alive
     std::vector<Source> sources_;
     std::deque<Pending> pending_;

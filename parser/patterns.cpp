@@ -310,7 +310,15 @@ void Parser::parse_map_entries(const Token& open, const char* name, F&& item) {
         if (n >= kMaxMapEntries)
             error(t, std::string("too many entries in ") + name + " (at most " + std::to_string(kMaxMapEntries) + ")");
         const Token vt = peek();
-        const double v = parse_float();
+        no_less_than_ = true;  // `[0 <0, 1>]`: the value ends before the vector
+        double v = 0.0;
+        try {
+            v = parse_float();
+        } catch (...) {
+            no_less_than_ = false;
+            throw;
+        }
+        no_less_than_ = false;
         optional_comma();
         if (n > 0) check_entry_order(*this, vt, prev, v, name);
         prev = v;

@@ -159,11 +159,7 @@ std::shared_ptr<const Finish> Parser::parse_finish_block(const Finish& base) {
                 if (!two && f.reflection.fresnel) f.reflection.min = RGB(0.0);
                 break;
             }
-            case Kw::k_crand:
-                parse_float();
-                f.unsupported = "crand";
-                f.where = loc_of(t);
-                break;
+            case Kw::k_crand: f.crand = parse_float(); break;
             case Kw::k_irid:
             case Kw::k_subsurface:
                 f.unsupported = t.text;

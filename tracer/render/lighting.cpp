@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <vector>
 
 #include "tracer/render/constants.hpp"
@@ -33,6 +35,19 @@ bool highlight_may_add(const Finish& fin, const Vec3& mirror, const Vec3& minus_
         if (hl > 0.0 && glm::dot(h, normal) / hl > 0.0) return true;
     }
     return false;
+}
+
+// A number in [0, 1) from the bits of a point and a light index (crand's noise).
+double crand_number(const Vec3& p, size_t light) {
+    uint64_t h = 0x9E3779B97F4A7C15ull ^ light;
+    for (int k = 0; k < 3; ++k) {
+        uint64_t b;
+        std::memcpy(&b, &p[k], sizeof b);
+        h ^= b + 0x9E3779B97F4A7C15ull + (h << 6) + (h >> 2);
+        h *= 0xBF58476D1CE4E5B9ull;
+        h ^= h >> 31;
+    }
+    return double(h >> 11) * (1.0 / 9007199254740992.0);
 }
 
 // Product over layers of (f C + t) (POV-Ray's ComputeShadowTexture); caustics fakes
@@ -173,6 +188,10 @@ RGB Integrator::lights_for_layer(const Finish& fin, const Vec3& point, const Vec
             const double cos_in = std::abs(n_dot_l);
             double intensity = fin.brilliance != 1.0 ? std::pow(cos_in, fin.brilliance) : cos_in;
             intensity *= backside ? back_diffuse : front_diffuse;
+            // crand: POV-Ray subtracts crand times a random number in [0, 1) from the diffuse
+            // intensity (its sequence depends on the thread's render order, so it is not
+            // reproduced; this one is a hash of the point and the light: deterministic).
+            if (fin.crand > 0.0) intensity -= crand_number(point, i) * fin.crand;
             out += intensity * pigment * lc;
         }
         if (!highlights) continue;
