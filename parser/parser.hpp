@@ -214,6 +214,9 @@ private:
     std::optional<double> image_bump_size_;
     std::map<std::string, std::shared_ptr<const tex::ImageMap>> image_files_;  // read once: path + decoding
     bool noise_generator_given_ = false;  // global_settings noise_generator written
+public:
+    bool no_less_than_ = false;  // '<' after a float starts a vector, not a comparison
+private:
     std::map<std::string, std::shared_ptr<SourceFile>> files_;  // every file read, kept alive
     std::vector<Source> sources_;
     std::deque<Pending> pending_;
