@@ -1,13 +1,11 @@
 // image_map / bump_map / image_pattern in scenes: parsing, the library path, one read per file.
-#include <catch2/catch_test_macros.hpp>
-#include <catch2/matchers/catch_matchers_floating_point.hpp>
-#include <catch2/matchers/catch_matchers_string.hpp>
+#include <catch2/catch.hpp>
 
 #include "helpers.hpp"
 #include "tracer/texture/image_map.hpp"
 
 using namespace test_parser;
-using Catch::Matchers::ContainsSubstring;
+using Catch::Matchers::Contains;
 
 namespace {
 const std::string kImages = std::string(POVTRACE_SOURCE_DIR) + "/examples/images/";
@@ -67,17 +65,17 @@ TEST_CASE("bump_map takes its bump_size, image_pattern its use_alpha", "[parser]
 
 TEST_CASE("image errors name the place", "[parser][image]") {
     CHECK_THAT(parse_error("sphere { 0, 1 pigment { image_map { png \"no_such.png\" } } }"),
-               ContainsSubstring("test.pov:1:41: error: cannot find image file \"no_such.png\""));
+               Contains("test.pov:1:41: error: cannot find image file \"no_such.png\""));
     CHECK_THAT(parse_error("sphere { 0, 1 normal { image_map { png \"" + kImages + "tiles.png\" } } }"),
-               ContainsSubstring("image_map can only be used in a pigment"));
+               Contains("image_map can only be used in a pigment"));
     CHECK_THAT(parse_error("sphere { 0, 1 pigment { bump_map { png \"" + kImages + "tiles.png\" } } }"),
-               ContainsSubstring("bump_map can only be used in a normal"));
+               Contains("bump_map can only be used in a normal"));
     CHECK_THAT(parse_error("sphere { 0, 1 pigment { image_map { png \"" + kImages + "tiles.png\" filter 2, 0.5 } } }"),
-               ContainsSubstring("needs a palette image"));
+               Contains("needs a palette image"));
     CHECK_THAT(parse_error("sphere { 0, 1 pigment { image_map { png \"" + kImages + "tiles.png\" map_type 3 } } }"),
-               ContainsSubstring("map_type 3 is not supported"));
+               Contains("map_type 3 is not supported"));
     CHECK_THAT(parse_error("sphere { 0, 1 pigment { image_map { png \"" + kImages + "tiles.png\" once gamma 2.2 } } }"),
-               ContainsSubstring("gamma must follow the image file name"));
+               Contains("gamma must follow the image file name"));
     CHECK_THAT(parse_error("sphere { 0, 1 uv_mapping pigment { rgb 1 } }"),
-               ContainsSubstring("uv_mapping is not supported yet"));
+               Contains("uv_mapping is not supported yet"));
 }
