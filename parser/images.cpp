@@ -96,7 +96,9 @@ void Parser::parse_image_block(const Token& kw, Pattern& pat) {
     std::string path = find_include(name, from, false);
     if (path.empty() && ext && fs::path(name).extension().empty()) path = find_include(name + ext, from, false);
     if (path.empty()) error(name_tok, "cannot find image file \"" + name + "\"");
-    const std::string key = key_of(opt, fs::weakly_canonical(path).string());
+    std::error_code ec;
+    const fs::path canon = fs::weakly_canonical(path, ec);
+    const std::string key = key_of(opt, ec ? path : canon.string());
     auto it = image_files_.find(key);
     if (it == image_files_.end()) {
         std::string err;
@@ -122,8 +124,27 @@ void Parser::parse_image_block(const Token& kw, Pattern& pat) {
                 break;
             }
             case Kw::k_interpolate: {
-                const int v = parse_int("interpolate", 0, 4);
-                m.interpolate = v == 1 ? 0 : v;
+                // 2 bilinear, 3 bicubic, 4 normalised distance; an image_map takes only these
+                // (POV-Ray's "Invalid interpolate value"), the others also 0 (none). POV-Ray's
+                // lookups leave other values undefined: an error here.
+                const Token v_tok = peek();
+                const int v = parse_int("interpolate", 0, 1000);
+                if (!(v >= 2 && v <= 4) && !(v == 0 && type != PatternType::image_map))
+                    error(v_tok, "invalid interpolate value " + std::to_string(v) +
+                                     (type == PatternType::image_map ? " (2, 3 or 4)" : " (0, 2, 3 or 4)"));
+                m.interpolate = v;
+                break;
+            }
+            case Kw::k_repeat: {
+                const Token v_tok = peek();
+                const Vec2 r = parse_vector2();
+                if (!(r.x > 0.0) || !(r.y > 0.0)) error(v_tok, "zero or negative image repeat vector");
+                tex::set_repeat(m, r.x, r.y);
+                break;
+            }
+            case Kw::k_offset: {
+                const Vec2 o = parse_vector2();
+                tex::set_offset(m, o.x, o.y);
                 break;
             }
             case Kw::k_once: m.once = true; break;

@@ -76,6 +76,10 @@ TEST_CASE("image errors name the place", "[parser][image]") {
                Contains("map_type 3 is not supported"));
     CHECK_THAT(parse_error("sphere { 0, 1 pigment { image_map { png \"" + kImages + "tiles.png\" once gamma 2.2 } } }"),
                Contains("gamma must follow the image file name"));
+    CHECK_THAT(parse_error("sphere { 0, 1 pigment { image_map { png \"" + kImages + "tiles.png\" interpolate 1 } } }"),
+               Contains("invalid interpolate value 1 (2, 3 or 4)"));
+    CHECK_THAT(parse_error("sphere { 0, 1 pigment { image_map { png \"" + kImages + "tiles.png\" repeat <0, 1> } } }"),
+               Contains("zero or negative image repeat vector"));
     CHECK_THAT(parse_error("sphere { 0, 1 uv_mapping pigment { rgb 1 } }"),
                Contains("uv_mapping is not supported yet"));
 }
