@@ -20,3 +20,13 @@ oiiotool stripes.png -d uint8 -o stripes.tga
 oiiotool --pattern checker:width=8:height=8:color1=1:color2=0 64x64 1 --blur 5x5 -d uint8 -o bumps.pgm
 # a mask with alpha for image_pattern and transmit: 32x32 RGBA
 oiiotool --pattern fill:top=1,1,1,1:bottom=1,1,1,0 32x32 4 -d uint8 -o mask.png
+# a palette image (PNG, colour type 3): a red/blue checker, 32x32, for per-index filter/transmit
+# (written by hand: oiiotool writes no palette PNGs, and POV-Ray 3.7 does not read its GIFs)
+python3 - <<'PY'
+import struct, zlib
+def chunk(t, d): return struct.pack('>I', len(d)) + t + d + struct.pack('>I', zlib.crc32(t + d) & 0xffffffff)
+rows = b''.join(b'\0' + bytes(((x // 8) + (y // 8)) & 1 for x in range(32)) for y in range(32))
+png = (b'\x89PNG\r\n\x1a\n' + chunk(b'IHDR', struct.pack('>IIBBBBB', 32, 32, 8, 3, 0, 0, 0)) +
+       chunk(b'PLTE', bytes([230, 26, 26, 26, 26, 230])) + chunk(b'IDAT', zlib.compress(rows, 9)) + chunk(b'IEND', b''))
+open('palette.png', 'wb').write(png)
+PY
