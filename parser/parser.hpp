@@ -168,7 +168,8 @@ public:
     void parse_pigment_list(Pigment& p, int count);
     void parse_normal_body(NormalPerturbation& n, bool entry);
     void parse_texture_body(Texture& t, bool entry);
-    template <class F> void parse_map_entries(const Token& open, const char* name, F&& item);
+    // `weights`: average's entries, whose value (a weight, default 1) may be left out
+    template <class F> void parse_map_entries(const Token& open, const char* name, F&& item, bool weights = false);
     // #declare M = pigment_map/normal_map/texture_map/slope_map { ... }
     std::shared_ptr<const BlendMapVal> parse_blend_map_value(const Token& kw);
     void skip_to_entry_end();

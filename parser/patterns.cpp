@@ -15,11 +15,10 @@ constexpr std::size_t kMaxMapEntries = 256;  // POV-Ray's MAX_BLEND_MAP_ENTRIES
 // Pattern keywords POV-Ray has that povtrace does not draw yet: parsed over, reported where used.
 bool is_unsupported_pattern_keyword(Kw k) {
     switch (k) {
-        case Kw::k_average: case Kw::k_function: case Kw::k_image_map: case Kw::k_image_pattern:
+        case Kw::k_function: case Kw::k_image_map: case Kw::k_image_pattern:
         case Kw::k_julia: case Kw::k_magnet: case Kw::k_mandel: case Kw::k_pavement: case Kw::k_slope:
         case Kw::k_tiling: case Kw::k_density_file: case Kw::k_object: case Kw::k_pigment_pattern:
         case Kw::k_bump_map: case Kw::k_material_map: case Kw::k_tiles: case Kw::k_uv_mapping:
-        case Kw::k_toroidal:
             return true;
         default: return false;
     }
@@ -300,7 +299,7 @@ std::shared_ptr<const ColorMap> Parser::parse_color_map_block() {
 // `[value item]...` of pigment_map, normal_map, texture_map and slope_map; `item` parses the
 // entry's contents (up to the `]`).
 template <class F>
-void Parser::parse_map_entries(const Token& open, const char* name, F&& item) {
+void Parser::parse_map_entries(const Token& open, const char* name, F&& item, bool weights) {
     std::size_t n = 0;
     double prev = 0.0;
     for (;;) {
@@ -311,16 +310,16 @@ void Parser::parse_map_entries(const Token& open, const char* name, F&& item) {
             error(t, std::string("too many entries in ") + name + " (at most " + std::to_string(kMaxMapEntries) + ")");
         const Token vt = peek();
         no_less_than_ = true;  // `[0 <0, 1>]`: the value ends before the vector
-        double v = 0.0;
+        double v = 1.0;  // average's weights may be left out
         try {
-            v = parse_float();
+            if (!weights || starts_expression(peek())) v = parse_float();
         } catch (...) {
             no_less_than_ = false;
             throw;
         }
         no_less_than_ = false;
         optional_comma();
-        if (n > 0) check_entry_order(*this, vt, prev, v, name);
+        if (n > 0 && !weights) check_entry_order(*this, vt, prev, v, name);
         prev = v;
         item(v);
         ++n;
@@ -401,6 +400,8 @@ std::shared_ptr<const Pigment> Parser::parse_pigment_block(const Pigment& base) 
     Pigment p = base;
     if (p.where.line == 0) p.where = loc_of(open);
     parse_pigment_body(p, false);
+    if ((pattern_info(p.pattern.type).flags & kAverage) && p.map_kind != Pigment::MapKind::Pigment)
+        error(open, "average needs a pigment_map");
     return std::make_shared<Pigment>(std::move(p));
 }
 
@@ -478,7 +479,8 @@ void Parser::parse_pigment_body(Pigment& p, bool entry) {
         if (parse_pattern_modifier(t, p.pattern)) continue;
         switch (t.kw) {
             case Kw::k_color_map: case Kw::k_colour_map:
-                if (pattern_info(p.pattern.type).list_items()) error(t, "cannot use color_map with this pattern type");
+                if (pattern_info(p.pattern.type).list_items() || (pattern_info(p.pattern.type).flags & kAverage))
+                    error(t, "cannot use color_map with this pattern type");
                 p.map = *parse_color_map_block();
                 p.map_kind = Pigment::MapKind::Color;
                 continue;
@@ -496,7 +498,7 @@ void Parser::parse_pigment_body(Pigment& p, bool entry) {
                         e.where = loc_of(peek());
                         parse_pigment_body(e, true);
                         p.pigments.push_back({v, std::make_shared<Pigment>(std::move(e))});
-                    });
+                    }, (pattern_info(p.pattern.type).flags & kAverage) != 0);
                 }
                 p.map_kind = Pigment::MapKind::Pigment;
                 continue;
@@ -562,7 +564,7 @@ void Parser::parse_normal_body(NormalPerturbation& n, bool entry) {
             n.pattern.warps = keep;
             n.normals.clear();
             n.slope_map.clear();
-            if (pattern_info(n.pattern.type).flags & kTodo) unsupported(t);
+            if (pattern_info(n.pattern.type).flags & (kTodo | kAverage)) unsupported(t);
             if (const int count = pattern_info(n.pattern.type).list_items()) {
                 int i = 0;
                 while (i < count && peek().is(Kw::k_normal)) {
@@ -609,7 +611,7 @@ void Parser::parse_normal_body(NormalPerturbation& n, bool entry) {
                     parse_normal_body(e, true);
                     const bool flat = e.pattern.is_plain() && e.unsupported.empty();
                     n.normals.push_back({v, flat ? nullptr : std::make_shared<NormalPerturbation>(std::move(e))});
-                });
+                }, (pattern_info(n.pattern.type).flags & kAverage) != 0);
                 continue;
             }
             case Kw::k_color_map: case Kw::k_colour_map: case Kw::k_pigment_map:
@@ -638,6 +640,7 @@ std::shared_ptr<const Texture> Parser::parse_texture_block() {
     Texture tex;
     tex.layers.push_back(default_layer());
     parse_texture_body(tex, false);
+    if (tex.patterned() && tex.map.empty()) error(open, "a patterned texture needs a texture_map");
     return std::make_shared<Texture>(std::move(tex));
 }
 
@@ -730,7 +733,7 @@ void Parser::parse_texture_body(Texture& tex, bool entry) {
                     e.layers.push_back(default_layer());
                     parse_texture_body(e, true);
                     tex.map.push_back({v, std::make_shared<Texture>(std::move(e))});
-                });
+                }, (pattern_info(pat->type).flags & kAverage) != 0);
                 continue;
             }
         }

@@ -21,14 +21,16 @@ namespace pov {
 //   kNoise    needs POV-Ray's noise tables
 //   kNormalOnly  only as a normal (facets)
 //   kTodo     parsed, but not drawn yet: reported as not supported where used
+//   kAverage  no value: the map's entries are averaged with their weights (average)
 enum PatternFlag : unsigned {
     kNoFreq = 1u, kList2 = 2u, kList3 = 4u, kList4 = 8u, kList6 = 16u, kTurbInside = 32u,
-    kNoise = 64u, kNormalOnly = 128u, kTodo = 256u,
+    kNoise = 64u, kNormalOnly = 128u, kTodo = 256u, kAverage = 512u,
 };
 
 // X(keyword, default wave, flags)
 #define POVTRACE_PATTERNS(X)                          \
     X(agate, Ramp, kNoise)                            \
+    X(average, Ramp, kNoFreq | kAverage)              \
     X(boxed, Ramp, 0)                                 \
     X(bozo, Ramp, kNoise)                             \
     X(brick, Ramp, kNoFreq | kList2)                  \

@@ -55,6 +55,15 @@ double crand_number(const Vec3& p, size_t light) {
 RGB shadow_filter(const tex::TextureEval& t, const Vec3& p, double caustics, double dv) {
     if (t.patterned()) {
         const Vec3 tp = t.pattern->warp(p);
+        if (t.average) {
+            RGB sum(0.0);
+            float total = 0.0f;
+            for (size_t i = 0; i < t.children.size(); ++i) {
+                sum += shadow_filter(*t.children[i], tp, caustics, dv) * t.values[i];
+                total += float(t.values[i]);
+            }
+            return sum / double(total);
+        }
         const tex::MapPick m = tex::search_map(t.values, t.pattern->value(tp));
         RGB f = shadow_filter(*t.children[size_t(m.cur)], tp, caustics, dv);
         if (m.prev != m.cur) f = m.f * f + (1.0 - m.f) * shadow_filter(*t.children[size_t(m.prev)], tp, caustics, dv);

@@ -146,6 +146,23 @@ TraceColour Integrator::shade_texture(const Ray& ray, const SurfaceHit& hit, con
     if (texture.patterned()) {
         const tex::PatternEval& pat = *texture.pattern;
         const Vec3 tp = pat.warp(epoint);
+        if (texture.average) {  // POV-Ray's ComputeAverageTextureColours
+            TraceColour sum;
+            float total = 0.0f;
+            const bool pushed = warps.count < warps.pattern.size();
+            if (pushed) warps.pattern[warps.count++] = &pat;
+            for (size_t i = 0; i < texture.children.size(); ++i) {
+                const TraceColour c = shade_texture(ray, hit, info, *texture.children[i], tp, normal, warps,
+                                                    ctx, level, weight, media);
+                sum.rgb += c.rgb * texture.values[i];
+                sum.transmit += c.transmit * texture.values[i];
+                total += float(texture.values[i]);
+            }
+            if (pushed) --warps.count;
+            sum.rgb /= double(total);
+            sum.transmit /= double(total);
+            return sum;
+        }
         const tex::MapPick m = tex::search_map(texture.values, pat.value(tp));
         const bool pushed = warps.count < warps.pattern.size();
         if (pushed) warps.pattern[warps.count++] = &pat;

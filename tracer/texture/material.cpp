@@ -46,6 +46,20 @@ constexpr double kPyramid[4][3] = {{0.942809041, -0.333333333, 0.0},
 
 RGBFT PigmentEval::eval_patterned(const Vec3& world) const {
     const Vec3 tp = pat.warp(world);
+    if (average) {  // POV-Ray's Do_Average_Pigments (weights in float)
+        RGBFT sum;
+        float total = 0.0f;
+        for (std::size_t i = 0; i < pigments.size(); ++i) {
+            const RGBFT c = pigments[i]->eval(tp);
+            const double w = values[i];
+            sum.rgb += c.rgb * w;
+            sum.filter += c.filter * w;
+            sum.transmit += c.transmit * w;
+            total += float(w);
+        }
+        const double t = double(total);
+        return {sum.rgb / t, sum.filter / t, sum.transmit / t};
+    }
     const double v = pat.value(tp);
     const MapPick m = search_map(values, v);
     if (!colors.empty()) {
@@ -112,6 +126,7 @@ const PigmentEval* TexturePool::pigment(const Pigment& p) {
     }
     e.solid = false;
     e.pat = PatternEval(p.pattern, noise_generator_);
+    e.average = (pattern_info(p.pattern.type).flags & kAverage) != 0;
     if (p.map_kind == Pigment::MapKind::Pigment) {
         e.opaque = true;
         for (const auto& en : p.pigments) {
@@ -157,6 +172,7 @@ const TextureEval* TexturePool::texture(const Texture& t) {
     done_[&t] = &e;
     if (t.patterned()) {
         e.pattern = &patterns_.emplace_back(*t.pattern, noise_generator_);
+        e.average = (pattern_info(t.pattern->type).flags & kAverage) != 0;
         e.opaque = true;
         for (const auto& en : t.map) {
             e.values.push_back(double(float(en.value)));

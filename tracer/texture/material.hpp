@@ -39,6 +39,7 @@ struct PigmentEval {
     std::vector<RGBFT> colors;   // colour map; empty: pigment map
     std::vector<const PigmentEval*> pigments;
     bool opaque = true;          // every colour it can return has filter = transmit = 0
+    bool average = false;        // average: the weighted mean of all entries
 
     RGBFT eval(const Vec3& world) const { return solid ? color : eval_patterned(world); }
     RGBFT eval_patterned(const Vec3& world) const;
@@ -70,6 +71,7 @@ struct TextureEval {
     std::vector<double> values;
     std::vector<const TextureEval*> children;
     bool opaque = false;  // shadows: some layer is opaque everywhere (every child, if patterned)
+    bool average = false;  // average: the weighted mean of every child's result
     bool patterned() const { return pattern != nullptr; }
 };
 

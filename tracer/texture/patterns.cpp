@@ -33,6 +33,8 @@ double falloff(double d) {
 }
 }  // namespace
 
+double raw_average(const Vec3&, const PatternEval&) { return 0.0; }  // see PigmentEval
+
 double raw_boxed(const Vec3& p, const PatternEval&) {
     return falloff(std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z)}));
 }

@@ -261,3 +261,20 @@ TEST_CASE("normals: a flat pattern leaves the normal alone; slope_map shapes the
     CHECK(f.x == Approx(0.0).margin(1e-9));
     CHECK(f.y == Approx(1.0));
 }
+
+TEST_CASE("average: the weighted mean of the pigment_map's entries") {
+    TexturePool pool;
+    Pigment p;
+    p.pattern.type = PatternType::average;
+    p.pattern.frequency = 0.0;
+    p.map_kind = Pigment::MapKind::Pigment;
+    auto red = std::make_shared<Pigment>();
+    red->color = RGBFT(RGB(1.0, 0.0, 0.0));
+    auto blue = std::make_shared<Pigment>();
+    blue->color = RGBFT(RGB(0.0, 0.0, 1.0), 0.0, 0.5);
+    p.pigments = {{1.0, red}, {3.0, blue}};
+    const RGBFT c = pool.pigment(p)->eval({0.3, 0.2, 0.1});
+    CHECK(c.rgb.r == Approx(0.25));
+    CHECK(c.rgb.b == Approx(0.75));
+    CHECK(c.transmit == Approx(0.375));
+}
