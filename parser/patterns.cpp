@@ -346,7 +346,7 @@ std::shared_ptr<const BlendMapVal> Parser::parse_blend_map_value(const Token& kw
         case Kw::k_normal_map:
             m->kind = BlendMapVal::Kind::Normal;
             parse_map_entries(open, "normal_map", [&](double v) {
-                NormalPerturbation e;
+                NormalPerturbation e = default_layer().normal ? *default_layer().normal : NormalPerturbation{};
                 parse_normal_body(e, true);
                 const bool flat = e.pattern.is_plain() && e.unsupported.empty();
                 m->normals.push_back({v, flat ? nullptr : std::make_shared<NormalPerturbation>(std::move(e))});
@@ -520,7 +520,10 @@ std::shared_ptr<const NormalPerturbation> Parser::parse_normal_block(const Norma
     DepthGuard guard(*this, open);
     NormalPerturbation n = base ? *base : NormalPerturbation{};
     parse_normal_body(n, false);
-    if (n.pattern.is_plain() && n.unsupported.empty()) return nullptr;
+    // A normal with no pattern matters only as a base (`#default { normal { bump_size 1.5 } }`).
+    if (n.pattern.is_plain() && n.unsupported.empty() && n.amount == 0.5 && n.accuracy == 0.02 &&
+        !n.no_bump_scale && n.normals.empty())
+        return nullptr;
     return std::make_shared<NormalPerturbation>(std::move(n));
 }
 
@@ -569,7 +572,7 @@ void Parser::parse_normal_body(NormalPerturbation& n, bool entry) {
                 int i = 0;
                 while (i < count && peek().is(Kw::k_normal)) {
                     next();
-                    n.normals.push_back({double(i), parse_normal_block(nullptr)});
+                    n.normals.push_back({double(i), parse_normal_block(default_layer().normal.get())});
                     optional_comma();
                     ++i;
                 }
@@ -607,7 +610,8 @@ void Parser::parse_normal_body(NormalPerturbation& n, bool entry) {
                     continue;
                 }
                 parse_map_entries(open, "normal_map", [&](double v) {
-                    NormalPerturbation e;
+                    // entries start from the #default normal, as POV-Ray's do
+                    NormalPerturbation e = default_layer().normal ? *default_layer().normal : NormalPerturbation{};
                     parse_normal_body(e, true);
                     const bool flat = e.pattern.is_plain() && e.unsupported.empty();
                     n.normals.push_back({v, flat ? nullptr : std::make_shared<NormalPerturbation>(std::move(e))});
