@@ -15,11 +15,10 @@ constexpr std::size_t kMaxMapEntries = 256;  // POV-Ray's MAX_BLEND_MAP_ENTRIES
 // Pattern keywords POV-Ray has that povtrace does not draw yet: parsed over, reported where used.
 bool is_unsupported_pattern_keyword(Kw k) {
     switch (k) {
-        case Kw::k_average: case Kw::k_function:
+        case Kw::k_function:
         case Kw::k_julia: case Kw::k_magnet: case Kw::k_mandel: case Kw::k_pavement: case Kw::k_slope:
         case Kw::k_tiling: case Kw::k_density_file: case Kw::k_object: case Kw::k_pigment_pattern:
         case Kw::k_material_map: case Kw::k_tiles: case Kw::k_uv_mapping:
-        case Kw::k_toroidal:
             return true;
         default: return false;
     }
@@ -303,7 +302,7 @@ std::shared_ptr<const ColorMap> Parser::parse_color_map_block() {
 // `[value item]...` of pigment_map, normal_map, texture_map and slope_map; `item` parses the
 // entry's contents (up to the `]`).
 template <class F>
-void Parser::parse_map_entries(const Token& open, const char* name, F&& item) {
+void Parser::parse_map_entries(const Token& open, const char* name, F&& item, bool weights) {
     std::size_t n = 0;
     double prev = 0.0;
     for (;;) {
@@ -314,16 +313,16 @@ void Parser::parse_map_entries(const Token& open, const char* name, F&& item) {
             error(t, std::string("too many entries in ") + name + " (at most " + std::to_string(kMaxMapEntries) + ")");
         const Token vt = peek();
         no_less_than_ = true;  // `[0 <0, 1>]`: the value ends before the vector
-        double v = 0.0;
+        double v = 1.0;  // average's weights may be left out
         try {
-            v = parse_float();
+            if (!weights || starts_expression(peek())) v = parse_float();
         } catch (...) {
             no_less_than_ = false;
             throw;
         }
         no_less_than_ = false;
         optional_comma();
-        if (n > 0) check_entry_order(*this, vt, prev, v, name);
+        if (n > 0 && !weights) check_entry_order(*this, vt, prev, v, name);
         prev = v;
         item(v);
         ++n;
@@ -350,7 +349,7 @@ std::shared_ptr<const BlendMapVal> Parser::parse_blend_map_value(const Token& kw
         case Kw::k_normal_map:
             m->kind = BlendMapVal::Kind::Normal;
             parse_map_entries(open, "normal_map", [&](double v) {
-                NormalPerturbation e;
+                NormalPerturbation e = default_layer().normal ? *default_layer().normal : NormalPerturbation{};
                 parse_normal_body(e, true);
                 const bool flat = e.pattern.is_plain() && e.unsupported.empty();
                 m->normals.push_back({v, flat ? nullptr : std::make_shared<NormalPerturbation>(std::move(e))});
@@ -404,6 +403,8 @@ std::shared_ptr<const Pigment> Parser::parse_pigment_block(const Pigment& base) 
     Pigment p = base;
     if (p.where.line == 0) p.where = loc_of(open);
     parse_pigment_body(p, false);
+    if ((pattern_info(p.pattern.type).flags & kAverage) && p.map_kind != Pigment::MapKind::Pigment)
+        error(open, "average needs a pigment_map");
     return std::make_shared<Pigment>(std::move(p));
 }
 
@@ -481,7 +482,8 @@ void Parser::parse_pigment_body(Pigment& p, bool entry) {
         if (parse_pattern_modifier(t, p.pattern)) continue;
         switch (t.kw) {
             case Kw::k_color_map: case Kw::k_colour_map:
-                if (pattern_info(p.pattern.type).list_items()) error(t, "cannot use color_map with this pattern type");
+                if (pattern_info(p.pattern.type).list_items() || (pattern_info(p.pattern.type).flags & kAverage))
+                    error(t, "cannot use color_map with this pattern type");
                 p.map = *parse_color_map_block();
                 p.map_kind = Pigment::MapKind::Color;
                 continue;
@@ -499,7 +501,7 @@ void Parser::parse_pigment_body(Pigment& p, bool entry) {
                         e.where = loc_of(peek());
                         parse_pigment_body(e, true);
                         p.pigments.push_back({v, std::make_shared<Pigment>(std::move(e))});
-                    });
+                    }, (pattern_info(p.pattern.type).flags & kAverage) != 0);
                 }
                 p.map_kind = Pigment::MapKind::Pigment;
                 continue;
@@ -521,7 +523,10 @@ std::shared_ptr<const NormalPerturbation> Parser::parse_normal_block(const Norma
     DepthGuard guard(*this, open);
     NormalPerturbation n = base ? *base : NormalPerturbation{};
     parse_normal_body(n, false);
-    if (n.pattern.is_plain() && n.unsupported.empty()) return nullptr;
+    // A normal with no pattern matters only as a base (`#default { normal { bump_size 1.5 } }`).
+    if (n.pattern.is_plain() && n.unsupported.empty() && n.amount == 0.5 && n.accuracy == 0.02 &&
+        !n.no_bump_scale && n.normals.empty())
+        return nullptr;
     return std::make_shared<NormalPerturbation>(std::move(n));
 }
 
@@ -567,12 +572,12 @@ void Parser::parse_normal_body(NormalPerturbation& n, bool entry) {
             n.slope_map.clear();
             if (n.pattern.type == PatternType::image_map) error(t, "image_map can only be used in a pigment (bump_map in a normal)");
             if (n.pattern.type == PatternType::bump_map && image_bump_size_) n.amount = *image_bump_size_;
-            if (pattern_info(n.pattern.type).flags & kTodo) unsupported(t);
+            if (pattern_info(n.pattern.type).flags & (kTodo | kAverage)) unsupported(t);
             if (const int count = pattern_info(n.pattern.type).list_items()) {
                 int i = 0;
                 while (i < count && peek().is(Kw::k_normal)) {
                     next();
-                    n.normals.push_back({double(i), parse_normal_block(nullptr)});
+                    n.normals.push_back({double(i), parse_normal_block(default_layer().normal.get())});
                     optional_comma();
                     ++i;
                 }
@@ -610,11 +615,12 @@ void Parser::parse_normal_body(NormalPerturbation& n, bool entry) {
                     continue;
                 }
                 parse_map_entries(open, "normal_map", [&](double v) {
-                    NormalPerturbation e;
+                    // entries start from the #default normal, as POV-Ray's do
+                    NormalPerturbation e = default_layer().normal ? *default_layer().normal : NormalPerturbation{};
                     parse_normal_body(e, true);
                     const bool flat = e.pattern.is_plain() && e.unsupported.empty();
                     n.normals.push_back({v, flat ? nullptr : std::make_shared<NormalPerturbation>(std::move(e))});
-                });
+                }, (pattern_info(n.pattern.type).flags & kAverage) != 0);
                 continue;
             }
             case Kw::k_color_map: case Kw::k_colour_map: case Kw::k_pigment_map:
@@ -643,6 +649,7 @@ std::shared_ptr<const Texture> Parser::parse_texture_block() {
     Texture tex;
     tex.layers.push_back(default_layer());
     parse_texture_body(tex, false);
+    if (tex.patterned() && tex.map.empty()) error(open, "a patterned texture needs a texture_map");
     return std::make_shared<Texture>(std::move(tex));
 }
 
@@ -736,7 +743,7 @@ void Parser::parse_texture_body(Texture& tex, bool entry) {
                     e.layers.push_back(default_layer());
                     parse_texture_body(e, true);
                     tex.map.push_back({v, std::make_shared<Texture>(std::move(e))});
-                });
+                }, (pattern_info(pat->type).flags & kAverage) != 0);
                 continue;
             }
         }
