@@ -61,7 +61,7 @@ target_link_libraries(povtrace_grammar INTERFACE taocpp::pegtl)
 # parser/: the scene-language interpreter
 file(GLOB_RECURSE PARSER_SOURCES CONFIGURE_DEPENDS parser/*.cpp)
 add_library(povtrace_parser STATIC ${PARSER_SOURCES})
-target_link_libraries(povtrace_parser PUBLIC povtrace_scene povtrace_grammar)
+target_link_libraries(povtrace_parser PUBLIC povtrace_scene povtrace_grammar povtrace_texture)  # images are read while parsing
 if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   # The keyword table is one PEGTL sor<> of ~500 alternatives: deeper than clang's default fold limit.
   target_compile_options(povtrace_parser PRIVATE -fbracket-depth=1024)
@@ -70,12 +70,20 @@ endif()
 # tracer/geometry/: render form, shapes, CSG interval lists, BVH (no PEGTL, no OpenImageIO)
 file(GLOB_RECURSE GEOMETRY_SOURCES CONFIGURE_DEPENDS tracer/geometry/*.cpp)
 add_library(povtrace_geometry STATIC ${GEOMETRY_SOURCES})
-target_link_libraries(povtrace_geometry PUBLIC povtrace_scene)
+# the surfaces carry their prepared appearance (tracer/texture)
+target_link_libraries(povtrace_geometry PUBLIC povtrace_scene povtrace_texture)
+
+# tracer/texture/: patterns, noise, image maps (no OpenImageIO: images are read through the module)
+file(GLOB_RECURSE TEXTURE_SOURCES CONFIGURE_DEPENDS tracer/texture/*.cpp)
+add_library(povtrace_texture STATIC ${TEXTURE_SOURCES})
+find_package(ZLIB REQUIRED)
+target_link_libraries(povtrace_texture PUBLIC povtrace_scene ZLIB::ZLIB ${CMAKE_DL_LIBS})
+target_compile_definitions(povtrace_texture PRIVATE POVTRACE_PLUGIN_DIR="${CMAKE_BINARY_DIR}")
 
 # tracer/render/: the Whitted integrator, sampling, the tiled image loop
 file(GLOB_RECURSE RENDER_SOURCES CONFIGURE_DEPENDS tracer/render/*.cpp)
 add_library(povtrace_render STATIC ${RENDER_SOURCES})
-target_link_libraries(povtrace_render PUBLIC povtrace_geometry TBB::tbb)
+target_link_libraries(povtrace_render PUBLIC povtrace_geometry povtrace_texture TBB::tbb)
 
 # tracer/cli/: the command-line program and image output (PNG, PPM, TGA and HDR written
 # directly, PNG deflated with zlib; EXR through OpenImageIO in a module loaded only when needed).
@@ -87,7 +95,8 @@ target_link_libraries(povtrace_cli PUBLIC povtrace_parser povtrace_render ZLIB::
 target_compile_definitions(povtrace_cli PRIVATE POVTRACE_PLUGIN_DIR="${CMAKE_BINARY_DIR}"
                                           POVTRACE_VERSION="${PROJECT_VERSION}")
 
-add_library(povtrace_oiio MODULE tracer/cli/oiio/oiio_writer.cpp)
+add_library(povtrace_oiio MODULE tracer/cli/oiio/oiio_writer.cpp tracer/cli/oiio/oiio_reader.cpp)
+target_include_directories(povtrace_oiio PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(povtrace_oiio PRIVATE PkgConfig::OIIO)
 set_target_properties(povtrace_oiio PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}
                       CXX_VISIBILITY_PRESET hidden)

@@ -65,6 +65,15 @@ const char* type_name(const Val& v) {
             using T = std::decay_t<decltype(x)>;
             if constexpr (std::is_same_v<T, VecVal>) return x.color ? "color" : "vector";
             else if constexpr (std::is_same_v<T, std::shared_ptr<const UnsupportedVal>>) return x->what.c_str();
+            else if constexpr (std::is_same_v<T, std::shared_ptr<const BlendMapVal>>) {
+                switch (x->kind) {
+                    case BlendMapVal::Kind::Pigment: return "pigment_map";
+                    case BlendMapVal::Kind::Normal: return "normal_map";
+                    case BlendMapVal::Kind::Texture: return "texture_map";
+                    case BlendMapVal::Kind::Slope: return "slope_map";
+                }
+                return "map";
+            }
             else return val_name<T>();
         },
         v);
@@ -255,6 +264,7 @@ Val Parser::parse_relation() {
         if (p.kind != TokKind::Punct) return a;
         const char op = p.op;
         if (!(op == '<' || op == 'l' || op == '=' || op == 'n' || op == 'g' || (op == '>' && !g_in_vector))) return a;
+        if (op == '<' && no_less_than_) return a;  // a slope_map value before its <h, s>
         const Token t = next();
         Val b = parse_additive();
         const double x = to_float(a, t), y = to_float(b, t);

@@ -9,6 +9,7 @@
 #include <deque>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -174,6 +175,24 @@ public:
     std::shared_ptr<const ColorMap> parse_color_map_block();
     std::shared_ptr<const Texture> parse_layered_texture();  // texture{..} [texture{..}]...
     Transform parse_transform_block();
+    // patterns (patterns.cpp)
+    bool parse_pattern_keyword(const Token& t, Pattern& pat);
+    bool parse_pattern_modifier(const Token& t, Pattern& pat);
+    Warp parse_warp_block(const Token& kw);
+    // image_map/bump_map/image_pattern { ... } (images.cpp); a bump_map's bump_size goes to
+    // image_bump_size_
+    void parse_image_block(const Token& kw, Pattern& pat);
+    // `entry`: the contents of a map entry, up to (not including) its `]`; else a block body
+    // up to and including its `}`.
+    void parse_pigment_body(Pigment& p, bool entry);
+    void parse_pigment_list(Pigment& p, int count);
+    void parse_normal_body(NormalPerturbation& n, bool entry);
+    void parse_texture_body(Texture& t, bool entry);
+    // `weights`: average's entries, whose value (a weight, default 1) may be left out
+    template <class F> void parse_map_entries(const Token& open, const char* name, F&& item, bool weights = false);
+    // #declare M = pigment_map/normal_map/texture_map/slope_map { ... }
+    std::shared_ptr<const BlendMapVal> parse_blend_map_value(const Token& kw);
+    void skip_to_entry_end();
     bool parse_transform_item(const Token& t, Transform& out);  // translate/rotate/scale/matrix/transform
     void skip_block(const Token& keyword);                     // `{ ... }`, directives still run
     void skip_rest_of_block(int depth = 1);
@@ -194,9 +213,9 @@ private:
     void parse_mesh2(ObjectVal& ov, const Token& kw);
     void parse_csg(ObjectVal& ov, const Token& kw, CsgOp op);
     std::shared_ptr<const ObjectVal> parse_light(const Token& kw);
-    void set_object_pigment(Object& o);
-    void set_object_finish(Object& o);
-    void set_object_normal(Object& o);
+    void set_object_pigment(Object& o, const Token& t);
+    void set_object_finish(Object& o, const Token& t);
+    void set_object_normal(Object& o, const Token& t);
     void check_supported(const Object& o) const;
     void check_texture(const Texture* t) const;
     std::string line_at(const SourceLoc& where) const;
@@ -212,6 +231,12 @@ private:
     void parse_top_level();
 
     const ParseOptions& options_;
+    std::optional<double> image_bump_size_;
+    std::map<std::string, std::shared_ptr<const tex::ImageMap>> image_files_;  // read once: path + decoding
+    bool noise_generator_given_ = false;  // global_settings noise_generator written
+public:
+    bool no_less_than_ = false;  // '<' after a float starts a vector, not a comparison
+private:
     std::map<std::string, std::shared_ptr<SourceFile>> files_;  // every file read, kept alive
     std::map<std::string, std::shared_ptr<const font::Font>> fonts_;  // text fonts by path
     bool utf8_ = false;  // global_settings { charset utf8 }

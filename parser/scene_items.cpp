@@ -1,6 +1,7 @@
 // The top level of a scene file: objects, lights, camera, background, global_settings;
 // and the checks made when an object enters the scene.
 #include <algorithm>
+#include <functional>
 
 #include "parser/parser.hpp"
 
@@ -138,7 +139,11 @@ void Parser::parse_global_settings() {
                 warning_once("gs-" + t.text, t, "global_settings " + t.text + " ignored");
                 parse_color();
                 break;
-            case Kw::k_max_intersections: case Kw::k_noise_generator: case Kw::k_number_of_waves:
+            case Kw::k_noise_generator:
+                scene_.settings.noise_generator = parse_int("noise_generator", 1, 3);
+                noise_generator_given_ = true;
+                break;
+            case Kw::k_max_intersections: case Kw::k_number_of_waves:
             case Kw::k_mm_per_unit:
                 warning_once("gs-" + t.text, t, "global_settings " + t.text + " ignored");
                 parse_float();
@@ -154,25 +159,44 @@ std::string Parser::line_at(const SourceLoc& w) const {
     return {};
 }
 
-void Parser::check_texture(const Texture* t) const {
-    if (!t) return;
-    for (const auto& l : t->layers) {
-        if (l.pigment && l.pigment->kind == PatternKind::Unsupported) {
-            const std::string& u = l.pigment->unsupported;
-            const SourceLoc& w = l.pigment->where;
-            const std::string what = u.rfind("texture ", 0) == 0 ? "texture pattern '" + u.substr(8) + "'"
-                                                            : "pigment pattern '" + u + "'";
-            unsupported(UnsupportedFeature{what, w, line_at(w), {}});
-        }
-        if (l.normal && !l.normal->unsupported.empty()) {
-            const SourceLoc& w = l.normal->where;
-            unsupported(UnsupportedFeature{"normal pattern '" + l.normal->unsupported + "'", w, line_at(w), {}});
-        }
-        if (l.finish && !l.finish->unsupported.empty()) {
-            const SourceLoc& w = l.finish->where;
-            unsupported(UnsupportedFeature{"finish '" + l.finish->unsupported + "'", w, line_at(w), {}});
-        }
+namespace {
+// Every part of a texture povtrace cannot draw yet: report(feature, location) for each.
+using ReportUnsupported = std::function<void(const std::string&, const SourceLoc&)>;
+
+void each_unsupported_normal(const NormalPerturbation* n, const ReportUnsupported& report) {
+    if (!n) return;
+    if (!n->unsupported.empty()) report("normal pattern '" + n->unsupported + "'", n->where);
+    for (const auto& e : n->normals) each_unsupported_normal(e.normal.get(), report);
+}
+
+void each_unsupported_pigment(const Pigment* p, const ReportUnsupported& report) {
+    if (!p) return;
+    if (!p->unsupported.empty()) {
+        const std::string& u = p->unsupported;
+        report(u.rfind("texture ", 0) == 0 ? "texture pattern '" + u.substr(8) + "'" : "pigment pattern '" + u + "'",
+               p->where);
     }
+    if (p->map_kind == Pigment::MapKind::Pigment)
+        for (const auto& e : p->pigments) each_unsupported_pigment(e.pigment.get(), report);
+}
+
+void each_unsupported(const Texture* t, const ReportUnsupported& report) {
+    if (!t) return;
+    for (const auto& e : t->map) each_unsupported(e.texture.get(), report);
+    if (t->patterned()) return;
+    for (const auto& l : t->layers) {
+        each_unsupported_pigment(l.pigment.get(), report);
+        each_unsupported_normal(l.normal.get(), report);
+        if (l.finish && !l.finish->unsupported.empty()) report("finish '" + l.finish->unsupported + "'", l.finish->where);
+    }
+}
+}  // namespace
+
+// A render stops at the first unsupported part (unsupported() throws); --check lists them all.
+void Parser::check_texture(const Texture* t) const {
+    each_unsupported(t, [&](const std::string& what, const SourceLoc& w) {
+        unsupported(UnsupportedFeature{what, w, line_at(w), {}});
+    });
 }
 
 void Parser::check_supported(const Object& o) const {
@@ -321,6 +345,8 @@ Scene Parser::run(std::shared_ptr<SourceFile> main_file) {
     where.line = 1;
     where.column = 1;
     if (!seen_version_) warning(where, "the scene has no #version directive; assuming #version 3.7");
+    // POV-Ray's global noise generator is 1 (the original noise) for scenes older than 3.5.
+    if (!noise_generator_given_ && scene_.version < 3.5) scene_.settings.noise_generator = 1;
     if (scene_.version >= 3.7 && !scene_.settings.assumed_gamma)
         warning(where, "assumed_gamma not given in global_settings; assuming assumed_gamma 1.0");
     return std::move(scene_);
@@ -372,8 +398,9 @@ Val Parser::parse_rvalue() {
                 u->where = loc_of(t);
                 return std::shared_ptr<const UnsupportedVal>(u);
             }
-            case Kw::k_spline: case Kw::k_pigment_map: case Kw::k_normal_map: case Kw::k_texture_map:
-            case Kw::k_slope_map: case Kw::k_density_map: case Kw::k_density: case Kw::k_media:
+            case Kw::k_pigment_map: case Kw::k_normal_map: case Kw::k_texture_map: case Kw::k_slope_map:
+                return parse_blend_map_value(t);
+            case Kw::k_spline: case Kw::k_density_map: case Kw::k_density: case Kw::k_media:
             case Kw::k_fog: case Kw::k_rainbow: case Kw::k_sky_sphere: {
                 unsupported(t, t.text);
                 skip_block(t);

@@ -14,7 +14,7 @@ function(povtrace_skipped_test name reason)
 endfunction()
 
 # Unit tests: one executable per area, tests/unit/<area>/*.cpp, linked against that
-# area's library (parser, geometry, render, cli).
+# area's library (parser, geometry, render, texture, cli).
 function(povtrace_unit_tests area lib)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/${area}/*.cpp)
   if(NOT sources)
@@ -32,6 +32,7 @@ endfunction()
 povtrace_unit_tests(parser povtrace_parser)
 povtrace_unit_tests(geometry povtrace_geometry)
 povtrace_unit_tests(render povtrace_render)
+povtrace_unit_tests(texture povtrace_texture)
 povtrace_unit_tests(cli "povtrace_cli;PkgConfig::OIIO")
 # Numerical stress tests (issue: numerical stability): ground truth from CGAL's exact number types.
 find_package(CGAL QUIET)
@@ -54,4 +55,8 @@ endif()
 # The cli tests run the povtrace executable end to end.
 if(TARGET povtrace_cli_tests)
   add_dependencies(povtrace_cli_tests povtrace)
+endif()
+# The texture tests read images through the OpenImageIO module.
+if(TARGET povtrace_texture_tests)
+  add_dependencies(povtrace_texture_tests povtrace_oiio)
 endif()

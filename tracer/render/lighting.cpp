@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <vector>
 
 #include "tracer/render/constants.hpp"
@@ -33,6 +35,47 @@ bool highlight_may_add(const Finish& fin, const Vec3& mirror, const Vec3& minus_
         if (hl > 0.0 && glm::dot(h, normal) / hl > 0.0) return true;
     }
     return false;
+}
+
+// A number in [0, 1) from the bits of a point and a light index (crand's noise).
+double crand_number(const Vec3& p, size_t light) {
+    uint64_t h = 0x9E3779B97F4A7C15ull ^ light;
+    for (int k = 0; k < 3; ++k) {
+        uint64_t b;
+        std::memcpy(&b, &p[k], sizeof b);
+        h ^= b + 0x9E3779B97F4A7C15ull + (h << 6) + (h >> 2);
+        h *= 0xBF58476D1CE4E5B9ull;
+        h ^= h >> 31;
+    }
+    return double(h >> 11) * (1.0 / 9007199254740992.0);
+}
+
+// Product over layers of (f C + t) (POV-Ray's ComputeShadowTexture); caustics fakes
+// focusing by the view angle. A patterned texture blends its two neighbours' filters.
+RGB shadow_filter(const tex::TextureEval& t, const Vec3& p, double caustics, double dv) {
+    if (t.patterned()) {
+        const Vec3 tp = t.pattern->warp(p);
+        if (t.average) {
+            RGB sum(0.0);
+            float total = 0.0f;
+            for (size_t i = 0; i < t.children.size(); ++i) {
+                sum += shadow_filter(*t.children[i], tp, caustics, dv) * t.values[i];
+                total += float(t.values[i]);
+            }
+            return sum / double(total);
+        }
+        const tex::MapPick m = tex::search_map(t.values, t.pattern->value(tp));
+        RGB f = shadow_filter(*t.children[size_t(m.cur)], tp, caustics, dv);
+        if (m.prev != m.cur) f = m.f * f + (1.0 - m.f) * shadow_filter(*t.children[size_t(m.prev)], tp, caustics, dv);
+        return f;
+    }
+    RGB f(1.0);
+    for (const tex::LayerEval& layer : t.layers) {
+        const RGBFT c = layer.pigment->eval(p);
+        f *= c.filter * c.rgb + RGB(c.transmit);
+        if (caustics != 0.0) f *= 1.0 + std::pow(dv, caustics);
+    }
+    return f;
 }
 
 }  // namespace
@@ -154,6 +197,10 @@ RGB Integrator::lights_for_layer(const Finish& fin, const Vec3& point, const Vec
             const double cos_in = std::abs(n_dot_l);
             double intensity = fin.brilliance != 1.0 ? std::pow(cos_in, fin.brilliance) : cos_in;
             intensity *= backside ? back_diffuse : front_diffuse;
+            // crand: POV-Ray subtracts crand times a random number in [0, 1) from the diffuse
+            // intensity (its sequence depends on the thread's render order, so it is not
+            // reproduced; this one is a hash of the point and the light: deterministic).
+            if (fin.crand > 0.0) intensity -= crand_number(point, i) * fin.crand;
             out += intensity * pigment * lc;
         }
         if (!highlights) continue;
@@ -223,19 +270,10 @@ RGB Integrator::point_shadow(const Vec3& point, const Vec3& dir, double depth,
     const bool clear = scene_.shadow_hits(ray, kShadowTolerance, tmax, [&](const SurfaceHit& h) {
         const SurfaceInfo& info = *h.info;
         const bool leaving = glm::dot(h.normal, dir) > 0.0;
-        const Texture* tex = (leaving && info.interior_texture) ? info.interior_texture
-                                                                : info.texture;
-        // Product over layers of (f C + t); caustics fakes focusing by the view angle.
-        RGB f(1.0);
+        const tex::TextureEval* tex = (leaving && info.interior_tex) ? info.interior_tex : info.tex;
         const double caustics = info.interior->caustics;
-        for (const TextureLayer& layer : tex->layers) {
-            const RGBFT c = layer.pigment->eval(h.point);
-            f *= c.filter * c.rgb + RGB(c.transmit);
-            if (caustics != 0.0) {
-                const double dv = std::abs(glm::dot(leaving ? -h.normal : h.normal, dir));
-                f *= 1.0 + std::pow(dv, caustics);
-            }
-        }
+        const double dv = caustics != 0.0 ? std::abs(glm::dot(leaving ? -h.normal : h.normal, dir)) : 0.0;
+        const RGB f = shadow_filter(*tex, h.point, caustics, dv);
         if (is_black(f)) {
             blocked = true;  // opaque blocker: the light is gone whatever else is in the way
             return false;
