@@ -70,4 +70,4 @@
   X(vturbulence) X(warning) X(warp) X(water_level) X(waves) X(while) X(width) X(wood) \
   X(wrinkles) X(write) X(x) X(y) X(yes) X(z) \
   X(tiling) X(square) X(triangular) X(bokeh) X(deprecated) X(exr) X(hdr) X(premultiplied) X(gamma) X(bitwise_and) X(bitwise_or) \
-  X(bitwise_xor) X(hf) X(grey) X(tau)
+  X(bitwise_xor) X(hf) X(grey) X(tau) X(albedo)

@@ -102,6 +102,9 @@ std::shared_ptr<const Finish> Parser::parse_finish_block(const Finish& base) {
     // `finish { F }` (the usual form in generated scenes) is F itself: shared, not copied.
     // An identifier replaces everything before it, so only what follows it can change it.
     std::shared_ptr<const Finish> same;
+    // `albedo`: the value is an albedo, turned into POV-Ray's factor at the end of the block
+    // (POV-Ray 3.7 parser/parstxtr.cpp, Parse_Finish).
+    bool diffuse_albedo = false, phong_albedo = false, specular_albedo = false;
     for (;;) {
         Token t = next();
         if (t.is('}')) break;
@@ -118,14 +121,21 @@ std::shared_ptr<const Finish> Parser::parse_finish_block(const Finish& base) {
             case Kw::k_ambient: f.ambient = parse_color().rgb; break;
             case Kw::k_emission: f.emission = parse_color().rgb; break;
             case Kw::k_diffuse:
+                if (accept(Kw::k_albedo)) diffuse_albedo = true;
                 f.diffuse = parse_float();
                 optional_comma();
                 if (starts_expression(peek()) && !peek().is('<')) f.diffuse_back = parse_float();
                 break;
             case Kw::k_brilliance: f.brilliance = parse_float(); break;
-            case Kw::k_phong: f.phong = parse_float(); break;
+            case Kw::k_phong:
+                if (accept(Kw::k_albedo)) phong_albedo = true;
+                f.phong = parse_float();
+                break;
             case Kw::k_phong_size: f.phong_size = parse_float(); break;
-            case Kw::k_specular: f.specular = parse_float(); break;
+            case Kw::k_specular:
+                if (accept(Kw::k_albedo)) specular_albedo = true;
+                f.specular = parse_float();
+                break;
             case Kw::k_roughness: f.roughness = parse_float(); break;
             case Kw::k_metallic: f.metallic = optional_float(1.0); break;
             case Kw::k_conserve_energy: f.conserve_energy = optional_bool(); break;
@@ -173,6 +183,15 @@ std::shared_ptr<const Finish> Parser::parse_finish_block(const Finish& base) {
                 break;
             default: error(t, "unexpected '" + t.text + "' in finish");
         }
+    }
+    if (diffuse_albedo) {
+        f.diffuse *= (f.brilliance + 1.0) / 2.0;
+        f.diffuse_back *= (f.brilliance + 1.0) / 2.0;
+    }
+    if (phong_albedo) f.phong *= (f.phong_size + 1.0) / 2.0;
+    if (specular_albedo && f.roughness != 0.0) {
+        const double r = 1.0 / f.roughness;  // POV-Ray keeps the exponent
+        f.specular *= (r + 2.0) / (4.0 * (2.0 - std::pow(2.0, -r / 2.0)));
     }
     if (same) return same;
     return std::make_shared<Finish>(f);

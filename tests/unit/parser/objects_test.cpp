@@ -234,6 +234,11 @@ sphere { 0, 1 material { texture { pigment { rgbf <1, 1, 1, 0.9> } finish { F sp
     CHECK(o.interior->fade_power == 1001.0);
     CHECK(o.interior->fade_color == pov::RGB(0, 1, 0));
     CHECK(o.interior->dispersion_samples == 9);
+    // albedo: POV-Ray turns the value into its factor at the end of the finish block
+    auto al = parse("sphere { 0, 1 finish { diffuse albedo 0.6 brilliance 3 phong albedo 0.5 phong_size 9 crand 0.1 } }");
+    CHECK(only(al).texture->layers[0].finish->diffuse == Approx(1.2));
+    CHECK(only(al).texture->layers[0].finish->phong == Approx(2.5));
+    CHECK(only(al).texture->layers[0].finish->crand == Approx(0.1));
     auto q = parse("sphere { 0, 1 finish { reflection 0.25 } }");
     CHECK(only(q).texture->layers[0].finish->reflection.min == pov::RGB(0.25));
     CHECK(only(q).texture->layers[0].finish->reflection.max == pov::RGB(0.25));
