@@ -28,14 +28,14 @@ std::string where(const pov::UnsupportedFeature& u) {
 
 }  // namespace
 
-TEST_CASE("check mode lists a marble pigment and a blob, each at its place", "[parser][check]") {
+TEST_CASE("check mode lists a mandel pigment and a blob, each at its place", "[parser][check]") {
     const std::string scene =
-        "sphere { 0, 1 pigment { marble } }\n"
+        "sphere { 0, 1 pigment { mandel } }\n"
         "blob { threshold 0.5 sphere { 0, 1, 1 } }\n"
         "sphere { 2, 1 }\n";
     const Checked c = check(scene);
     REQUIRE(c.found.size() == 2);
-    CHECK(c.found[0].feature == "pigment pattern 'marble'");
+    CHECK(c.found[0].feature == "pigment pattern 'mandel'");
     CHECK(where(c.found[0]) == "test.pov:1:25");
     CHECK(c.found[1].feature == "blob");
     CHECK(where(c.found[1]) == "test.pov:2:1");
@@ -43,7 +43,7 @@ TEST_CASE("check mode lists a marble pigment and a blob, each at its place", "[p
     REQUIRE_FALSE(c.scene.objects.empty());
     CHECK(std::get<pov::Sphere>(c.scene.objects.back().geometry).center.x == 2.0);
     // a render stops at the first, with the normal message
-    CHECK(parse_error(scene).find("test.pov:1:25: error: pigment pattern 'marble' is not supported yet") !=
+    CHECK(parse_error(scene).find("test.pov:1:25: error: pigment pattern 'mandel' is not supported yet") !=
           std::string::npos);
 }
 
@@ -54,13 +54,13 @@ TEST_CASE("check mode goes on past unsupported blocks, modifiers, functions and 
         "union { sphere { 0, 1 } lathe { linear_spline 2, <0, 0>, <1, 1> } torus { 1, 0.1 } }\n"  // 3
         "#declare F = function { x + y }\n"                                            // 4
         "sphere { 0, F(1, 2, 3) + 1 interior { media { absorption 1 } } }\n"           // 5
-        "sphere { 0, 1 normal { bumps 0.5 } }\n"                                       // 6
+        "sphere { 0, 1 normal { facets 0.5 } }\n"                                      // 6
         "light_source { 0 rgb 1 looks_like { sphere { 0, 1 } } }\n");                  // 7
     std::vector<std::string> got;
     for (const auto& u : c.found) got.push_back(u.feature + " @ " + where(u));
     CHECK(got == std::vector<std::string>{
                      "fisheye camera @ test.pov:1:10", "fog @ test.pov:2:1", "lathe @ test.pov:3:25",
-                     "function @ test.pov:5:13", "media @ test.pov:5:39", "normal pattern 'bumps' @ test.pov:6:24",
+                     "function @ test.pov:5:13", "media @ test.pov:5:39", "normal pattern 'facets' @ test.pov:6:24",
                      "light_source looks_like @ test.pov:7:24"});
     // the camera's other settings still apply (and a fisheye's angle may be 180 or more)
     CHECK(c.scene.camera.location.z == -5.0);

@@ -1,4 +1,5 @@
 #pragma once
+#include <algorithm>
 // Shared pieces of the numerical stress suite (tests/unit/stress) and of the figures tool
 // (tests/stress/report.cpp): random numbers, placements, the closed test solids with an
 // independent ground-truth inside predicate in long double, and small helpers.
@@ -258,7 +259,10 @@ inline std::vector<SolidCase> closed_solids() {
                      const LD r = sq(1 - m);
                      return m < 1 && p.y * p.y + p.z * p.z < r && p.x * p.x + p.z * p.z < r && p.x * p.x + p.y * p.y < r;
                  }});
-    v.push_back({"mesh_sphere_baked", [] { return obj(pov::Mesh{uv_sphere().mesh}); }, v[5].inside, 1.0, true, true});
+    // the same truth as mesh_sphere, found by name (a solid inserted before it must not shift it)
+    const auto mesh_inside =
+        std::find_if(v.begin(), v.end(), [](const SolidCase& c) { return c.name == "mesh_sphere"; })->inside;
+    v.push_back({"mesh_sphere_baked", [] { return obj(pov::Mesh{uv_sphere().mesh}); }, mesh_inside, 1.0, true, true});
     return v;
 }
 
