@@ -1,8 +1,19 @@
 # Bad input: every case in cases/ must fail with its expected file:line:column message
 # (expected.txt), a caret, exit code 1, and leave an existing output image untouched.
-file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/expected.txt _lines)
+# The file is split into lines by hand: a CMake list would join the lines after an unbalanced
+# '[' or ']' (as in the regex "expected '\]'") or split a line at a ';'. Brackets and semicolons
+# are swapped for placeholders while splitting and put back per line.
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/expected.txt _text)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/expected.txt)
+string(REPLACE "[" "<lb>" _text "${_text}")
+string(REPLACE "]" "<rb>" _text "${_text}")
+string(REPLACE ";" "<sc>" _text "${_text}")
+string(REPLACE "\r" "" _text "${_text}")
+string(REPLACE "\n" ";" _lines "${_text}")
 foreach(line IN LISTS _lines)
+  string(REPLACE "<lb>" "[" line "${line}")
+  string(REPLACE "<rb>" "]" line "${line}")
+  string(REPLACE "<sc>" ";" line "${line}")
   if(line STREQUAL "" OR line MATCHES "^#")
     continue()
   endif()

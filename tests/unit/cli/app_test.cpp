@@ -1,60 +1,24 @@
 // End-to-end tests of the povtrace executable: exit codes, messages, and that a failed
 // render never touches an existing output image.
 #include <catch2/catch.hpp>
-#include <unistd.h>
+
+#include "cli_helpers.hpp"
 
 #include <OpenImageIO/imageio.h>
 
-#include <sys/wait.h>
-
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
 
 namespace fs = std::filesystem;
-
-namespace {
-
-struct RunResult {
-    int exit_code;
-    std::string err;
-};
-
-fs::path scratch() {
-    const fs::path dir = fs::temp_directory_path() / ("povtrace_app_test-" + std::to_string(::getpid()));
-    fs::create_directories(dir);
-    return dir;
-}
-
-std::string slurp(const fs::path& p) {
-    std::ifstream f(p, std::ios::binary);
-    std::stringstream s;
-    s << f.rdbuf();
-    return s.str();
-}
-
-void write_file(const fs::path& p, const std::string& text) {
-    std::ofstream f(p, std::ios::binary);
-    f << text;
-}
-
-RunResult povtrace(const std::string& args) {
-    const fs::path err = scratch() / "stderr.txt";
-    const std::string cmd = std::string(POVTRACE_BINARY_DIR) + "/povtrace " + args + " 2>" + err.string() + " >/dev/null";
-    const int status = std::system(cmd.c_str());
-    return {WEXITSTATUS(status), slurp(err)};
-}
-
-}  // namespace
+using namespace povtrace::test;
 
 TEST_CASE("a malformed scene: file:line:column, caret, exit 1, existing image kept", "[cli][e2e]") {
     const fs::path dir = scratch();
     write_file(dir / "bad.pov", "#version 3.7;\nsphere { <0,0,0>, 1\n  pigment { color rgb <1,0,0> }\n");
     const std::string sentinel = "not really a png, but it must survive";
     write_file(dir / "keep.png", sentinel);
-    const RunResult r = povtrace("+I" + (dir / "bad.pov").string() + " +O" + (dir / "keep.png").string() + " +W16 +H16");
+    const Run r = run_povtrace("+I" + (dir / "bad.pov").string() + " +O" + (dir / "keep.png").string() + " +W16 +H16");
     CHECK(r.exit_code == 1);
     CHECK_THAT(r.err, Catch::Contains("bad.pov:"));
     CHECK_THAT(r.err, Catch::Contains(": error: "));
@@ -63,15 +27,15 @@ TEST_CASE("a malformed scene: file:line:column, caret, exit 1, existing image ke
 }
 
 TEST_CASE("an unknown option and a missing output folder are errors", "[cli][e2e]") {
-    RunResult r = povtrace("+Ifoo.pov +Qz9 +Zbogus");
+    Run r = run_povtrace("+Ifoo.pov +Qz9 +Zbogus");
     CHECK(r.exit_code == 1);
     CHECK_THAT(r.err, Catch::Contains("+Zbogus"));
     const fs::path dir = scratch();
     write_file(dir / "ok.pov", "#version 3.7; background { rgb 0.5 }\n");
-    r = povtrace("+I" + (dir / "ok.pov").string() + " +O/nonexistent-povtrace/x.png +W4 +H4");
+    r = run_povtrace("+I" + (dir / "ok.pov").string() + " +O/nonexistent-povtrace/x.png +W4 +H4");
     CHECK(r.exit_code == 1);
     CHECK_THAT(r.err, Catch::Contains("does not exist"));
-    r = povtrace("+I" + (dir / "missing.pov").string() + " +O" + (dir / "m.png").string());
+    r = run_povtrace("+I" + (dir / "missing.pov").string() + " +O" + (dir / "m.png").string());
     CHECK(r.exit_code == 1);
     CHECK_FALSE(fs::exists(dir / "m.png"));
 }
@@ -85,7 +49,7 @@ TEST_CASE("a background-only scene encodes as POV-Ray 3.7 does", "[cli][e2e]") {
                          Case{"#version 3.7; global_settings { assumed_gamma 2.2 } background { rgb 0.5 }\n", 128}}) {
         write_file(dir / "bg.pov", c.scene);
         fs::remove(dir / "bg.png");
-        const RunResult r = povtrace("+I" + (dir / "bg.pov").string() + " +O" + (dir / "bg.png").string() + " +W6 +H4 -D");
+        const Run r = run_povtrace("+I" + (dir / "bg.pov").string() + " +O" + (dir / "bg.png").string() + " +W6 +H4 -D");
         REQUIRE(r.exit_code == 0);
         auto in = OIIO::ImageInput::open((dir / "bg.png").string());
         REQUIRE(in);
@@ -103,7 +67,7 @@ TEST_CASE("an INI file drives a render", "[cli][e2e]") {
     write_file(dir / "s.ini", "Input_File_Name=" + (dir / "s.pov").string() + "\nOutput_File_Name=" +
                                   (dir / "s.png").string() + "\nWidth=5\nHeight=3\nAntialias=Off\nDisplay=Off\n");
     fs::remove(dir / "s.png");
-    const RunResult r = povtrace((dir / "s.ini").string());
+    const Run r = run_povtrace((dir / "s.ini").string());
     REQUIRE(r.exit_code == 0);
     auto in = OIIO::ImageInput::open((dir / "s.png").string());
     REQUIRE(in);
@@ -121,7 +85,7 @@ TEST_CASE("+UA writes alpha as POV-Ray 3.7 does", "[cli][e2e]") {
                "camera { location <0,0,-1> look_at 0 }\n"
                "plane { z, 0 pigment { rgbt <0.5,0,0,0.5> } finish { ambient 1 diffuse 0 } }\n");
     fs::remove(dir / "alpha.png");
-    const RunResult r = povtrace("+I" + (dir / "alpha.pov").string() + " +O" + (dir / "alpha.png").string() + " +W4 +H4 +UA -D");
+    const Run r = run_povtrace("+I" + (dir / "alpha.pov").string() + " +O" + (dir / "alpha.png").string() + " +W4 +H4 +UA -D");
     REQUIRE(r.exit_code == 0);
     OIIO::ImageSpec config;
     config.attribute("oiio:UnassociatedAlpha", 1);  // read the stored values, not premultiplied

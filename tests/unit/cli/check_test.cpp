@@ -1,83 +1,51 @@
 // povtrace --check, end to end: one line per unsupported feature on stdout, exit 0/1/2; a
 // render of the same scene still stops at the first feature with the normal error.
 #include <catch2/catch.hpp>
-#include <unistd.h>
 
-#include <sys/wait.h>
+#include "cli_helpers.hpp"
 
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
 
 namespace fs = std::filesystem;
+using namespace povtrace::test;
 
 namespace {
 
-struct Run {
-    int exit_code;
-    std::string out, err;
-};
-
-fs::path scratch() {
-    const fs::path dir = fs::temp_directory_path() / ("povtrace_check_test-" + std::to_string(::getpid()));
-    fs::create_directories(dir);
-    return dir;
-}
-
-std::string slurp(const fs::path& p) {
-    std::ifstream f(p, std::ios::binary);
-    std::stringstream s;
-    s << f.rdbuf();
-    return s.str();
-}
-
-void write_file(const fs::path& p, const std::string& text) {
-    std::ofstream f(p, std::ios::binary);
-    f << text;
-}
-
-Run povtrace(const std::string& args) {
-    const fs::path out = scratch() / "stdout.txt", err = scratch() / "stderr.txt";
-    const std::string cmd = std::string(POVTRACE_BINARY_DIR) + "/povtrace " + args + " >" + out.string() + " 2>" +
-                            err.string();
-    const int status = std::system(cmd.c_str());
-    return {WEXITSTATUS(status), slurp(out), slurp(err)};
-}
-
+// Two features that no povtrace release has yet (a mesh camera; subsurface light transport), the
+// second in two places.
 const char* kTwoFeatures =
     "#version 3.7;\n"
     "global_settings { assumed_gamma 1 }\n"
-    "camera { location <0, 0, -5> look_at 0 }\n"
+    "camera { mesh_camera { 1 0 mesh { triangle { 0, x, y } } } location <0, 0, -5> }\n"
     "light_source { <5, 5, -5> rgb 1 }\n"
-    "sphere { 0, 1 pigment { mandel } }\n"
-    "blob { threshold 0.5 sphere { 0, 1, 1 } }\n"
-    "sphere { 1, 1 pigment { mandel } }\n";
+    "sphere { 0, 1 pigment { rgb 1 } finish { subsurface { translucency 0.5 } } }\n"
+    "sphere { 1, 1 pigment { rgb 1 } finish { subsurface { translucency 0.5 } } }\n";
 
 }  // namespace
 
-TEST_CASE("povtrace --check lists a mandel pigment and a blob with their locations, exit 1", "[cli][check]") {
+TEST_CASE("povtrace --check lists a mesh camera and a subsurface finish with their locations, exit 1", "[cli][check]") {
     const fs::path scene = scratch() / "two.pov";
     write_file(scene, kTwoFeatures);
-    const Run r = povtrace("--check +I" + scene.string());
+    const Run r = run_povtrace("--check +I" + scene.string());
     CHECK(r.exit_code == 1);
-    CHECK(r.out == scene.string() + ":5:25: unsupported: pigment pattern 'mandel' (2 places)\n" + scene.string() +
-                       ":6:1: unsupported: blob\n");
+    CHECK(r.out == scene.string() + ":3:10: unsupported: mesh_camera camera\n" + scene.string() +
+                       ":5:42: unsupported: finish 'subsurface' (2 places)\n");
 }
 
 TEST_CASE("povtrace --check: exit 0 and no output for a supported scene, a parse error as in a render with exit 2", "[cli][check]") {
     const fs::path ok = scratch() / "ok.pov";
     write_file(ok, "#version 3.7;\nglobal_settings { assumed_gamma 1 }\nsphere { 0, 1 pigment { rgb 1 } }\n");
-    Run r = povtrace("--check +I" + ok.string());
+    Run r = run_povtrace("--check +I" + ok.string());
     CHECK(r.exit_code == 0);
     CHECK(r.out.empty());
 
     const fs::path bad = scratch() / "bad.pov";
-    write_file(bad, "#version 3.7;\nsphere { 0, 1 pigment { mandel } }\nsphere { 0 }\n");
-    r = povtrace("--check +I" + bad.string());
+    write_file(bad, "#version 3.7;\nsphere { 0, 1 finish { subsurface { translucency 1 } } }\nsphere { 0 }\n");
+    r = run_povtrace("--check +I" + bad.string());
     CHECK(r.exit_code == 2);
-    CHECK(r.out == bad.string() + ":2:25: unsupported: pigment pattern 'mandel'\n");
+    CHECK(r.out == bad.string() + ":2:24: unsupported: finish 'subsurface'\n");
     CHECK_THAT(r.err, Catch::Contains(bad.string() + ":3:12: error: "));
     CHECK_THAT(r.err, Catch::Contains("sphere { 0 }\n           ^"));
 }
@@ -87,11 +55,11 @@ TEST_CASE("a render still stops at the first unsupported feature, with the norma
     write_file(scene, kTwoFeatures);
     const fs::path image = scratch() / "two_render.png";
     fs::remove(image);
-    const Run r = povtrace("+I" + scene.string() + " +O" + image.string() + " +W8 +H8");
+    const Run r = run_povtrace("+I" + scene.string() + " +O" + image.string() + " +W8 +H8");
     CHECK(r.exit_code == 1);
-    CHECK(r.err == scene.string() + ":5:25: error: pigment pattern 'mandel' is not supported yet\n"
-                                    "sphere { 0, 1 pigment { mandel } }\n"
-                                    "                        ^\n");
+    CHECK(r.err == scene.string() + ":3:10: error: mesh_camera camera is not supported yet\n"
+                                    "camera { mesh_camera { 1 0 mesh { triangle { 0, x, y } } } location <0, 0, -5> }\n"
+                                    "         ^\n");
     CHECK(r.out.empty());
     CHECK_FALSE(fs::exists(image));
 }
