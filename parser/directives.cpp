@@ -62,6 +62,7 @@ Parser::SkipStop Parser::skip_until(bool stop_at_else, bool stop_at_case, Token*
 
 void Parser::process_directive(const Token& t) {
     BarrierScope barrier(*this, true);
+    if (t.kw != Kw::k_end) note_growing(t);
     switch (t.kw) {
         case Kw::k_declare: directive_declare(t, false); break;
         case Kw::k_local: directive_declare(t, true); break;
@@ -259,6 +260,7 @@ void Parser::directive_if(const Token& t, Kw kind) {
 }
 
 void Parser::directive_while(const Token& t, std::size_t source, std::size_t pos) {
+    note_growing(t);
     const bool cond = parse_float() != 0.0;
     if (!cond) {
         skip_until(false, false, nullptr);

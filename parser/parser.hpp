@@ -249,6 +249,14 @@ private:
     int depth_ = 0;     // nesting of expressions and blocks
     std::uintptr_t stack_base_ = 0;    // frame address when run() started
     std::size_t stack_budget_ = 0;     // 0 = no bound on stack bytes (see max_stack_bytes)
+    // The directive processed last (a loop's #while when it repeats): where a scene that
+    // passes the memory budget (scene/memory_budget.hpp) is reported.
+    struct Where {
+        const SourceFile* file = nullptr;
+        int line = 0, column = 0;
+    } growing_;
+    void note_growing(const Token& t) { growing_ = {t.file, t.line, t.column}; }
+    [[noreturn]] void memory_limit_error() const;
     std::uint64_t tokens_fetched_ = 0;  // for ParseOptions::max_tokens
     // While a directive reads its own arguments, lookahead must not run the next
     // directive or macro (it could be in a branch not taken, or read a name the

@@ -4,6 +4,7 @@
 #include <functional>
 
 #include "parser/parser.hpp"
+#include "scene/memory_budget.hpp"
 
 namespace pov::parse {
 
@@ -338,7 +339,11 @@ Scene Parser::run(std::shared_ptr<SourceFile> main_file) {
     s.file = main_file.get();
     s.end = main_file->tokens.size();
     sources_.push_back(s);
-    parse_top_level();
+    try {
+        parse_top_level();
+    } catch (const std::bad_alloc&) {
+        memory_limit_error();
+    }
     if (!conds_.empty()) error(conds_.back().where, "missing #end");
     Token where;
     where.file = main_file.get();
@@ -350,6 +355,17 @@ Scene Parser::run(std::shared_ptr<SourceFile> main_file) {
     if (scene_.version >= 3.7 && !scene_.settings.assumed_gamma)
         warning(where, "assumed_gamma not given in global_settings; assuming assumed_gamma 1.0");
     return std::move(scene_);
+}
+
+void Parser::memory_limit_error() const {
+    const std::size_t limit = memory::limit();
+    if (limit == 0 || growing_.file == nullptr) throw std::bad_alloc();  // the system's, not the budget
+    Token where;
+    where.file = growing_.file;
+    where.line = growing_.line;
+    where.column = growing_.column;
+    error(where, "the scene needs more memory than the limit of " + std::to_string((limit + (1u << 20) - 1) >> 20) +
+                     " MiB while this directive runs (--memory-limit=SIZE sets the limit; 0 = none)");
 }
 
 }  // namespace pov::parse

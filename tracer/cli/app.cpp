@@ -11,6 +11,7 @@
 #include "tracer/cli/check.hpp"
 #include "tracer/cli/image_output.hpp"
 #include "tracer/cli/options.hpp"
+#include "scene/memory_budget.hpp"
 #include "tracer/geometry/render_scene.hpp"
 #include "tracer/render/renderer.hpp"
 
@@ -80,6 +81,7 @@ int run(const std::vector<std::string>& args) {
         std::cout << "povtrace " << POVTRACE_VERSION << " (POV-Ray 3.7 scene language)\n";
         return 0;
     }
+    memory::set_limit(options.memory_limit ? *options.memory_limit : memory::default_limit());
     if (options.input.empty()) {
         std::cerr << "povtrace: error: no input scene (use +I<file>; see --help)\n";
         return 1;
@@ -116,7 +118,11 @@ int run(const std::vector<std::string>& args) {
         std::cerr << e.format() << "\n";
         return 1;
     } catch (const std::bad_alloc&) {
-        std::cerr << "povtrace: error: out of memory\n";
+        if (memory::limit() != 0)
+            std::cerr << "povtrace: error: out of memory: the scene needs more than the limit of "
+                      << ((memory::limit() + (1u << 20) - 1) >> 20) << " MiB (--memory-limit=SIZE sets it; 0 = none)\n";
+        else
+            std::cerr << "povtrace: error: out of memory\n";
         return 1;
     } catch (const std::exception& e) {
         std::cerr << "povtrace: error: " << e.what() << "\n";

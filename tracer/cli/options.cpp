@@ -1,5 +1,7 @@
 #include "tracer/cli/options.hpp"
 
+#include "scene/memory_budget.hpp"
+
 #include <algorithm>
 #include <cctype>
 #include <charconv>
@@ -231,6 +233,13 @@ void apply_argument(Options& o, const std::string& arg) {
         o.allow_write.push_back(dir);
         return;
     }
+    if (arg.rfind("--memory-limit=", 0) == 0) {
+        std::size_t bytes = 0;
+        if (!memory::parse_size(arg.c_str() + 15, bytes))
+            throw OptionError("--memory-limit= needs a size such as 512M or 4G (0 = no limit), not '" + arg.substr(15) + "'");
+        o.memory_limit = bytes;
+        return;
+    }
     if (arg.rfind("--", 0) == 0) throw OptionError("unknown option '" + arg + "' (see --help)");
     if ((arg[0] == '+' || arg[0] == '-') && arg.size() > 1) {
         if (!apply_switch(o, arg[0] == '+', arg.substr(1), arg))
@@ -310,6 +319,9 @@ Renders a POV-Ray 3.7 scene. Options follow POV-Ray's syntax:
   --allow-write=DIR  let #fopen write files in DIR and below (repeatable; / = anywhere).
                   Without it, scenes may write only in the scene's folder, the output
                   image's folder (both with subfolders) and the current folder
+  --memory-limit=SIZE  stop with an error at the growing directive when the scene needs
+                  more memory than SIZE (K, M, G; 0 = no limit; default: half the
+                  machine's memory)
   --check         parse only and list every feature of the scene povtrace does not
                   support yet, one line each: file:line:column: unsupported: <feature>
                   (its first use, and how many places use it when several);

@@ -27,6 +27,7 @@ struct Options {
     bool show_help = false;
     bool show_version = false;
     bool check = false;               // --check: parse only, list every unsupported feature
+    std::optional<std::size_t> memory_limit;  // --memory-limit=SIZE; unset: half the machine's memory
     std::vector<std::string> ignored;  // options accepted without effect (for --verbose reporting)
 };
 

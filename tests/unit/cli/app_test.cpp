@@ -99,3 +99,15 @@ TEST_CASE("+UA writes alpha as POV-Ray 3.7 does", "[cli][e2e]") {
     CHECK(int(px[2]) == 0);
     CHECK(int(px[3]) == 128);
 }
+
+TEST_CASE("a scene that passes --memory-limit: the growing directive's location, exit 1, image kept", "[cli][e2e]") {
+    const fs::path dir = scratch();
+    write_file(dir / "grow.pov", "#version 3.7;\n#declare S = \"0123456789abcdef\";\n#while (1)\n  #declare S = concat(S, S);\n#end\n");
+    write_file(dir / "grow.png", "keep me");
+    const Run r = run_povtrace("--memory-limit=64M +I" + (dir / "grow.pov").string() + " +O" + (dir / "grow.png").string() + " +W8 +H8");
+    CHECK(r.exit_code == 1);
+    CHECK_THAT(r.err, Catch::Contains("grow.pov:4:3: error: the scene needs more memory than the limit of 64 MiB"));
+    CHECK_THAT(r.err, Catch::Contains("  #declare S = concat(S, S);\n  ^"));
+    CHECK(slurp(dir / "grow.png") == "keep me");
+    CHECK(run_povtrace("--memory-limit=lots +I" + (dir / "grow.pov").string()).exit_code == 1);
+}
