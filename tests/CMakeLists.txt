@@ -23,6 +23,11 @@ function(povtrace_unit_tests area lib)
   add_executable(povtrace_${area}_tests ${sources} $<TARGET_OBJECTS:povtrace_catch_main>)
   target_link_libraries(povtrace_${area}_tests PRIVATE ${lib} Catch2::Catch2)
   target_include_directories(povtrace_${area}_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  # Catch2's header is a third of a test file's compile time: precompile it once per program
+  # (not under a compiler launcher such as ccache, which would stop caching these files).
+  if(NOT CMAKE_CXX_COMPILER_LAUNCHER)
+    target_precompile_headers(povtrace_${area}_tests PRIVATE <catch2/catch.hpp> <string> <vector> <memory>)
+  endif()
   target_compile_definitions(povtrace_${area}_tests PRIVATE
     POVTRACE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" POVTRACE_BINARY_DIR="${PROJECT_BINARY_DIR}")
   catch_discover_tests(povtrace_${area}_tests TEST_PREFIX "${area}: "
