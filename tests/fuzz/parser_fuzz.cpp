@@ -1,63 +1,23 @@
 // libFuzzer target for the scene-language parser: any input must either parse or raise
 // pov::SceneError; crashes, hangs, leaks and sanitizer reports are findings.
-#include <sys/resource.h>
-
 #include <cstddef>
 #include <cstdint>
-#include <cstdio>
-#include <cstdlib>
-#include <filesystem>
 #include <string>
 
-#include "parser/load_scene.hpp"
+#include "fuzz_common.hpp"
 #include "scene/diagnostic.hpp"
 
-namespace {
-// The interpreter runs on this thread (no 512 MB thread per execution: creating and
-// unpoisoning it under ASan cost ~5 ms, which held the fuzzer at ~180 executions/s).
-// DepthGuard allows 1000 nesting levels; with ASan frames that needs far more than the
-// default 8 MB of stack, so the run must raise the limit (`ulimit -s 1048576`).
-constexpr rlim_t kStackNeeded = rlim_t(512) << 20;
-// The only folder inputs may write to (a fixed name, so that the fuzzer can learn it).
-const char* const kScratch = "/tmp/povtrace-fuzz-scratch";
-}  // namespace
-
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
-    rlimit r{};
-    if (getrlimit(RLIMIT_STACK, &r) == 0 && r.rlim_cur != RLIM_INFINITY && r.rlim_cur < kStackNeeded) {
-        std::fprintf(stderr, "povtrace_parser_fuzz: the stack limit is %llu KB; run it under `ulimit -s 1048576`\n",
-                     static_cast<unsigned long long>(r.rlim_cur / 1024));
-        std::exit(2);
-    }
-    std::error_code ec;
-    std::filesystem::create_directories(kScratch, ec);
+    povtrace_fuzz::initialize("povtrace_parser_fuzz");
     return 0;
 }
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const std::string text(reinterpret_cast<const char*>(data), size);
-    pov::parse::ParseOptions options;
-    options.message_sink = [](const std::string&) {};
-    // No include folders: an #include fails fast instead of re-parsing colors.inc on every
-    // execution (thousands of executions a second instead of ~50). The include files are
-    // covered by the parser tests.
-    options.use_default_library = false;
-    // #fopen ... write may create files only in one scratch folder, emptied after every input,
-    // so that #write, #read of what was written and #fclose are fuzzed too.
-    options.write_dirs = {{kScratch, true}};
-    // A bound on the work one input may cause: #while/#for loops and recursive macros end in
-    // an error after this many tokens: ten times what a 4 KB input holds (~2000 tokens). 200000
-    // let 0.5% of the inputs take 75% of the time (up to 1.5 s each under ASan).
-    options.max_tokens = 20000;
-    options.parse_stack_bytes = 0;
-    // Below ASan's 64 MB: beyond it ASan stops unpoisoning the stack and reports false positives.
-    options.max_stack_bytes = std::size_t(48) << 20;
     try {
-        (void)pov::parse::load_scene_from_string(text, "fuzz.pov", options);
+        (void)pov::parse::load_scene_from_string(text, "fuzz.pov", povtrace_fuzz::parse_options());
     } catch (const pov::SceneError&) {
     }
-    std::error_code ec;
-    if (!std::filesystem::is_empty(kScratch, ec))
-        for (const auto& e : std::filesystem::directory_iterator(kScratch, ec)) std::filesystem::remove_all(e.path(), ec);
+    povtrace_fuzz::empty_scratch();
     return 0;
 }
