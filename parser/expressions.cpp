@@ -65,6 +65,10 @@ const char* type_name(const Val& v) {
             using T = std::decay_t<decltype(x)>;
             if constexpr (std::is_same_v<T, VecVal>) return x.color ? "color" : "vector";
             else if constexpr (std::is_same_v<T, std::shared_ptr<const UnsupportedVal>>) return x->what.c_str();
+            else if constexpr (std::is_same_v<T, std::shared_ptr<const AtmosphereVal>>) {
+                if (std::holds_alternative<SkySphere>(x->item)) return "sky_sphere";
+                return std::holds_alternative<Fog>(x->item) ? "fog" : "rainbow";
+            }
             else if constexpr (std::is_same_v<T, std::shared_ptr<const BlendMapVal>>) {
                 switch (x->kind) {
                     case BlendMapVal::Kind::Pigment: return "pigment_map";

@@ -224,6 +224,11 @@ private:
     void parse_camera(const Token& kw);
     std::shared_ptr<const CameraSpec> parse_camera_block();
     void parse_background();
+    // sky_sphere / fog / rainbow { ... } after the keyword (parser/atmosphere.cpp)
+    std::shared_ptr<const AtmosphereVal> parse_sky_sphere_block();
+    std::shared_ptr<const AtmosphereVal> parse_fog_block();
+    std::shared_ptr<const AtmosphereVal> parse_rainbow_block();
+    void add_atmosphere(const Token& kw, const AtmosphereVal& item);
     void parse_global_settings();
     void add_top_level(std::shared_ptr<const ObjectVal> ov);
     void promote_old_finish(Object& o, const std::shared_ptr<const Texture>& parent_texture,

@@ -27,12 +27,25 @@ std::shared_ptr<const CameraSpec> Parser::parse_camera_block() {
         switch (t.kw) {
             case Kw::k_perspective: spec.kind = Camera::Kind::Perspective; break;
             case Kw::k_orthographic: spec.kind = Camera::Kind::Orthographic; break;
-            case Kw::k_fisheye: case Kw::k_ultra_wide_angle: case Kw::k_omnimax: case Kw::k_panoramic:
-            case Kw::k_spherical: case Kw::k_cylinder: case Kw::k_mesh_camera:
+            case Kw::k_fisheye: spec.kind = Camera::Kind::Fisheye; other_projection = true; break;
+            case Kw::k_ultra_wide_angle: spec.kind = Camera::Kind::UltraWideAngle; other_projection = true; break;
+            case Kw::k_omnimax: spec.kind = Camera::Kind::Omnimax; other_projection = true; break;
+            case Kw::k_panoramic: spec.kind = Camera::Kind::Panoramic; other_projection = true; break;
+            case Kw::k_spherical: spec.kind = Camera::Kind::Spherical; other_projection = true; break;
+            case Kw::k_cylinder: {
+                const Token at = peek();
+                const int type = whole(parse_float(), at, "cylinder camera type", -1000000, 1000000);
+                if (type < 1 || type > 4) error(at, "invalid cylinder camera type " + std::to_string(type) + " (valid: 1 to 4)");
+                const Camera::Kind kinds[] = {Camera::Kind::Cylinder1, Camera::Kind::Cylinder2,
+                                              Camera::Kind::Cylinder3, Camera::Kind::Cylinder4};
+                spec.kind = kinds[type - 1];
+                other_projection = true;
+                break;
+            }
+            case Kw::k_mesh_camera:
                 unsupported(t, t.text + " camera");
-                other_projection = true;  // their angle may reach 360 degrees
-                if (t.is(Kw::k_cylinder)) parse_float();  // its type, 1-4
-                if (t.is(Kw::k_mesh_camera)) skip_block(t);
+                other_projection = true;
+                skip_block(t);
                 break;
             case Kw::k_location: spec.location = parse_vector3(); break;
             case Kw::k_look_at: spec.look_at = parse_vector3(); spec.has_look_at = true; break;
@@ -41,6 +54,15 @@ std::shared_ptr<const CameraSpec> Parser::parse_camera_block() {
             case Kw::k_direction: spec.direction = parse_vector3(); break;
             case Kw::k_sky: spec.sky = parse_vector3(); break;
             case Kw::k_angle: {
+                if (spec.kind == Camera::Kind::Spherical) {  // angle h [, v]; v defaults to h / 2
+                    const Token at = peek();
+                    spec.h_angle = parse_float();
+                    if (spec.h_angle < 0) error(at, "negative horizontal camera angle");
+                    optional_comma();
+                    spec.v_angle = starts_expression(peek()) ? parse_float() : spec.h_angle * 0.5;
+                    if (spec.v_angle < 0) error(at, "negative vertical camera angle");
+                    break;
+                }
                 spec.has_angle = true;
                 if (starts_expression(peek())) {
                     spec.angle = parse_float();
@@ -85,7 +107,12 @@ std::shared_ptr<const CameraSpec> Parser::parse_camera_block() {
                 warning_once("bokeh", t, "bokeh is not supported; ignored");
                 skip_block(t);
                 break;
-            case Kw::k_normal: unsupported(t, "camera normal"); skip_block(t); break;
+            case Kw::k_normal: {
+                spec.normal = parse_normal_block(nullptr);
+                if (spec.normal && !spec.normal->unsupported.empty())
+                    unsupported(t, "normal pattern '" + spec.normal->unsupported + "'");
+                break;
+            }
             default: error(t, "unexpected '" + t.text + "' in camera");
         }
     }
@@ -293,7 +320,10 @@ void Parser::parse_top_level() {
                     parse_float();
                     continue;
                 case Kw::k_global_settings: parse_global_settings(); continue;
-                case Kw::k_sky_sphere: case Kw::k_fog: case Kw::k_rainbow: case Kw::k_media:
+                case Kw::k_sky_sphere: add_atmosphere(t, *parse_sky_sphere_block()); continue;
+                case Kw::k_fog: add_atmosphere(t, *parse_fog_block()); continue;
+                case Kw::k_rainbow: add_atmosphere(t, *parse_rainbow_block()); continue;
+                case Kw::k_media:
                     unsupported(t, t.text);
                     skip_block(t);
                     continue;
@@ -400,8 +430,10 @@ Val Parser::parse_rvalue() {
             }
             case Kw::k_pigment_map: case Kw::k_normal_map: case Kw::k_texture_map: case Kw::k_slope_map:
                 return parse_blend_map_value(t);
-            case Kw::k_spline: case Kw::k_density_map: case Kw::k_density: case Kw::k_media:
-            case Kw::k_fog: case Kw::k_rainbow: case Kw::k_sky_sphere: {
+            case Kw::k_sky_sphere: return parse_sky_sphere_block();
+            case Kw::k_fog: return parse_fog_block();
+            case Kw::k_rainbow: return parse_rainbow_block();
+            case Kw::k_spline: case Kw::k_density_map: case Kw::k_density: case Kw::k_media: {
                 unsupported(t, t.text);
                 skip_block(t);
                 auto u = std::make_shared<UnsupportedVal>();

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "parser/token.hpp"
+#include "scene/atmosphere.hpp"
 #include "scene/camera.hpp"
 #include "scene/light.hpp"
 #include "scene/object.hpp"
@@ -79,6 +80,11 @@ struct FileVal {
     std::shared_ptr<std::ofstream> out;  // write / append
 };
 
+// A declared sky_sphere, fog or rainbow (parser/atmosphere.cpp).
+struct AtmosphereVal {
+    std::variant<SkySphere, Fog, Rainbow> item;
+};
+
 // What an expression or block evaluates to. Big payloads sit behind shared pointers
 // so that deeply nested expressions keep small stack frames.
 using Val = std::variant<double, VecVal, std::string, std::shared_ptr<ArrayVal>,
@@ -88,7 +94,8 @@ using Val = std::variant<double, VecVal, std::string, std::shared_ptr<ArrayVal>,
                          std::shared_ptr<const ObjectVal>, std::shared_ptr<const Transform>,
                          std::shared_ptr<const CameraSpec>, std::shared_ptr<const MacroDef>,
                          std::shared_ptr<const ColorMap>, std::shared_ptr<const UnsupportedVal>,
-                         std::shared_ptr<FileVal>, std::shared_ptr<const BlendMapVal>>;
+                         std::shared_ptr<FileVal>, std::shared_ptr<const BlendMapVal>,
+                         std::shared_ptr<const AtmosphereVal>>;
 
 // A named value in a symbol table.
 struct Value {

@@ -12,11 +12,16 @@ Camera camera_from_spec(const CameraSpec& s) {
     constexpr double kPi = 3.14159265358979323846;
     Camera c;
     c.kind = s.kind;
+    if (s.has_angle) c.angle = s.angle;
+    c.h_angle = s.h_angle;
+    c.v_angle = s.v_angle;
+    c.normal = s.normal;
     c.location = s.location;
     Vec3 right = s.right, up = s.up, dir = s.direction;
 
     // angle: |D| = |R| / (2 tan(angle/2)); an orthographic `angle` without value is 0
-    if (s.has_angle && s.angle > 0.0) {
+    const bool planar = s.kind == Camera::Kind::Perspective || s.kind == Camera::Kind::Orthographic;
+    if (planar && s.has_angle && s.angle > 0.0) {
         const double dl = glm::length(dir);
         if (dl > 0.0) dir /= dl;
         dir *= glm::length(right) / std::tan(s.angle * kPi / 360.0) / 2.0;

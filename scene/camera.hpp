@@ -1,5 +1,11 @@
 #pragma once
+#include <memory>
+
 #include "scene/math.hpp"
+
+namespace pov {
+struct NormalPerturbation;
+}
 
 namespace pov {
 
@@ -7,8 +13,16 @@ namespace pov {
 // (see scene/camera.cpp, Camera::from_spec). Vectors are in world space and keep
 // their lengths: `right` and `up` span the image plane, `direction` reaches it.
 struct Camera {
-    enum class Kind { Perspective, Orthographic };
+    // POV-Ray 3.7's projections (docs/povray-3.7.md, "Atmosphere and cameras").
+    enum class Kind {
+        Perspective, Orthographic, Fisheye, UltraWideAngle, Omnimax, Panoramic,
+        Cylinder1, Cylinder2, Cylinder3, Cylinder4, Spherical
+    };
     Kind kind = Kind::Perspective;
+    double angle = 90.0;    // degrees, as written (fisheye, ultra_wide_angle, cylinder use it)
+    double h_angle = 360.0, v_angle = 180.0;  // spherical
+    // camera normal{}: perturbs each ray direction at the image-plane point (null: none)
+    std::shared_ptr<const NormalPerturbation> normal;
     Vec3 location{0.0};
     Vec3 direction{0.0, 0.0, 1.0};
     Vec3 up{0.0, 1.0, 0.0};
@@ -35,6 +49,8 @@ struct CameraSpec {
     Vec3 sky{0.0, 1.0, 0.0};
     bool has_angle = false;
     double angle = 0.0;  // horizontal field of view, degrees
+    double h_angle = 360.0, v_angle = 180.0;  // spherical `angle h [, v]`
+    std::shared_ptr<const NormalPerturbation> normal;
     bool has_look_at = false;
     Vec3 look_at{0.0, 0.0, 1.0};  // POV-Ray's default look_at (used by orthographic sizing)
     bool has_up = false, has_right = false;  // written in the file (orthographic sizing)

@@ -3,6 +3,7 @@
 #include <string>
 #include <vector>
 
+#include "scene/atmosphere.hpp"
 #include "scene/camera.hpp"
 #include "scene/light.hpp"
 #include "scene/object.hpp"
@@ -23,6 +24,7 @@ struct Scene {
     Camera camera;
     RGBFT background{RGB(0.0), 0.0, 1.0};  // POV-Ray: black, fully transmitting (alpha 0)
     GlobalSettings settings;
+    Atmosphere atmosphere;  // sky_sphere, fogs, rainbows
     double version = 3.7;  // the #version in force at the end of parsing
 
     // The gamma of the colours written in the file: assumed_gamma if given; 1.0 for

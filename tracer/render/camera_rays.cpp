@@ -3,6 +3,9 @@
 #include <cmath>
 #include <numbers>
 
+#include "tracer/render/constants.hpp"
+#include "tracer/texture/material.hpp"
+
 namespace pov::trace {
 
 namespace {
@@ -99,25 +102,169 @@ double chi_square_inverse_complemented(double df, double p) {
     return 0.5 * (lo + hi);
 }
 
-CameraRays::CameraRays(const Camera& camera, int width, int height)
+CameraRays::CameraRays(const Camera& camera, int width, int height, int noise_generator)
     : cam_(camera), width_(width), height_(height) {
+    using K = Camera::Kind;
+    right_ = cam_.right;
+    up_ = cam_.up;
+    dir_ = cam_.direction;
+    len_right_ = glm::length(right_);
+    len_up_ = glm::length(up_);
+    bool unit = true;
+    switch (cam_.kind) {
+        case K::Cylinder1: case K::Cylinder3: aspect_ = len_up_; break;
+        case K::Cylinder2: case K::Cylinder4: aspect_ = len_right_; break;
+        case K::UltraWideAngle: aspect_ = len_up_ / len_right_; break;
+        case K::Omnimax: case K::Fisheye: aspect_ = len_right_ / len_up_; break;
+        default: aspect_ = len_right_ / len_up_; unit = false; break;
+    }
+    if (unit) {
+        right_ = glm::normalize(right_);
+        up_ = glm::normalize(up_);
+        dir_ = glm::normalize(dir_);
+    }
+    if (cam_.normal) {
+        normal_pool_ = std::make_unique<tex::TexturePool>(noise_generator);
+        normal_ = normal_pool_->normal(*cam_.normal);
+    }
     if (cam_.focal_blur()) setup_focal_blur();
 }
+
+CameraRays::~CameraRays() = default;
+CameraRays::CameraRays(CameraRays&&) noexcept = default;
 
 Vec2 CameraRays::plane_offset(double x, double y) const {
     return {(x + 0.5) / width_ - 0.5, 0.5 - (y + 0.5) / height_};
 }
 
-Ray CameraRays::ray(double x, double y) const {
-    const Vec2 o = plane_offset(x, y);
-    Ray r;
-    if (orthographic()) {
-        r.origin = cam_.location + o.x * cam_.right + o.y * cam_.up;
-        r.dir = glm::normalize(cam_.direction);
-    } else {
-        r.origin = cam_.location;
-        r.dir = glm::normalize(cam_.direction + o.x * cam_.right + o.y * cam_.up);
+namespace {
+// POV-Ray's rotation about a unit-normalised axis by `angle` radians, applied to v as its
+// matrices apply to points (row vector times matrix).
+Vec3 axis_rotate(const Vec3& v, const Vec3& axis, double angle) {
+    const Vec3 a = glm::normalize(axis);
+    const double c = std::cos(angle), s = std::sin(angle);
+    const double m00 = a.x * a.x + c * (1.0 - a.x * a.x), m01 = a.x * a.y * (1.0 - c) + a.z * s,
+                 m02 = a.x * a.z * (1.0 - c) - a.y * s;
+    const double m10 = a.x * a.y * (1.0 - c) - a.z * s, m11 = a.y * a.y + c * (1.0 - a.y * a.y),
+                 m12 = a.y * a.z * (1.0 - c) + a.x * s;
+    const double m20 = a.x * a.z * (1.0 - c) + a.y * s, m21 = a.y * a.z * (1.0 - c) - a.x * s,
+                 m22 = a.z * a.z + c * (1.0 - a.z * a.z);
+    return {v.x * m00 + v.y * m10 + v.z * m20, v.x * m01 + v.y * m11 + v.z * m21,
+            v.x * m02 + v.y * m12 + v.z * m22};
+}
+}  // namespace
+
+bool CameraRays::base_ray(double x, double y, Ray& r, Vec2& pert) const {
+    using K = Camera::Kind;
+    constexpr double kPi = std::numbers::pi;
+    const Vec2 o = plane_offset(x, y);  // each in [-0.5, 0.5]
+    double x0 = o.x, y0 = o.y;
+    r.origin = cam_.location;
+    switch (cam_.kind) {
+        case K::Perspective:
+            r.dir = dir_ + x0 * right_ + y0 * up_;
+            break;
+        case K::Orthographic:
+            r.dir = dir_;
+            r.origin = cam_.location + x0 * right_ + y0 * up_;
+            break;
+        case K::Fisheye: case K::Omnimax: {
+            x0 *= 2.0;  // -1 .. 1
+            y0 *= 2.0;
+            if (cam_.kind == K::Fisheye) {
+                x0 *= len_right_;
+                y0 *= len_up_;
+            } else if (aspect_ > 1.0) {
+                if (aspect_ > 1.283458) {
+                    x0 *= aspect_ / 1.283458;
+                    y0 = (y0 - 1.0) / 1.283458 + 1.0;
+                } else {
+                    y0 = (y0 - 1.0) / aspect_ + 1.0;
+                }
+            } else {
+                y0 /= aspect_;
+            }
+            const double rad = std::sqrt(x0 * x0 + y0 * y0);
+            if (rad > 1.0) return false;
+            double phi = 0.0;
+            if (rad != 0.0) phi = x0 < 0.0 ? kPi - std::asin(y0 / rad) : std::asin(y0 / rad);
+            x0 = phi;
+            if (cam_.kind == K::Fisheye)
+                y0 = rad * cam_.angle * kPi / 360.0;
+            else
+                y0 = 1.411269 * rad - 0.09439 * rad * rad * rad + 0.25674 * rad * rad * rad * rad * rad;
+            const double cx = std::cos(x0), sx = std::sin(x0), cy = std::cos(y0), sy = std::sin(y0);
+            // The omnimax dome shows nothing below 45 degrees under its axis.
+            if (cam_.kind == K::Omnimax && sx * sy < std::tan(135.0 * kPi / 180.0) * cy) return false;
+            r.dir = cx * sy * right_ + sx * sy * up_ + cy * dir_;
+            break;
+        }
+        case K::Panoramic: {
+            const double u = (1.0 - (x + 0.5) / width_) * kPi;
+            y0 = 2.0 * y0 * (kPi / 2.0);
+            x0 = u;
+            double ty;
+            if (std::abs(kPi / 2.0 - std::abs(y0)) < kEpsilon) ty = y0 > 0.0 ? kBoundHuge : -kBoundHuge;
+            else ty = std::tan(y0);
+            r.dir = std::cos(x0) * right_ + ty * up_ + std::sin(x0) * dir_;
+            break;
+        }
+        case K::UltraWideAngle: {
+            x0 *= cam_.angle * kPi / 180.0;
+            y0 *= cam_.angle * aspect_ * kPi / 180.0;
+            r.dir = std::sin(x0) * right_ + std::sin(y0) * up_ + std::cos(x0) * std::cos(y0) * dir_;
+            break;
+        }
+        case K::Cylinder1: case K::Cylinder3:
+            x0 *= cam_.angle * kPi / 180.0;
+            y0 *= aspect_;
+            if (cam_.kind == K::Cylinder1) {
+                r.dir = std::sin(x0) * right_ + y0 * up_ + std::cos(x0) * dir_;
+            } else {
+                r.dir = std::sin(x0) * right_ + std::cos(x0) * dir_;
+                r.origin = cam_.location + y0 * up_;
+            }
+            break;
+        case K::Cylinder2: case K::Cylinder4:
+            y0 *= cam_.angle * kPi / 180.0;
+            x0 *= aspect_;
+            if (cam_.kind == K::Cylinder2) {
+                r.dir = x0 * right_ + std::sin(y0) * up_ + std::cos(y0) * dir_;
+            } else {
+                r.dir = std::sin(y0) * up_ + std::cos(y0) * dir_;
+                r.origin = cam_.location + x0 * right_;
+            }
+            break;
+        case K::Spherical: {
+            y0 *= cam_.v_angle / 360.0 * 2.0 * kPi;
+            x0 *= cam_.h_angle / 360.0 * 2.0 * kPi;
+            const Vec3 v1 = axis_rotate(dir_, right_, -y0);  // latitude
+            r.dir = axis_rotate(v1, up_, x0);                // longitude
+            break;
+        }
     }
+    pert = {x0, y0};
+    return true;
+}
+
+void CameraRays::finish_direction(Vec3& dir, const Vec2& pert) const {
+    if (normal_) {
+        dir = glm::normalize(dir);
+        normal_->perturb(dir, Vec3(pert.x, pert.y, 0.0));
+    }
+    dir = glm::normalize(dir);
+}
+
+bool CameraRays::try_ray(double x, double y, Ray& out) const {
+    Vec2 pert;
+    if (!base_ray(x, y, out, pert)) return false;
+    finish_direction(out.dir, pert);
+    return true;
+}
+
+Ray CameraRays::ray(double x, double y) const {
+    Ray r;
+    if (!try_ray(x, y, r)) r.dir = Vec3(0.0);
     return r;
 }
 
@@ -179,23 +326,22 @@ void CameraRays::setup_focal_blur() {
 }
 
 Ray CameraRays::blur_ray(double x, double y, int index, double jx, double jy) const {
-    const Vec2 o = plane_offset(x, y);
-    Vec3 dir;
-    Vec3 origin = cam_.location;
-    if (orthographic()) {
-        origin += o.x * cam_.right + o.y * cam_.up;
-        dir = cam_.direction;
-    } else {
-        dir = cam_.direction + o.x * cam_.right + o.y * cam_.up;
+    Ray base;
+    Vec2 pert;
+    if (!base_ray(x, y, base, pert)) {  // no ray there (see try_ray): a zero direction
+        base.dir = Vec3(0.0);
+        return base;
     }
+    Vec3 dir = base.dir;
     // Move the eye inside the aperture and aim back at the same focal-plane point.
     const double r = cam_.aperture * 0.5;
     const double xlen = r * (grid_[index].x + jx * max_jitter_ * 2.0);
     const double ylen = r * (grid_[index].y + jy * max_jitter_ * 2.0);
     const Vec3 deflection = xperp_ * xlen - yperp_ * ylen;
     Ray ray;
-    ray.origin = origin + deflection;
+    ray.origin = base.origin + deflection;
     ray.dir = glm::normalize(dir * focal_scale_ - deflection);
+    finish_direction(ray.dir, pert);
     return ray;
 }
 

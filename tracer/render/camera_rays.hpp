@@ -1,23 +1,43 @@
 #pragma once
-// Camera rays exactly as POV-Ray 3.7 maps pixels (docs/povray-3.7.md §5), plus the focal-blur
-// aperture sample set and its confidence thresholds.
+// Camera rays exactly as POV-Ray 3.7 maps pixels (docs/povray-3.7.md §5 and "Atmosphere and
+// cameras": every projection, camera normal{}), plus the focal-blur aperture sample set and
+// its confidence thresholds.
+#include <memory>
 #include <vector>
 
 #include "scene/camera.hpp"
 #include "tracer/geometry/ray.hpp"
 
+namespace pov::tex {
+struct NormalEval;
+class TexturePool;
+}  // namespace pov::tex
+
 namespace pov::trace {
 
 class CameraRays {
 public:
-    CameraRays(const Camera& camera, int width, int height);
+    // `noise_generator`: the scene's, for a camera normal{} pattern.
+    CameraRays(const Camera& camera, int width, int height, int noise_generator = 2);
+    ~CameraRays();
+    CameraRays(CameraRays&&) noexcept;
 
     // Image-plane offsets of position (x, y) in POV-Ray pixel units (integers are pixel
     // centres, row 0 at the top): x0 = (x + 1/2)/W - 1/2, y0 = 1/2 - (y + 1/2)/H.
     Vec2 plane_offset(double x, double y) const;
-    // The pinhole / orthographic ray (direction unit length).
+    // The camera ray through image position (x, y) (direction unit length). False where the
+    // projection has no ray (outside a fisheye's or omnimax's circle): POV-Ray makes that
+    // pixel black and fully transparent.
+    bool try_ray(double x, double y, Ray& out) const;
+    // try_ray without the test (a zero direction where there is no ray).
     Ray ray(double x, double y) const;
     bool orthographic() const { return cam_.kind == Camera::Kind::Orthographic; }
+    // Rays start at different points (orthographic, cylinder 3 and 4): the media around
+    // each origin must be found per ray.
+    bool moving_origin() const {
+        return cam_.kind == Camera::Kind::Orthographic || cam_.kind == Camera::Kind::Cylinder3 ||
+               cam_.kind == Camera::Kind::Cylinder4;
+    }
 
     // Focal blur ------------------------------------------------------------------
     bool focal_blur() const { return blur_; }
@@ -36,8 +56,18 @@ public:
 
 private:
     void setup_focal_blur();
+    // The projection's ray before normalisation and before the camera normal, and the
+    // image-plane point (POV-Ray's x0, y0 after the projection) the normal is evaluated at.
+    bool base_ray(double x, double y, Ray& r, Vec2& pert) const;
+    void finish_direction(Vec3& dir, const Vec2& pert) const;
 
     Camera cam_;
+    // POV-Ray's frame for the projection: unit vectors for fisheye, ultra_wide_angle,
+    // omnimax and cylinder cameras, as given otherwise; their lengths; the aspect ratio.
+    Vec3 right_{1.0, 0.0, 0.0}, up_{0.0, 1.0, 0.0}, dir_{0.0, 0.0, 1.0};
+    double len_right_ = 1.0, len_up_ = 1.0, aspect_ = 1.0;
+    std::unique_ptr<tex::TexturePool> normal_pool_;
+    const tex::NormalEval* normal_ = nullptr;
     int width_, height_;
     bool blur_ = false;
     std::vector<Vec2> grid_;

@@ -30,10 +30,13 @@ TraceColour Integrator::sample(double x, double y, RayCounts& counts) const {
 }
 
 TraceColour Integrator::sample_pinhole(double x, double y, TraceContext& ctx) const {
-    const Ray ray = camera_.ray(x, y);
+    Ray ray;
+    // Outside a fisheye's or omnimax's image circle POV-Ray traces nothing: black, transparent.
+    if (!camera_.try_ray(x, y, ray)) return TraceColour{RGB(0.0), 1.0};
     ++ctx.counts->camera;
-    // Orthographic rays start all over the image plane: find their media each time.
-    const InteriorStack media = camera_.orthographic() ? media_at(ray.origin) : camera_media_;
+    // Orthographic (and cylinder 3, 4) rays start all over the image plane: find their media
+    // each time.
+    const InteriorStack media = camera_.moving_origin() ? media_at(ray.origin) : camera_media_;
     return trace(ray, ctx, 0, 1.0, media, RayKind::Camera, false);
 }
 
@@ -65,8 +68,9 @@ TraceColour Integrator::sample_focal_blur(double x, double y, TraceContext& ctx)
             povrand::jitter2d(sx + 0.5, sy - 0.5, jx, jy);
             const Ray ray = camera_.blur_ray(sx, sy, n, jx, jy);
             ++ctx.counts->camera;
-            const TraceColour c =
-                trace(ray, ctx, 0, 1.0, media_at(ray.origin), RayKind::Camera, false);
+            const TraceColour c = ray.dir == Vec3(0.0)  // no ray there (fisheye circle)
+                                      ? TraceColour{RGB(0.0), 1.0}
+                                      : trace(ray, ctx, 0, 1.0, media_at(ray.origin), RayKind::Camera, false);
             sum += c.rgb;
             sum2 += c.rgb * c.rgb;
             tsum += c.transmit;

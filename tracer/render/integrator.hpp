@@ -3,9 +3,11 @@
 // §2-§4). Immutable after construction and shared by all threads; per-sample state lives in
 // a TraceContext owned by the caller.
 #include <array>
+#include <memory>
 #include <vector>
 
 #include "tracer/geometry/render_scene.hpp"
+#include "tracer/render/atmosphere.hpp"
 #include "tracer/render/camera_rays.hpp"
 #include "tracer/render/interior_stack.hpp"
 #include "tracer/render/random.hpp"
@@ -94,7 +96,10 @@ private:
     TraceColour sample_focal_blur(double x, double y, TraceContext& ctx) const;
     InteriorStack media_at(const Vec3& p) const;
 
-    TraceColour sky(bool alpha_background) const;
+    TraceColour sky(const Vec3& dir, bool alpha_background) const;
+    // Rainbow, (atmospheric media: hook), fog over the ray's segment [0, depth] (atmosphere.cpp).
+    void compose_atmosphere(const Ray& ray, double depth, const InteriorStack& media, TraceContext& ctx,
+                            TraceColour& c) const;
     TraceColour shade(const Ray& ray, const SurfaceHit& hit, TraceContext& ctx, int level,
                       double weight, const InteriorStack& media) const;
     // One texture's full result at the hit (lights, refraction, reflection), with `info`'s
@@ -139,6 +144,8 @@ private:
     const Scene& pov_;
     RenderSettings settings_;
     CameraRays camera_;
+    std::shared_ptr<const AtmosphereEval> atmosphere_;  // sky_sphere, fog, rainbow
+    bool atmosphere_after_ = false;  // a fog or rainbow to compose after each ray's colour
     std::vector<PreparedLight> lights_;
     InteriorStack camera_media_;  // media containing the camera location
     // Solids reaching infinity (planes, unbounded CSG): POV-Ray lists their interiors

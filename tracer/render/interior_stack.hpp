@@ -38,6 +38,7 @@ public:
     struct Entry {
         uint64_t key;
         const Interior* interior;
+        bool hollow;  // the object's `hollow` flag (fog and atmosphere only on all-hollow rays)
     };
     static constexpr std::size_t kCapacity = 24;
 
@@ -59,8 +60,14 @@ public:
     // ior of the innermost medium (1 = atmosphere).
     double current_ior() const { return n_ == 0 ? 1.0 : ior_of(e_[n_ - 1].interior); }
 
-    void push(uint64_t key, const Interior* in) {
-        if (n_ < kCapacity) e_[n_++] = {key, in};  // deeper nesting than 24 is ignored
+    void push(uint64_t key, const Interior* in, bool hollow = false) {
+        if (n_ < kCapacity) e_[n_++] = {key, in, hollow};  // deeper nesting than 24 is ignored
+    }
+    // POV-Ray's IsHollowRay: outside every object, or inside hollow ones only.
+    bool all_hollow() const {
+        for (std::size_t i = 0; i < n_; ++i)
+            if (!e_[i].hollow) return false;
+        return true;
     }
     bool remove(uint64_t key) {
         const std::size_t i = find(key);
@@ -74,7 +81,7 @@ public:
     //  - innermost: leaving it, into the next medium out (or the atmosphere);
     //  - elsewhere on the list: leaving an overlap, the medium does not change (eta 1);
     //  - not on the list: entering it from the current medium.
-    double cross(uint64_t key, const Interior* in) {
+    double cross(uint64_t key, const Interior* in, bool hollow = false) {
         const double n = ior_of(in);
         if (n_ > 0 && e_[n_ - 1].key == key) {
             --n_;
@@ -82,7 +89,7 @@ public:
         }
         if (remove(key)) return 1.0;
         const double before = current_ior();
-        push(key, in);
+        push(key, in, hollow);
         return before / n;
     }
 

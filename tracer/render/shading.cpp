@@ -15,7 +15,9 @@ Integrator::Integrator(const RenderScene& scene, const RenderSettings& settings)
     : scene_(scene),
       pov_(scene.scene()),
       settings_(settings),
-      camera_(scene.scene().camera, settings.width, settings.height) {
+      camera_(scene.scene().camera, settings.width, settings.height, scene.scene().settings.noise_generator),
+      atmosphere_(std::make_shared<const AtmosphereEval>(scene.scene())) {
+    atmosphere_after_ = atmosphere_->has_fog() || atmosphere_->has_rainbow();
     max_trace_level_ = pov_.settings.max_trace_level;
     adc_bailout_ = pov_.settings.adc_bailout;
     legacy_opacity_ = pov_.version < 3.7;
@@ -73,12 +75,17 @@ InteriorStack Integrator::media_at(const Vec3& p) const {
                                    unbounded_[size_t(c.solid_id)] != 0;
             if (unbounded != (pass == 0)) continue;
             const uint64_t key = medium_key(c.solid_id, c.info->interior);
-            if (!s.contains(key)) s.push(key, c.info->interior);
+            if (!s.contains(key)) s.push(key, c.info->interior, c.info->flags.hollow);
         }
     return s;
 }
 
-TraceColour Integrator::sky(bool alpha_background) const {
+TraceColour Integrator::sky(const Vec3& dir, bool alpha_background) const {
+    if (atmosphere_->has_sky_sphere()) {
+        TraceColour c;
+        atmosphere_->sky(dir, alpha_background, c.rgb, c.transmit);
+        return c;
+    }
     // #version >= 3.7: the background acts as a last uniform sky layer; without an alpha
     // channel its filter and transmit are ignored for the colour. The transmit is still
     // reported so the caller can form alpha.
@@ -96,9 +103,11 @@ TraceColour Integrator::trace(const Ray& ray, TraceContext& ctx, int level, doub
     if (level >= max_trace_level_ || weight < adc_bailout_) return {};
     if (!continued) ++level;
     SurfaceHit hit;
-    if (!scene_.closest_hit(ray, kMinIsectDepth, kMaxDistance, kind, hit))
-        return sky(ctx.alpha_background);
-    return shade(ray, hit, ctx, level, weight, media);
+    const bool found = scene_.closest_hit(ray, kMinIsectDepth, kMaxDistance, kind, hit);
+    TraceColour c = found ? shade(ray, hit, ctx, level, weight, media) : sky(ray.dir, ctx.alpha_background);
+    // The atmosphere between the ray's origin and what it sees (POV-Ray's order).
+    if (atmosphere_after_) compose_atmosphere(ray, found ? hit.t : kBoundHuge, media, ctx, c);
+    return c;
 }
 
 TraceColour Integrator::shade(const Ray& ray, const SurfaceHit& hit, TraceContext& ctx,
@@ -319,7 +328,8 @@ TraceColour Integrator::refract(const Ray& ray, const SurfaceHit& hit, const Vec
                                 TraceContext& ctx, int level, double weight,
                                 const InteriorStack& media, bool& tir) const {
     InteriorStack beyond = media;
-    const double eta = beyond.cross(medium_key(hit.solid_id, hit.info->interior), hit.info->interior);
+    const double eta =
+        beyond.cross(medium_key(hit.solid_id, hit.info->interior), hit.info->interior, hit.info->flags.hollow);
     Ray r;
     r.origin = hit.point;
     if (std::abs(eta - 1.0) < kEpsilon) {
