@@ -1,5 +1,5 @@
 // sky_sphere, fog and rainbow blocks, read as POV-Ray 3.7's parser reads them
-// (docs/povray-3.7.md, "Atmosphere and cameras"): defaults, the checks it makes and the
+// (docs/atmosphere.md): defaults, the checks it makes and the
 // values it stores (rainbow angles converted, fog and rainbow vectors normalised).
 #include <algorithm>
 #include <cmath>
@@ -85,8 +85,10 @@ std::shared_ptr<const AtmosphereVal> Parser::parse_fog_block() {
         Transform tr;
         const bool translate = t.is(Kw::k_translate);
         if (parse_transform_item(t, tr)) {
-            if (translate) warning(t, "a fog's up vector cannot be translated; translate ignored");
-            else fog.up = tr.vector(fog.up);
+            if (translate)
+                warning(t, "a fog's up vector cannot be translated; translate ignored");
+            else
+                fog.up = tr.vector(fog.up);
             continue;
         }
         if (t.kind != TokKind::Keyword) error(t, "unexpected token in fog");
@@ -96,7 +98,8 @@ std::shared_ptr<const AtmosphereVal> Parser::parse_fog_block() {
                 const Token at = peek();
                 const double v = parse_float();
                 const int type = whole(v, at, "fog_type", -1000000, 1000000);
-                if (type != 1 && type != 2) error(at, "unknown fog_type " + std::to_string(type) + " (1 constant, 2 ground fog)");
+                if (type != 1 && type != 2)
+                    error(at, "unknown fog_type " + std::to_string(type) + " (1 constant, 2 ground fog)");
                 fog.type = type;
                 break;
             }
@@ -104,15 +107,24 @@ std::shared_ptr<const AtmosphereVal> Parser::parse_fog_block() {
             case Kw::k_fog_offset: fog.offset = parse_float(); break;
             case Kw::k_turb_depth: fog.turb_depth = parse_float(); break;
             case Kw::k_up: fog.up = parse_vector3(); break;
-            case Kw::k_turbulence: fog.turbulent = true; fog.turbulence = parse_vector3(); break;
+            case Kw::k_turbulence:
+                fog.turbulent = true;
+                fog.turbulence = parse_vector3();
+                break;
             case Kw::k_octaves: {
                 fog.turbulent = true;
                 const Token at = peek();
                 fog.octaves = std::clamp(whole(parse_float(), at, "octaves", -1000000, 1000000), 1, 10);
                 break;
             }
-            case Kw::k_omega: fog.turbulent = true; fog.omega = parse_float(); break;
-            case Kw::k_lambda: fog.turbulent = true; fog.lambda = parse_float(); break;
+            case Kw::k_omega:
+                fog.turbulent = true;
+                fog.omega = parse_float();
+                break;
+            case Kw::k_lambda:
+                fog.turbulent = true;
+                fog.lambda = parse_float();
+                break;
             default: error(t, "unexpected '" + t.text + "' in fog");
         }
     }
@@ -150,7 +162,8 @@ std::shared_ptr<const AtmosphereVal> Parser::parse_rainbow_block() {
             case Kw::k_up: rb.up = parse_vector3(); break;
             case Kw::k_distance: rb.distance = parse_float(); break;
             case Kw::k_jitter: rb.jitter = parse_float(); break;
-            case Kw::k_color_map: case Kw::k_colour_map:
+            case Kw::k_color_map:
+            case Kw::k_colour_map:
                 rb.color_map = *parse_color_map_block();
                 rb.has_color_map = true;
                 break;

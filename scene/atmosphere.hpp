@@ -1,6 +1,6 @@
 #pragma once
 // The atmosphere of a scene as plain values: sky_sphere, fog and rainbow, as POV-Ray 3.7
-// stores them after parsing (docs/povray-3.7.md, "Atmosphere and cameras"). The render form
+// stores them after parsing (docs/atmosphere.md). The render form
 // is tracer/render/atmosphere.hpp.
 #include <memory>
 #include <vector>
@@ -19,13 +19,13 @@ struct SkySphere {
 };
 
 struct Fog {
-    int type = 1;             // 1 constant, 2 ground fog
-    double distance = 0.0;    // 0: the fog has no effect
-    RGBFT color;              // filter and transmit take part
-    double offset = 0.0;      // fog_offset (ground fog)
-    double alt = 0.0;         // fog_alt (ground fog)
-    Vec3 up{0.0, 1.0, 0.0};   // unit after parsing (rotate/scale/matrix turn it)
-    bool turbulent = false;   // any of turbulence/octaves/omega/lambda written
+    int type = 1;            // 1 constant, 2 ground fog
+    double distance = 0.0;   // 0: the fog has no effect
+    RGBFT color;             // filter and transmit take part
+    double offset = 0.0;     // fog_offset (ground fog)
+    double alt = 0.0;        // fog_alt (ground fog)
+    Vec3 up{0.0, 1.0, 0.0};  // unit after parsing (rotate/scale/matrix turn it)
+    bool turbulent = false;  // any of turbulence/octaves/omega/lambda written
     Vec3 turbulence{0.0};
     int octaves = 6;
     double omega = 0.5;
@@ -43,10 +43,10 @@ struct Rainbow {
     double jitter = 0.0;
     double arc_angle = 180.0;
     double falloff_angle = 180.0;
-    double falloff_width = 0.0;   // arc_angle - falloff_angle
-    Vec3 antisolar{0.0};          // `direction`, unit after parsing
-    Vec3 up{0.0, 1.0, 0.0};       // made perpendicular to antisolar, unit
-    Vec3 right{1.0, 0.0, 0.0};    // up x antisolar, unit
+    double falloff_width = 0.0;  // arc_angle - falloff_angle
+    Vec3 antisolar{0.0};         // `direction`, unit after parsing
+    Vec3 up{0.0, 1.0, 0.0};      // made perpendicular to antisolar, unit
+    Vec3 right{1.0, 0.0, 0.0};   // up x antisolar, unit
     bool has_color_map = false;
     ColorMap color_map;
 };

@@ -13,7 +13,7 @@ namespace pov {
 // (see scene/camera.cpp, Camera::from_spec). Vectors are in world space and keep
 // their lengths: `right` and `up` span the image plane, `direction` reaches it.
 struct Camera {
-    // POV-Ray 3.7's projections (docs/povray-3.7.md, "Atmosphere and cameras").
+    // POV-Ray 3.7's projections (docs/atmosphere.md).
     enum class Kind {
         Perspective, Orthographic, Fisheye, UltraWideAngle, Omnimax, Panoramic,
         Cylinder1, Cylinder2, Cylinder3, Cylinder4, Spherical

@@ -122,6 +122,22 @@ povtrace_image_test(old_finish_glass    40  0.005)   # ior/refraction written in
 # normal thresholds hold (measured 72.4 dB, 0.04% of pixels off by > 2/255).
 povtrace_image_test(depth_of_field      40  0.005)
 
+# Atmosphere and cameras (docs/povray-3.7.md, "Atmosphere and cameras"); no randomness
+# (no rainbow jitter), so the standard thresholds.
+povtrace_image_test(sky_sphere          40  0.005)   # layered sky, emission, transforms, background
+povtrace_image_test(fog_constant        40  0.005)   # two fogs, filter and transmit
+povtrace_image_test(fog_ground          40  0.005)   # fog_type 2 with turbulence
+povtrace_image_test(rainbow             40  0.005)   # two rainbows, arc and falloff
+povtrace_image_test(camera_fisheye      40  0.005)
+povtrace_image_test(camera_ultra_wide   40  0.005)
+povtrace_image_test(camera_omnimax      40  0.005)
+povtrace_image_test(camera_panoramic    40  0.005)
+povtrace_image_test(camera_cylinder1    40  0.005)
+povtrace_image_test(camera_cylinder2    40  0.005)
+povtrace_image_test(camera_cylinder3    40  0.005)
+povtrace_image_test(camera_cylinder4    40  0.005)
+povtrace_image_test(camera_spherical    40  0.005)
+povtrace_image_test(camera_normal       40  0.005)   # normal { bumps } on the camera rays
 # Any example without a line above still gets a test, at the standard thresholds.
 file(GLOB _all_examples CONFIGURE_DEPENDS ${POVTRACE_EXAMPLES_DIR}/*.pov)
 foreach(f IN LISTS _all_examples)

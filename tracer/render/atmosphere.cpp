@@ -1,6 +1,6 @@
 // sky_sphere, fog and rainbow per ray: POV-Ray 3.7's ComputeSky, ComputeFog (constant and
 // ground fog) and ComputeRainbow, and where the integrator composes them with a ray's colour
-// (docs/povray-3.7.md, "Atmosphere and cameras").
+// (docs/atmosphere.md).
 #include "tracer/render/atmosphere.hpp"
 
 #include <algorithm>
@@ -51,8 +51,8 @@ double ground_fog_transmittance(const Fog& fog, const Vec3& origin, const Vec3& 
         density = (std::atan(start) - end) / (start - end);
     } else {
         const double delta = start - end;
-        density = std::abs(delta) > kEpsilon ? (std::atan(start) - std::atan(end)) / delta
-                                             : 1.0 / (start * start + 1.0);
+        density =
+            std::abs(delta) > kEpsilon ? (std::atan(start) - std::atan(end)) / delta : 1.0 / (start * start + 1.0);
     }
     if (fog.turbulent) width = turbulent_width(fog, (p1 + p2) * 0.5, width, noise_generator);
     return std::exp(-width * density / fog.distance);
@@ -168,8 +168,8 @@ void AtmosphereEval::fog(const Ray& ray, double depth, RGB& rgb, double& transmi
 
 // POV-Ray's TraceRay, after the surface or sky colour: on a ray outside every object (or
 // inside hollow ones only), rainbow, then atmospheric media, then fog.
-void Integrator::compose_atmosphere(const Ray& ray, double depth, const InteriorStack& media,
-                                    TraceContext& ctx, TraceColour& c) const {
+void Integrator::compose_atmosphere(const Ray& ray, double depth, const InteriorStack& media, TraceContext& ctx,
+                                    TraceColour& c) const {
     if (!media.all_hollow()) return;
     if (atmosphere_->has_rainbow()) atmosphere_->rainbow(ray.dir, depth, &ctx.rng, c.rgb, c.transmit);
     // Atmospheric media{} (POV-Ray's ComputeMedia on sceneData->atmosphere) is composed HERE,

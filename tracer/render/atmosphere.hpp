@@ -1,7 +1,7 @@
 #pragma once
 // The render form of the atmosphere: sky_sphere, fog and rainbow evaluated per ray as
-// POV-Ray 3.7's ComputeSky, ComputeFog and ComputeRainbow do (docs/povray-3.7.md,
-// "Atmosphere and cameras"). Built once per render; immutable and shared by all threads.
+// POV-Ray 3.7's ComputeSky, ComputeFog and ComputeRainbow do (docs/atmosphere.md).
+// Built once per render; immutable and shared by all threads.
 #include <memory>
 #include <vector>
 
@@ -21,8 +21,7 @@ class Rng;
 // from `origin` to origin + width * dir (dir unit), before the fog colour's transmit floor.
 double constant_fog_transmittance(const Fog& fog, const Vec3& origin, const Vec3& dir, double width,
                                   int noise_generator);
-double ground_fog_transmittance(const Fog& fog, const Vec3& origin, const Vec3& dir, double width,
-                                int noise_generator);
+double ground_fog_transmittance(const Fog& fog, const Vec3& origin, const Vec3& dir, double width, int noise_generator);
 
 class AtmosphereEval {
 public:

@@ -112,11 +112,17 @@ CameraRays::CameraRays(const Camera& camera, int width, int height, int noise_ge
     len_up_ = glm::length(up_);
     bool unit = true;
     switch (cam_.kind) {
-        case K::Cylinder1: case K::Cylinder3: aspect_ = len_up_; break;
-        case K::Cylinder2: case K::Cylinder4: aspect_ = len_right_; break;
+        case K::Cylinder1:
+        case K::Cylinder3: aspect_ = len_up_; break;
+        case K::Cylinder2:
+        case K::Cylinder4: aspect_ = len_right_; break;
         case K::UltraWideAngle: aspect_ = len_up_ / len_right_; break;
-        case K::Omnimax: case K::Fisheye: aspect_ = len_right_ / len_up_; break;
-        default: aspect_ = len_right_ / len_up_; unit = false; break;
+        case K::Omnimax:
+        case K::Fisheye: aspect_ = len_right_ / len_up_; break;
+        default:
+            aspect_ = len_right_ / len_up_;
+            unit = false;
+            break;
     }
     if (unit) {
         right_ = glm::normalize(right_);
@@ -149,8 +155,7 @@ Vec3 axis_rotate(const Vec3& v, const Vec3& axis, double angle) {
                  m12 = a.y * a.z * (1.0 - c) + a.x * s;
     const double m20 = a.x * a.z * (1.0 - c) + a.y * s, m21 = a.y * a.z * (1.0 - c) - a.x * s,
                  m22 = a.z * a.z + c * (1.0 - a.z * a.z);
-    return {v.x * m00 + v.y * m10 + v.z * m20, v.x * m01 + v.y * m11 + v.z * m21,
-            v.x * m02 + v.y * m12 + v.z * m22};
+    return {v.x * m00 + v.y * m10 + v.z * m20, v.x * m01 + v.y * m11 + v.z * m21, v.x * m02 + v.y * m12 + v.z * m22};
 }
 }  // namespace
 
@@ -161,14 +166,13 @@ bool CameraRays::base_ray(double x, double y, Ray& r, Vec2& pert) const {
     double x0 = o.x, y0 = o.y;
     r.origin = cam_.location;
     switch (cam_.kind) {
-        case K::Perspective:
-            r.dir = dir_ + x0 * right_ + y0 * up_;
-            break;
+        case K::Perspective: r.dir = dir_ + x0 * right_ + y0 * up_; break;
         case K::Orthographic:
             r.dir = dir_;
             r.origin = cam_.location + x0 * right_ + y0 * up_;
             break;
-        case K::Fisheye: case K::Omnimax: {
+        case K::Fisheye:
+        case K::Omnimax: {
             x0 *= 2.0;  // -1 .. 1
             y0 *= 2.0;
             if (cam_.kind == K::Fisheye) {
@@ -204,8 +208,10 @@ bool CameraRays::base_ray(double x, double y, Ray& r, Vec2& pert) const {
             y0 = 2.0 * y0 * (kPi / 2.0);
             x0 = u;
             double ty;
-            if (std::abs(kPi / 2.0 - std::abs(y0)) < kEpsilon) ty = y0 > 0.0 ? kBoundHuge : -kBoundHuge;
-            else ty = std::tan(y0);
+            if (std::abs(kPi / 2.0 - std::abs(y0)) < kEpsilon)
+                ty = y0 > 0.0 ? kBoundHuge : -kBoundHuge;
+            else
+                ty = std::tan(y0);
             r.dir = std::cos(x0) * right_ + ty * up_ + std::sin(x0) * dir_;
             break;
         }
@@ -215,7 +221,8 @@ bool CameraRays::base_ray(double x, double y, Ray& r, Vec2& pert) const {
             r.dir = std::sin(x0) * right_ + std::sin(y0) * up_ + std::cos(x0) * std::cos(y0) * dir_;
             break;
         }
-        case K::Cylinder1: case K::Cylinder3:
+        case K::Cylinder1:
+        case K::Cylinder3:
             x0 *= cam_.angle * kPi / 180.0;
             y0 *= aspect_;
             if (cam_.kind == K::Cylinder1) {
@@ -225,7 +232,8 @@ bool CameraRays::base_ray(double x, double y, Ray& r, Vec2& pert) const {
                 r.origin = cam_.location + y0 * up_;
             }
             break;
-        case K::Cylinder2: case K::Cylinder4:
+        case K::Cylinder2:
+        case K::Cylinder4:
             y0 *= cam_.angle * kPi / 180.0;
             x0 *= aspect_;
             if (cam_.kind == K::Cylinder2) {

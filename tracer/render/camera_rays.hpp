@@ -1,6 +1,6 @@
 #pragma once
-// Camera rays exactly as POV-Ray 3.7 maps pixels (docs/povray-3.7.md §5 and "Atmosphere and
-// cameras": every projection, camera normal{}), plus the focal-blur aperture sample set and
+// Camera rays exactly as POV-Ray 3.7 maps pixels (docs/povray-3.7.md §5, and
+// docs/atmosphere.md for every other projection and camera normal{}), plus the focal-blur aperture sample set and
 // its confidence thresholds.
 #include <memory>
 #include <vector>

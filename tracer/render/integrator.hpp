@@ -145,7 +145,7 @@ private:
     RenderSettings settings_;
     CameraRays camera_;
     std::shared_ptr<const AtmosphereEval> atmosphere_;  // sky_sphere, fog, rainbow
-    bool atmosphere_after_ = false;  // a fog or rainbow to compose after each ray's colour
+    bool atmosphere_after_ = false;                     // a fog or rainbow to compose after each ray's colour
     std::vector<PreparedLight> lights_;
     InteriorStack camera_media_;  // media containing the camera location
     // Solids reaching infinity (planes, unbounded CSG): POV-Ray lists their interiors

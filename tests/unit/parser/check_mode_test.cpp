@@ -59,11 +59,13 @@ TEST_CASE("check mode goes on past unsupported blocks, modifiers, functions and 
     std::vector<std::string> got;
     for (const auto& u : c.found) got.push_back(u.feature + " @ " + where(u));
     CHECK(got == std::vector<std::string>{
-                     "fisheye camera @ test.pov:1:10", "fog @ test.pov:2:1", "lathe @ test.pov:3:25",
+                     "lathe @ test.pov:3:25",
                      "function @ test.pov:5:13", "media @ test.pov:5:39", "normal pattern 'facets' @ test.pov:6:24",
                      "light_source looks_like @ test.pov:7:24"});
-    // the camera's other settings still apply (and a fisheye's angle may be 180 or more)
+    // the fisheye camera and the fog are supported now; a fisheye's angle may be 180 or more
     CHECK(c.scene.camera.location.z == -5.0);
+    CHECK(c.scene.camera.kind == pov::Camera::Kind::Fisheye);
+    CHECK(c.scene.atmosphere.fogs.size() == 1);
 }
 
 TEST_CASE("check mode: a parse error after an unsupported feature is still an error", "[parser][check]") {

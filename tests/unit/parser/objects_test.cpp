@@ -257,7 +257,7 @@ TEST_CASE("unsupported patterns are errors only when used", "[objects][textures]
     // shapes not supported yet: declaring is fine, using is the error
     CHECK_NOTHROW(parse("#declare Q = blob { sphere { 0, 1, 1 } }\nsphere { 0, 1 }"));
     CHECK(parse_error("#declare Q = blob { sphere { 0, 1, 1 } }\nunion { object { Q } sphere { 0, 1 } }").find("test.pov:1:14: error: blob is not supported yet") != std::string::npos);
-    CHECK(parse_error("sky_sphere { pigment { rgb 1 } }").find("test.pov:1:1: error: sky_sphere is not supported yet") != std::string::npos);
+    CHECK_NOTHROW(parse("sky_sphere { pigment { rgb 1 } }"));  // supported now (parser/atmosphere.cpp)
     // photons and radiosity are ignored with one warning
     auto p = parse("global_settings { radiosity { brightness 1 } photons { count 100 } } sphere { 0, 1 photons { target } no_radiosity radiosity { importance 1 } }");
     CHECK(joined(p.messages).find("radiosity") != std::string::npos);
