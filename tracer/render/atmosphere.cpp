@@ -153,14 +153,14 @@ void AtmosphereEval::rainbow(const Vec3& dir, double depth, Rng* rng, RGB& rgb, 
     }
 }
 
-void AtmosphereEval::fog(const Ray& ray, double depth, RGB& rgb, double& transmit) const {
+void AtmosphereEval::fog(const Ray& ray, double depth, RGB& rgb, double& transmit, bool shadow_ray) const {
     RGB att_sum(1.0), col_sum(0.0);
     for (const Fog& f : fogs_) {
         double att = f.type == 2 ? ground_fog_transmittance(f, ray.origin, ray.dir, depth, noise_generator_)
                                  : constant_fog_transmittance(f, ray.origin, ray.dir, depth, noise_generator_);
         att = std::max(att, f.color.transmit);  // the fog colour's transmit: the least let through
         att_sum *= att * (RGB(1.0 - f.color.filter) + f.color.filter * f.color.rgb);
-        col_sum += (1.0 - att) * f.color.rgb;
+        if (!shadow_ray) col_sum += (1.0 - att) * f.color.rgb;
     }
     rgb = col_sum + att_sum * rgb;
     transmit *= grey(att_sum);

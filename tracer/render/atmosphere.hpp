@@ -39,8 +39,10 @@ public:
     // ComputeRainbow: every rainbow the direction sees, averaged; `depth` is the distance to
     // the hit (BOUND_HUGE for a miss). `rng` draws the jitter (may be null without jitter).
     void rainbow(const Vec3& dir, double depth, Rng* rng, RGB& rgb, double& transmit) const;
-    // ComputeFog: all fogs over the segment [0, depth] of the ray.
-    void fog(const Ray& ray, double depth, RGB& rgb, double& transmit) const;
+    // ComputeFog: all fogs over the segment [0, depth] of the ray. A shadow ray (for lights
+    // with media_attenuation: not wired yet, see docs/atmosphere.md) is only attenuated: the
+    // fogs add no colour to it.
+    void fog(const Ray& ray, double depth, RGB& rgb, double& transmit, bool shadow_ray = false) const;
 
 private:
     const Scene& scene_;

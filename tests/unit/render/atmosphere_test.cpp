@@ -111,6 +111,13 @@ TEST_CASE("fog colour: filter tints, transmit sets the least let through, severa
     CHECK(c.r == Approx(expect2.r));
     CHECK(c.g == Approx(expect2.g));
     CHECK(c.b == Approx(expect2.b));
+    // A shadow ray is only attenuated: T * ((1 - f) + f c) of the light, no fog colour added.
+    c = in;
+    tr = 1.0;
+    one.fog(r, 5.0, c, tr, true);
+    CHECK(c.r == Approx(att.r * in.r));
+    CHECK(c.g == Approx(att.g * in.g));
+    CHECK(c.b == Approx(0.0));
     // A fog of distance 0 does nothing.
     Scene z;
     z.atmosphere.fogs.push_back(fog_of(1, 0.0));
