@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <string>
 
@@ -50,7 +51,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         const pov::trace::RenderResult r = pov::trace::render(prepared, rs);
         for (const pov::RGB& px : r.image.color)
             for (int c = 0; c < 3; ++c)
-                if (!std::isfinite(px[c])) std::abort();  // a NaN or inf must never reach a pixel
+                if (!std::isfinite(px[c])) {  // a NaN or inf must never reach a pixel
+                    std::fprintf(stderr, "render_fuzz: pixel %zu channel %d is %g\n", static_cast<std::size_t>(&px - r.image.color.data()), c, px[c]);
+                    std::abort();
+                }
         for (const double a : r.image.alpha)
             if (!std::isfinite(a)) std::abort();
     } catch (const pov::SceneError&) {

@@ -119,7 +119,16 @@ private:
         return s.antialias ? 2 * px : px;
     }
 
-    TraceColour trace(double x, double y) { return integ_.sample(x, y, counts_.local()); }
+    // Every sample is made finite before it is stored or averaged: NaN becomes 0 and a colour
+    // beyond +-1e30 is held there (a pigment of rgb 1e125 overflows to inf in the lighting, and
+    // inf - inf is NaN; 1e30 also stays finite in a float EXR). Found by the render fuzzer.
+    static double finite_channel(double v) { return v != v ? 0.0 : std::clamp(v, -1e30, 1e30); }
+    TraceColour trace(double x, double y) {
+        TraceColour c = integ_.sample(x, y, counts_.local());
+        for (int k = 0; k < 3; ++k) c.rgb[k] = finite_channel(c.rgb[k]);
+        c.transmit = finite_channel(c.transmit);
+        return c;
+    }
 
     // Traces every position of [x0,x1) x [y0,y1) into `out(x, y)` in parallel tiles.
     template <class Out>
