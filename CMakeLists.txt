@@ -74,7 +74,7 @@ add_library(povtrace_geometry STATIC ${GEOMETRY_SOURCES})
 target_link_libraries(povtrace_geometry PUBLIC povtrace_scene povtrace_texture)
 
 # tracer/texture/: patterns, noise, image maps (no OpenImageIO: images are read through the module)
-file(GLOB_RECURSE TEXTURE_SOURCES CONFIGURE_DEPENDS tracer/texture/*.cpp)
+file(GLOB_RECURSE TEXTURE_SOURCES CONFIGURE_DEPENDS tracer/texture/*.cpp tracer/function/*.cpp)  # functions evaluate patterns and pigments, patterns evaluate functions
 add_library(povtrace_texture STATIC ${TEXTURE_SOURCES})
 find_package(ZLIB REQUIRED)
 target_link_libraries(povtrace_texture PUBLIC povtrace_scene ZLIB::ZLIB ${CMAKE_DL_LIBS})

@@ -56,6 +56,7 @@ constexpr const char* val_name() {
     else if constexpr (std::is_same_v<T, std::shared_ptr<const MacroDef>>) return "macro";
     else if constexpr (std::is_same_v<T, std::shared_ptr<const ColorMap>>) return "color_map";
     else if constexpr (std::is_same_v<T, std::shared_ptr<FileVal>>) return "file identifier";
+    else if constexpr (std::is_same_v<T, std::shared_ptr<const FunctionVal>>) return "function";
     else static_assert(!kUnnamed<T>, "give this kind of value a name");
 }
 
@@ -170,6 +171,7 @@ bool Parser::starts_expression(const Token& t) {
             const Val& v = t.sym->data;
             return std::holds_alternative<double>(v) || std::holds_alternative<VecVal>(v) ||
                    std::holds_alternative<std::shared_ptr<const MacroDef>>(v) ||
+                   std::holds_alternative<std::shared_ptr<const FunctionVal>>(v) ||
                    std::holds_alternative<std::shared_ptr<ArrayVal>>(v);
         }
         case TokKind::Keyword:
@@ -559,6 +561,13 @@ Val Parser::parse_primary() {
             break;
         case TokKind::Ident:
             if (!t.sym) error(t, "undefined identifier '" + t.text + "'");
+            if (auto* f = std::get_if<std::shared_ptr<const FunctionVal>>(&t.sym->data)) {
+                if (peek().is('(')) {
+                    const auto keep = *f;  // the call may redeclare the identifier
+                    return call_function(*keep, t);
+                }
+                return t.sym->data;
+            }
             if (auto* u = std::get_if<std::shared_ptr<const UnsupportedVal>>(&t.sym->data)) {
                 unsupported(t, (*u)->what, " ('" + t.text + "' is a " + (*u)->what + ")");
                 if (peek().is('(')) skip_parenthesised(t);  // check mode: a call gives 0
@@ -601,11 +610,7 @@ Val Parser::parse_primary() {
                     return v;
                 }
                 case Kw::k_array: return parse_array_decl(t);
-                case Kw::k_function:
-                    unsupported(t, "function");
-                    if (peek().is('(')) skip_parenthesised(t);  // check mode: parameters, block, value 0
-                    skip_block(t);
-                    return 0.0;
+                case Kw::k_function: return parse_function(t);
                 default: return parse_builtin(t);
             }
         default: break;

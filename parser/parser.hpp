@@ -21,6 +21,8 @@
 
 namespace pov::parse {
 
+std::string with_article(const char* noun);  // "a float", "an object"
+
 // Moves the patterned pigments and normals of every layer of `tex` by `t` (textures are kept in
 // world space and follow the object they are on). Solid colours are left shared.
 void transform_layers(Texture& tex, const Transform& t);
@@ -79,6 +81,11 @@ public:
     // The TrueType font at `path`, read once per parse (errors at `where`).
     std::shared_ptr<const font::Font> load_font(const std::string& path, const Token& where);
     bool utf8_strings() const { return utf8_; }
+    // function { ... } / function(params) { ... } after the `function` keyword
+    // (parser/function_body.cpp), and an SDL call F(...) of one, evaluated now.
+    std::shared_ptr<const FunctionVal> parse_function(const Token& kw);
+    Val call_function(const FunctionVal& f, const Token& name);
+    int noise_generator() const { return scene_.settings.noise_generator; }
 
 private:
     friend struct DepthGuard;

@@ -15,7 +15,6 @@ constexpr std::size_t kMaxMapEntries = 256;  // POV-Ray's MAX_BLEND_MAP_ENTRIES
 // Pattern keywords POV-Ray has that povtrace does not draw yet: parsed over, reported where used.
 bool is_unsupported_pattern_keyword(Kw k) {
     switch (k) {
-        case Kw::k_function:
         case Kw::k_julia: case Kw::k_magnet: case Kw::k_mandel: case Kw::k_pavement: case Kw::k_slope:
         case Kw::k_tiling: case Kw::k_density_file: case Kw::k_object: case Kw::k_pigment_pattern:
         case Kw::k_material_map: case Kw::k_tiles: case Kw::k_uv_mapping:
@@ -51,6 +50,14 @@ bool Parser::parse_pattern_keyword(const Token& t, Pattern& pat) {
     pat.wave = info.wave;
     if (info.flags & kNoFreq) pat.frequency = 0.0;
     switch (type) {
+        case PatternType::function: {
+            const auto f = parse_function(t);
+            if (!f->unsupported.empty()) unsupported(t, f->unsupported, " (in a function pattern)");
+            if (f->fn->components() != 1 || f->fn->arity() != 3)
+                error(t, "a function pattern needs a float function of x, y, z");
+            pat.function = f->fn;
+            break;
+        }
         case PatternType::gradient: {
             const Vec3 v = parse_vector3();
             const double len = glm::length(v);

@@ -380,24 +380,7 @@ Val Parser::parse_rvalue() {
                 return std::make_shared<const Transform>(tr);
             }
             case Kw::k_camera: return parse_camera_block();
-            case Kw::k_function: {
-                // kept as a placeholder: using it is the error
-                if (peek().is('(')) {
-                    next();
-                    int depth = 1;
-                    while (depth > 0) {
-                        Token p = next();
-                        if (p.kind == TokKind::End) error(t, "unexpected end of file in function parameters");
-                        if (p.is('(')) ++depth;
-                        if (p.is(')')) --depth;
-                    }
-                }
-                skip_block(t);
-                auto u = std::make_shared<UnsupportedVal>();
-                u->what = "function";
-                u->where = loc_of(t);
-                return std::shared_ptr<const UnsupportedVal>(u);
-            }
+            case Kw::k_function: return parse_function(t);
             case Kw::k_pigment_map: case Kw::k_normal_map: case Kw::k_texture_map: case Kw::k_slope_map:
                 return parse_blend_map_value(t);
             case Kw::k_spline: case Kw::k_density_map: case Kw::k_density: case Kw::k_media:

@@ -223,6 +223,86 @@ Geometry parse_sor(Parser& p, const Token& kw) {
     return s;
 }
 
+// isosurface { function { ... } | F  [contained_by { box {a, b} | sphere {c, r} }] [threshold f]
+// [accuracy f] [max_gradient f] [evaluate p0, p1, p2] [open] [max_trace n | all_intersections] }
+// POV-Ray 3.7 parser/parse.cpp, Parse_Isosurface; the items may come in any order.
+Geometry parse_isosurface(Parser& p, const Token& kw) {
+    Isosurface iso;
+    auto take_function = [&](const std::shared_ptr<const FunctionVal>& f, const Token& at) {
+        if (!f->unsupported.empty()) p.unsupported(at, f->unsupported, " (in an isosurface function)");
+        if (f->fn->components() != 1 || f->fn->arity() != 3)
+            p.error(at, "an isosurface needs a float function of x, y, z (this one takes " +
+                            std::to_string(f->fn->arity()) + " parameters)");
+        iso.function = f->fn;
+    };
+    for (;;) {
+        const Token t = p.peek();
+        if (t.is(Kw::k_function)) {
+            p.next();
+            take_function(p.parse_function(t), t);
+        } else if (t.kind == TokKind::Ident && t.sym && std::holds_alternative<std::shared_ptr<const FunctionVal>>(t.sym->data)) {
+            p.next();
+            take_function(std::get<std::shared_ptr<const FunctionVal>>(t.sym->data), t);
+        } else if (t.is(Kw::k_contained_by)) {
+            p.next();
+            p.expect('{', "after contained_by");
+            const Token s = p.next();
+            if (s.is(Kw::k_box)) {
+                p.expect('{', "after box");
+                const Vec3 a = p.parse_vector3();
+                p.optional_comma();
+                const Vec3 b = p.parse_vector3();
+                p.expect('}', "to close the box");
+                iso.sphere_container = false;
+                iso.box_lo = glm::min(a, b);
+                iso.box_hi = glm::max(a, b);
+            } else if (s.is(Kw::k_sphere)) {
+                p.expect('{', "after sphere");
+                iso.center = p.parse_vector3();
+                p.optional_comma();
+                iso.radius = std::abs(p.parse_float());
+                p.expect('}', "to close the sphere");
+                iso.sphere_container = true;
+            } else {
+                p.error(s, "contained_by takes a box or a sphere");
+            }
+            p.expect('}', "to close contained_by");
+        } else if (t.is(Kw::k_threshold)) {
+            p.next();
+            iso.threshold = p.parse_float();
+        } else if (t.is(Kw::k_accuracy)) {
+            p.next();
+            iso.accuracy = p.parse_float();
+            if (!(iso.accuracy > 0.0)) p.error(t, "isosurface accuracy must be positive");
+        } else if (t.is(Kw::k_max_gradient)) {
+            p.next();
+            iso.max_gradient = p.parse_float();
+            if (!(iso.max_gradient > 0.0)) p.error(t, "max_gradient must be positive");
+        } else if (t.is(Kw::k_evaluate)) {
+            p.next();
+            iso.evaluate = true;
+            iso.eval.x = p.parse_float();
+            p.optional_comma();
+            iso.eval.y = p.parse_float();
+            p.optional_comma();
+            iso.eval.z = p.parse_float();
+        } else if (t.is(Kw::k_open)) {
+            p.next();
+            iso.open = true;
+        } else if (t.is(Kw::k_max_trace)) {
+            p.next();
+            iso.max_trace = p.parse_int("max_trace", 1, 1000000);
+        } else if (t.is(Kw::k_all_intersections)) {
+            p.next();
+            iso.all_intersections = true;
+        } else {
+            break;
+        }
+    }
+    if (!iso.function) p.error(kw, "an isosurface needs a function");
+    return iso;
+}
+
 }  // namespace
 
 ShapeParser shape_parser(Kw k) {
@@ -245,6 +325,7 @@ ShapeParser shape_parser(Kw k) {
         case Kw::k_polynomial: return parse_polynomial;
         case Kw::k_superellipsoid: return parse_superellipsoid;
         case Kw::k_sor: return parse_sor;
+        case Kw::k_isosurface: return parse_isosurface;
         default: return nullptr;
     }
 }
@@ -252,7 +333,7 @@ ShapeParser shape_parser(Kw k) {
 bool unsupported_shape_keyword(Kw k) {
     switch (k) {
         case Kw::k_blob: case Kw::k_lathe: case Kw::k_prism:
-        case Kw::k_height_field: case Kw::k_julia_fractal: case Kw::k_isosurface:
+        case Kw::k_height_field: case Kw::k_julia_fractal:
         case Kw::k_parametric: case Kw::k_bicubic_patch: case Kw::k_sphere_sweep: case Kw::k_light_group:
             return true;
         default: return false;

@@ -10,6 +10,8 @@
 #include "parser/token.hpp"
 #include "scene/camera.hpp"
 #include "scene/light.hpp"
+#include "scene/function.hpp"
+#include "tracer/function/program.hpp"
 #include "scene/object.hpp"
 
 namespace pov::parse {
@@ -54,6 +56,15 @@ struct UnsupportedVal {
     SourceLoc where;
 };
 
+// A declared function (parser/function_body.cpp). `unsupported`: it uses something povtrace
+// cannot evaluate yet (e.g. a pattern not drawn yet); declaring it is fine, using it is not.
+struct FunctionVal {
+    std::shared_ptr<const fn::Function> fn;
+    std::string unsupported;
+    SourceLoc where;
+    mutable std::shared_ptr<const fn::Program> program;  // compiled on the first SDL call
+};
+
 // A declared pigment_map, normal_map, texture_map or slope_map.
 struct BlendMapVal {
     enum class Kind { Pigment, Normal, Texture, Slope };
@@ -88,7 +99,8 @@ using Val = std::variant<double, VecVal, std::string, std::shared_ptr<ArrayVal>,
                          std::shared_ptr<const ObjectVal>, std::shared_ptr<const Transform>,
                          std::shared_ptr<const CameraSpec>, std::shared_ptr<const MacroDef>,
                          std::shared_ptr<const ColorMap>, std::shared_ptr<const UnsupportedVal>,
-                         std::shared_ptr<FileVal>, std::shared_ptr<const BlendMapVal>>;
+                         std::shared_ptr<FileVal>, std::shared_ptr<const BlendMapVal>,
+                         std::shared_ptr<const FunctionVal>>;
 
 // A named value in a symbol table.
 struct Value {

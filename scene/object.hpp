@@ -13,6 +13,7 @@
 namespace pov {
 
 struct Object;
+namespace fn { struct Function; }  // scene/function.hpp
 
 struct Sphere { Vec3 center{0.0}; double radius = 1.0; };
 struct Box { Vec3 corner1{-1.0}, corner2{1.0}; };  // corners in any order
@@ -69,6 +70,22 @@ struct Polygon { std::vector<Vec3> points; };
 // outline in the xy plane extruded over z in [0, depth].
 struct Glyph { std::shared_ptr<const font::GlyphOutline> outline; double depth = 1.0; };
 
+// isosurface { function {...} contained_by {box|sphere} ... } (POV-Ray 3.7 shape/isosurf.cpp):
+// inside where the container holds the point and f(p) - threshold <= 0.
+struct Isosurface {
+    std::shared_ptr<const fn::Function> function;
+    bool sphere_container = false;
+    Vec3 box_lo{-1.0}, box_hi{1.0};
+    Vec3 center{0.0};
+    double radius = 1.0;
+    double threshold = 0.0, accuracy = 0.001, max_gradient = 1.1;
+    bool evaluate = false;
+    Vec3 eval{0.0};  // evaluate P0, P1, P2
+    bool open = false;
+    int max_trace = 1;
+    bool all_intersections = false;
+};
+
 enum class CsgOp { Union, Merge, Intersection, Difference };
 struct Csg {
     CsgOp op = CsgOp::Union;
@@ -77,7 +94,7 @@ struct Csg {
 
 using Geometry = std::variant<Sphere, Box, Cylinder, Cone, Plane, Torus, Disc, Triangle,
                               SmoothTriangle, Mesh, Polygon, Csg, Quadric, Poly,
-                              Superellipsoid, Sor, Glyph>;
+                              Superellipsoid, Sor, Glyph, Isosurface>;
 
 struct ObjectFlags {
     bool no_shadow = false;

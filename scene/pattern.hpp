@@ -14,7 +14,8 @@
 
 namespace pov {
 
-namespace tex { struct ImageMap; }  // tracer/texture/image_map.hpp: an image read once per scene
+namespace tex { struct ImageMap; }
+namespace fn { struct Function; }  // scene/function.hpp  // tracer/texture/image_map.hpp: an image read once per scene
 
 // Pattern flags (POV-Ray 3.7 parser/parstxtr.cpp, Parse_Pattern):
 //   kNoFreq   frequency forced to 0 (no frequency/phase/wave step: list patterns, quilted)
@@ -45,6 +46,7 @@ enum PatternFlag : unsigned {
     X(cylindrical, Ramp, 0)                           \
     X(dents, Ramp, kNoise)                            \
     X(facets, Ramp, kNoise | kNormalOnly | kTodo)             \
+    X(function, Ramp, 0)                              \
     X(gradient, Ramp, 0)                              \
     X(granite, Ramp, kNoise)                          \
     X(hexagon, Ramp, kNoFreq | kList3)                \
@@ -133,7 +135,8 @@ struct Pattern {
     double agate_turb = 1.0;
     double facets_size = 0.1, facets_coords = 0.0, facets_metric = 2.0;
     int noise_generator = 0;  // 0: the scene's
-    std::shared_ptr<const tex::ImageMap> image;  // image_map, image_pattern, bump_map (parser/images.cpp)
+    std::shared_ptr<const tex::ImageMap> image;
+    std::shared_ptr<const fn::Function> function;  // function { ... } (a float function of x, y, z)  // image_map, image_pattern, bump_map (parser/images.cpp)
     // The value pipeline (POV-Ray's Evaluate_TPat).
     double frequency = 1.0;
     double phase = 0.0;

@@ -4,6 +4,8 @@
 #include <optional>
 #include <stdexcept>
 
+#include "tracer/function/program.hpp"
+#include "tracer/geometry/isosurface.hpp"
 #include "tracer/geometry/mesh.hpp"
 #include "tracer/geometry/polynomial.hpp"
 
@@ -221,6 +223,30 @@ LeafSpec to_render(const Glyph& g, const SourceLoc&) {
     return {GlyphShape{make_glyph(g.outline, g.depth)}, {}};
 }
 
+// The scene's noise generator, for the functions compiled while this thread builds a scene.
+thread_local int t_noise_generator = 2;
+
+LeafSpec to_render(const Isosurface& s, const SourceLoc& where) {
+    if (!s.function) throw SceneError(where, "isosurface without a function");
+    IsosurfaceShape r;
+    fn::CompileOptions o;
+    o.noise_generator = t_noise_generator;
+    r.f = fn::compile(*s.function, o);
+    r.threshold = s.threshold;
+    r.accuracy = s.accuracy;
+    r.max_gradient = s.max_gradient;
+    r.sphere = s.sphere_container;
+    r.open = s.open;
+    r.lo = s.box_lo;
+    r.hi = s.box_hi;
+    r.c = s.center;
+    r.r = s.radius;
+    r.stats = std::make_shared<IsosurfaceStats>();
+    r.stats->max_gradient = s.max_gradient;
+    r.stats->evaluate = s.evaluate;
+    return {r, {}};
+}
+
 class Builder {
 public:
     Builder(const Scene& scene, BuiltScene& out) : scene_(scene), out_(out) {
@@ -231,6 +257,7 @@ public:
     }
 
     void run() {
+        t_noise_generator = scene_.settings.noise_generator;
         for (const Object& o : scene_.objects) flatten(o, Transform{}, Inherit{}, {}, {});
     }
 

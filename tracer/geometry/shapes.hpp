@@ -13,6 +13,8 @@
 #include "tracer/geometry/spans.hpp"
 #include "tracer/geometry/text.hpp"
 
+namespace pov::fn { class Program; }
+
 namespace pov::trace {
 
 // Every render shape has the members below (the RenderShape concept checks them, so a shape
@@ -95,6 +97,21 @@ struct SorShape {
     double radius2(double y) const;
 };
 SorShape make_sor(const std::vector<Vec2>& points, bool open);
+// isosurface (isosurface.cpp): f = program(p) - threshold, inside where f <= 0 within the
+// container (box lo..hi, or sphere c, r). Spans: every sign change of f along the chord,
+// found by POV-Ray's Lipschitz bisection with max_gradient; parts: 0 the function's surface,
+// 1 the container's wall (not drawn when `open`).
+struct IsosurfaceStats;  // the gradients seen, for POV-Ray's end-of-render max_gradient advice
+struct IsosurfaceShape {
+    std::shared_ptr<const fn::Program> f;
+    double threshold = 0.0, accuracy = 0.001, max_gradient = 1.1;
+    bool sphere = false, open = false;
+    Vec3 lo{-1.0}, hi{1.0}, c{0.0};
+    double r = 1.0;
+    std::shared_ptr<IsosurfaceStats> stats;
+    POV_RENDER_SHAPE_MEMBERS
+    double value(const Vec3& p) const;  // f(p) - threshold, NaN read as outside
+};
 class MeshAccel;  // mesh.hpp
 struct MeshShape {
     std::shared_ptr<const MeshAccel> mesh;
@@ -104,7 +121,7 @@ struct MeshShape {
 
 using Shape = std::variant<SphereShape, BoxShape, PlaneShape, ConeShape, TorusShape, DiscShape,
                            TriangleShape, PolygonShape, MeshShape, QuadricShape, PolyShape,
-                           SuperellipsoidShape, SorShape, GlyphShape>;
+                           SuperellipsoidShape, SorShape, GlyphShape, IsosurfaceShape>;
 
 template <class S>
 concept RenderShape = requires(const S& s, const Leaf* leaf, const Vec3& v, double t, Hits& out, Vec2& uv, int part) {

@@ -1,6 +1,7 @@
 // Warps and the value pipeline of a pattern (POV-Ray 3.7 pattern/warps.cpp Warp_EPoint,
 // Warp_Normal, UnWarp_Normal; pattern/pattern.cpp Evaluate_TPat).
 #include "tracer/texture/pattern_eval.hpp"
+#include "tracer/function/program.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -82,6 +83,11 @@ PatternEval::PatternEval(const Pattern& p, int scene_noise_generator) {
     facets_coords = p.facets_coords;
     facets_metric = p.facets_metric;
     image = p.image.get();
+    if (p.function) {
+        fn::CompileOptions o;
+        o.noise_generator = p.noise_generator != 0 ? p.noise_generator : scene_noise_generator;
+        function = fn::compile(*p.function, o);
+    }
     noise_generator = p.noise_generator != 0 ? p.noise_generator : scene_noise_generator;
     frequency = double(float(p.frequency));
     phase = double(float(p.phase));

@@ -5,6 +5,8 @@
 
 #include "scene/pattern.hpp"
 
+namespace pov::fn { class Program; }
+
 namespace pov::tex {
 
 struct PatternEval;
@@ -45,6 +47,7 @@ struct PatternEval {
     double facets_size = 0.1, facets_coords = 0.0, facets_metric = 2.0;
     int noise_generator = 2;  // resolved (never 0)
     const ImageMap* image = nullptr;  // image_map, image_pattern, bump_map (owned by the scene)
+    std::shared_ptr<const fn::Program> function;  // function pattern, compiled for this scene
     // value pipeline
     double frequency = 1.0, phase = 0.0;  // float precision, as POV-Ray keeps them
     WaveType wave = WaveType::Ramp;
