@@ -108,6 +108,7 @@ int run(const std::vector<std::string>& args) {
 
         const trace::RenderResult result = trace::render(prepared, options.render);
 
+        for (const std::string& w : prepared.end_of_render_warnings()) std::cerr << "povtrace: warning: " << w << "\n";
         if (options.output_to_file) write_image(result.image, scene.working_gamma(), spec);
         print_summary(options.input, output, options.render, parse_s, prepare_s, result,
                       prepared.solid_count(), options.output_to_file);

@@ -1,5 +1,6 @@
 // RenderScene: flattening, push-down of textures/interiors/flags, and the ray queries.
 #include "tracer/geometry/render_scene.hpp"
+#include "tracer/geometry/isosurface.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -104,6 +105,16 @@ RenderScene::RenderScene(const Scene& scene) : scene_(scene), impl_(std::make_un
 RenderScene::~RenderScene() = default;
 
 size_t RenderScene::solid_count() const { return impl_->built.solids.size(); }
+
+std::vector<std::string> RenderScene::end_of_render_warnings() const {
+    std::vector<std::string> out;
+    for (const Leaf& l : impl_->built.tree.leaves)
+        if (const auto* iso = std::get_if<IsosurfaceShape>(&l.shape); iso && iso->stats) {
+            std::string w = isosurface_gradient_warning(*iso->stats);
+            if (!w.empty()) out.push_back(std::move(w));
+        }
+    return out;
+}
 
 bool RenderScene::bounds(Vec3& lo, Vec3& hi) const {
     AABB b;

@@ -1,4 +1,5 @@
 #pragma once
+#include <string>
 // The immutable render form of a scene: flattened CSG with interval lists, a BVH over
 // bounded solids, infinite solids kept aside. Built once, shared read-only by all threads.
 #include <memory>
@@ -59,6 +60,9 @@ public:
 
     // Statistics for the summary line.
     size_t solid_count() const;
+    // What POV-Ray warns about when a render ends (isosurface max_gradient advice), with the
+    // location of the shape it is about.
+    std::vector<std::string> end_of_render_warnings() const;
 
 private:
     const Scene& scene_;
