@@ -310,7 +310,8 @@ private:
                     case Kw::k_final_clock: case Kw::k_initial_frame: case Kw::k_final_frame: {
                         // SDL constants: their value now
                         p_.unget(t);
-                        return constant(p_.parse_vector_component());
+                        const Val v = p_.primary_value();
+                        return constant(std::get<double>(v));
                     }
                     case Kw::k_x: case Kw::k_y: case Kw::k_z: case Kw::k_u: case Kw::k_v: case Kw::k_t:
                         p_.error(t, "'" + t.text + "' is not a parameter of this function");
@@ -409,6 +410,7 @@ std::shared_ptr<const FunctionVal> Parser::parse_function(const Token& kw) {
         skip_block(sk);
         f->kind = fn::Kind::Expr;
         f->body = constant(0.0);
+        f->params = {"t"};  // a spline function takes the spline's parameter
     } else {
         BodyParser body(*this, *f);
         f->body = body.expression();
@@ -416,9 +418,9 @@ std::shared_ptr<const FunctionVal> Parser::parse_function(const Token& kw) {
     const Token close = next();
     if (!close.is('}')) error(close, "expected '}' to close the function body (opened at line " +
                                          std::to_string(open.line) + ")");
-    if (f->kind != fn::Kind::Expr) {
-        if (f->kind != fn::Kind::Internal) f->params = {"x", "y", "z"};
-        f->slots = int(f->params.size());
+    if (f->kind != fn::Kind::Expr && f->kind != fn::Kind::Internal) {
+        f->params = {"x", "y", "z"};
+        f->slots = 3;
     }
     out->fn = f;
     return out;

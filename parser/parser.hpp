@@ -86,6 +86,7 @@ public:
     std::shared_ptr<const FunctionVal> parse_function(const Token& kw);
     Val call_function(const FunctionVal& f, const Token& name);
     int noise_generator() const { return scene_.settings.noise_generator; }
+    Val primary_value() { return parse_primary(); }  // one operand, no operators after it
 
 private:
     friend struct DepthGuard;
