@@ -121,6 +121,8 @@ povtrace_image_test(old_finish_glass    40  0.005)   # ior/refraction written in
 # pixel position; povtrace draws the same ones (tracer/render/pov_random.hpp), so the
 # normal thresholds hold (measured 72.4 dB, 0.04% of pixels off by > 2/255).
 povtrace_image_test(depth_of_field      40  0.005)
+povtrace_image_test(isosurface          40  0.005)
+povtrace_image_test(function_pattern    40  0.005)
 
 # Any example without a line above still gets a test, at the standard thresholds.
 file(GLOB _all_examples CONFIGURE_DEPENDS ${POVTRACE_EXAMPLES_DIR}/*.pov)
