@@ -1,2 +1,2 @@
 #version 3.7;
-isosurface { function { x } }
+parametric { function { u } function { v } function { 0 } <0, 0>, <1, 1> }
