@@ -117,13 +117,15 @@ void Program::run(const Instr* begin, const Instr* end, double* r) const {
                 break;
             case Code::Pigment: {
                 const RGBFT c = pigments_[std::size_t(i->aux)]->eval(Vec3(r[i->a], r[i->a + 1], r[i->a + 2]));
+                // POV-Ray 3.7 keeps colours in float: its pigment functions return float channels
+                const float cr = float(c.rgb.r), cg = float(c.rgb.g), cb = float(c.rgb.b);
                 double* o = r + i->dst;
-                o[0] = c.rgb.r;
-                o[1] = c.rgb.g;
-                o[2] = c.rgb.b;
-                o[3] = c.filter;
-                o[4] = c.transmit;
-                o[5] = 0.297 * c.rgb.r + 0.589 * c.rgb.g + 0.114 * c.rgb.b;  // POV-Ray's gray
+                o[0] = cr;
+                o[1] = cg;
+                o[2] = cb;
+                o[3] = float(c.filter);
+                o[4] = float(c.transmit);
+                o[5] = 0.297 * cr + 0.589 * cg + 0.114 * cb;  // POV-Ray's gray
                 break;
             }
             case Code::Transform: {
