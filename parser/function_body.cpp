@@ -6,6 +6,7 @@
 // (< <= = != >= >)  + -  * /  unary - +  then calls and members. The levels are the SDL
 // expression ladder's (parser/expressions.cpp) without ?: and !, which functions lack.
 #include <cmath>
+#include <stdexcept>
 
 #include "parser/parser.hpp"
 
@@ -450,7 +451,11 @@ Val Parser::call_function(const FunctionVal& fv, const Token& name) {
     if (!fv.program) {
         fn::CompileOptions o;
         o.noise_generator = scene_.settings.noise_generator;
-        fv.program = fn::compile(f, o);
+        try {
+            fv.program = fn::compile(f, o);
+        } catch (const std::runtime_error& e) {
+            error(name, e.what());
+        }
     }
     if (f.components() == 1) return fv.program->eval(args.data());
     double c[5] = {0, 0, 0, 0, 0};

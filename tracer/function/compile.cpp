@@ -317,6 +317,9 @@ private:
     }
 
     Operand node(const Node& n, std::vector<Operand>& slots) {
+        // inlining can multiply a chain of functions that each call the last one twice
+        if (++nodes_ > 2000000)
+            throw std::runtime_error("function too complex (more than 2000000 operations with its calls inlined)");
         switch (n.op) {
             case Op::Const: return konst(n.value);
             case Op::Var: return slots.at(std::size_t(n.slot));
@@ -541,6 +544,7 @@ private:
     std::vector<double> consts_;
     int temps_ = 0;
     int depth_ = 0;
+    long nodes_ = 0;
     std::map<Key, std::int32_t> cse_;
     std::vector<Key> cse_log_;
     std::map<std::vector<std::int32_t>, std::int32_t> blocks_;

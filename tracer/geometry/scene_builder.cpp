@@ -231,7 +231,11 @@ LeafSpec to_render(const Isosurface& s, const SourceLoc& where) {
     IsosurfaceShape r;
     fn::CompileOptions o;
     o.noise_generator = t_noise_generator;
-    r.f = fn::compile(*s.function, o);
+    try {
+        r.f = fn::compile(*s.function, o);
+    } catch (const std::runtime_error& e) {
+        throw SceneError(where, e.what());
+    }
     r.threshold = s.threshold;
     r.accuracy = s.accuracy;
     r.max_gradient = s.max_gradient;

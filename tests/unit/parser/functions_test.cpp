@@ -172,3 +172,12 @@ TEST_CASE("function errors name the place", "[functions]") {
     CHECK_THAT(parse_error("#declare P = function { pigment { rgb 1 } }\n#declare G = function { P(x, y, z).foo }"),
                Catch::Contains("no member"));
 }
+
+TEST_CASE("a function too complex once inlined is an error, not a hang", "[functions]") {
+    std::string s = "#declare F0 = function { x }\n";
+    for (int i = 1; i <= 24; ++i)
+        s += "#declare F" + std::to_string(i) + " = function { F" + std::to_string(i - 1) + "(x, y, z) + F" +
+             std::to_string(i - 1) + "(y, x, z) }\n";
+    s += "#declare A = F24(1, 2, 3);\n";
+    CHECK_THAT(parse_error(s), Catch::Contains("test.pov:26:14") && Catch::Contains("function too complex"));
+}
