@@ -5,7 +5,7 @@
 
 #define POVTRACE_KEYWORDS(X) \
   X(aa_level) X(aa_threshold) X(abs) X(absorption) X(accuracy) X(acos) X(acosh) X(adaptive) \
-  X(adc_bailout) X(agate) X(agate_turb) X(all) X(all_intersections) X(alpha) X(altitude) \
+  X(adc_bailout) X(agate) X(agate_turb) X(all) X(all_intersections) X(alpha) X(altitude) X(aoi) \
   X(always_sample) X(ambient) X(ambient_light) X(angle) X(aperture) X(append) X(arc_angle) \
   X(area_illumination) X(area_light) X(array) X(asc) X(ascii) X(asin) X(asinh) X(assumed_gamma) \
   X(atan) X(atan2) X(atanh) X(autostop) X(average) X(b_spline) X(background) X(bezier_spline) \

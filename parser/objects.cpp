@@ -180,6 +180,20 @@ void Parser::parse_object_modifiers(ObjectVal& ov, Kw shape) {
 }
 
 bool Parser::parse_object_modifier(const Token& t, ObjectVal& ov, Kw shape) {
+    const bool done = parse_object_modifier_inner(t, ov, shape);
+    if (done && ov.uv_mapping) {
+        // The object's uv_mapping makes its textures uv-mapped (POV-Ray's UV_FLAG).
+        for (auto* tex : {&ov.obj.texture, &ov.obj.interior_texture})
+            if (*tex && !(*tex)->uv_mapping) {
+                auto copy = std::make_shared<Texture>(**tex);
+                copy->uv_mapping = true;
+                *tex = copy;
+            }
+    }
+    return done;
+}
+
+bool Parser::parse_object_modifier_inner(const Token& t, ObjectVal& ov, Kw shape) {
     Object& o = ov.obj;
     if (t.kind != TokKind::Keyword) return false;
     Transform tr;
@@ -292,8 +306,10 @@ bool Parser::parse_object_modifier(const Token& t, ObjectVal& ov, Kw shape) {
         case Kw::k_split_union: optional_bool(); return true;
         case Kw::k_cutaway_textures: return true;
         case Kw::k_uv_mapping:
-            // the object's textures would be drawn in 3-D space instead of its uv coordinates
-            error(t, "uv_mapping is not supported yet");
+            // POV-Ray 3.7 (parse.cpp, Parse_Object_Mods) refuses it after a texture
+            if (o.texture) error(t, "uv_mapping must be specified before texture");
+            ov.uv_mapping = true;
+            return true;
         case Kw::k_smooth:
             return shape == Kw::k_mesh;
         // A bare colour among the object's modifiers (POV-Ray 1 "quick colour"): POV-Ray 3.7

@@ -179,6 +179,7 @@ public:
     bool parse_pattern_keyword(const Token& t, Pattern& pat);
     bool parse_pattern_modifier(const Token& t, Pattern& pat);
     Warp parse_warp_block(const Token& kw);
+    void parse_slope(SlopeParams& s);
     // image_map/bump_map/image_pattern { ... } (images.cpp); a bump_map's bump_size goes to
     // image_bump_size_
     void parse_image_block(const Token& kw, Pattern& pat);
@@ -209,6 +210,7 @@ public:
 private:
     void parse_object_modifiers(ObjectVal& ov, Kw shape);
     bool parse_object_modifier(const Token& t, ObjectVal& ov, Kw shape);
+    bool parse_object_modifier_inner(const Token& t, ObjectVal& ov, Kw shape);
     void parse_mesh(ObjectVal& ov, const Token& kw);
     void parse_mesh2(ObjectVal& ov, const Token& kw);
     void parse_csg(ObjectVal& ov, const Token& kw, CsgOp op);

@@ -16,9 +16,9 @@ constexpr std::size_t kMaxMapEntries = 256;  // POV-Ray's MAX_BLEND_MAP_ENTRIES
 bool is_unsupported_pattern_keyword(Kw k) {
     switch (k) {
         case Kw::k_function:
-        case Kw::k_julia: case Kw::k_magnet: case Kw::k_mandel: case Kw::k_pavement: case Kw::k_slope:
-        case Kw::k_tiling: case Kw::k_density_file: case Kw::k_object: case Kw::k_pigment_pattern:
-        case Kw::k_material_map: case Kw::k_tiles: case Kw::k_uv_mapping:
+        case Kw::k_pavement:
+        case Kw::k_tiling: case Kw::k_density_file: case Kw::k_object:
+        case Kw::k_material_map: case Kw::k_tiles:
             return true;
         default: return false;
     }
@@ -79,9 +79,99 @@ bool Parser::parse_pattern_keyword(const Token& t, Pattern& pat) {
         case PatternType::image_map: case PatternType::image_pattern: case PatternType::bump_map:
             parse_image_block(t, pat);  // parser/images.cpp
             break;
+        case PatternType::mandel:
+            pat.fractal = FractalParams{};
+            pat.fractal.iterations = int(std::trunc(parse_float()));
+            break;
+        case PatternType::julia:
+            pat.fractal = FractalParams{};
+            pat.fractal.c = parse_vector2();
+            optional_comma();
+            pat.fractal.iterations = int(std::trunc(parse_float()));
+            break;
+        case PatternType::magnet: {
+            pat.fractal = FractalParams{};
+            const Token at = peek();
+            const int kind = int(std::trunc(parse_float()));
+            const Token form = next();
+            if (form.is(Kw::k_mandel)) {
+                if (kind != 1 && kind != 2) error(at, "invalid magnet-mandel pattern type: valid types are 1 and 2");
+            } else if (form.is(Kw::k_julia)) {
+                if (kind != 1 && kind != 2) error(at, "invalid magnet-julia pattern type: valid types are 1 and 2");
+                pat.fractal.julia = true;
+                pat.fractal.c = parse_vector2();
+                optional_comma();
+            } else {
+                error(form, "invalid magnet pattern: expected 'mandel' or 'julia'");
+            }
+            pat.fractal.magnet = kind;
+            pat.fractal.iterations = int(std::trunc(parse_float()));
+            break;
+        }
+        case PatternType::pigment_pattern: {
+            const Token open = expect('{', "after pigment_pattern");
+            BarrierScope blocks(*this, false);
+            DepthGuard guard(*this, open);
+            Pigment inner = *default_layer().pigment;
+            inner.where = loc_of(open);
+            parse_pigment_body(inner, false);
+            pat.pigment = std::make_shared<Pigment>(std::move(inner));
+            break;
+        }
+        case PatternType::slope: parse_slope(pat.slope); break;
         default: break;
     }
     return true;
+}
+
+// slope <v> | slope { [point_at] <v> [, lo, hi] [altitude <a> [, lo, hi]] } (POV-Ray 3.7
+// parstxtr.cpp, Parse_Pattern): the vectors normalised, their lengths made weights summing to 1.
+void Parser::parse_slope(SlopeParams& s) {
+    s = SlopeParams{};
+    s.slope = Vec3(0.0);
+    auto range = [&](Vec2& mod, const char* what) {
+        optional_comma();
+        mod.x = optional_float(0.0);
+        optional_comma();
+        mod.y = optional_float(0.0);
+        if (mod.y != 0.0 && mod.y == mod.x) {
+            warning(peek(), std::string("zero ") + what + " range, ignored");
+            mod = Vec2(0.0);
+        } else {
+            mod.y -= mod.x;
+        }
+    };
+    const Token first = peek();
+    if (first.is('{')) {
+        next();
+        BarrierScope blocks(*this, false);
+        DepthGuard guard(*this, first);
+        if (accept(Kw::k_point_at)) s.point_at = true;
+        s.slope = parse_vector3();
+        range(s.slope_mod, "slope");
+        if (peek().is(Kw::k_altitude)) {
+            const Token a = next();
+            if (s.point_at) error(a, "'altitude' cannot be used with 'point_at' in a slope pattern");
+            s.altitude = parse_vector3();
+            range(s.altit_mod, "altitude");
+        }
+        expect('}', "to close the slope block");
+    } else {
+        s.slope = parse_vector3();
+    }
+    if (s.point_at) {
+        s.slope_len = 1.0;
+        s.altit_len = 0.0;
+        return;
+    }
+    s.slope_len = glm::length(s.slope);
+    s.altit_len = glm::length(s.altitude);
+    if (s.slope_len != 0.0) s.slope /= s.slope_len;
+    if (s.altit_len != 0.0) s.altitude /= s.altit_len;
+    const double total = s.slope_len + s.altit_len;
+    if (total == 0.0) error(first, "zero length for both slope and altitude");
+    s.slope_len /= total;
+    s.altit_len = 1.0 - s.slope_len;
 }
 
 Warp Parser::parse_warp_block(const Token& kw) {
@@ -231,6 +321,36 @@ bool Parser::parse_pattern_modifier(const Token& t, Pattern& pat) {
         case Kw::k_control0: only(PatternType::quilted, "quilted"); pat.control0 = parse_float(); return true;
         case Kw::k_control1: only(PatternType::quilted, "quilted"); pat.control1 = parse_float(); return true;
         case Kw::k_coords: only(PatternType::facets, "facets"); pat.facets_coords = parse_float(); return true;
+        case Kw::k_exterior: case Kw::k_interior: {
+            if (pat.type != PatternType::mandel && pat.type != PatternType::julia && pat.type != PatternType::magnet)
+                error(t, t.text + " can only be used with mandel, julia or magnet");
+            const Token at = peek();
+            const int type = int(std::trunc(parse_float()));
+            optional_comma();
+            const double factor = parse_float();
+            if (t.is(Kw::k_exterior)) {
+                if (type < 0 || type > 8) error(at, "invalid fractal pattern exterior type: valid types are 0 to 8");
+                pat.fractal.exterior = type;
+                pat.fractal.efactor = factor;
+            } else {
+                if (type < 0 || type > 6) error(at, "invalid fractal pattern interior type: valid types are 0 to 6");
+                pat.fractal.interior = type;
+                pat.fractal.ifactor = factor;
+            }
+            return true;
+        }
+        case Kw::k_exponent: {
+            if (pat.type != PatternType::mandel && pat.type != PatternType::julia)
+                error(t, "exponent can only be used with mandel or julia");
+            const int e = int(std::trunc(parse_float()));
+            if (e >= 2 && e <= 33) {
+                pat.fractal.exponent = e;
+            } else {
+                warning(t, "invalid fractal pattern exponent (supported: 2 to 33), using 2");
+                pat.fractal.exponent = 2;
+            }
+            return true;
+        }
         case Kw::k_size: only(PatternType::facets, "facets"); pat.facets_size = parse_float(); return true;
         case Kw::k_warp: {
             Warp w = parse_warp_block(t);
@@ -447,7 +567,9 @@ void Parser::parse_pigment_body(Pigment& p, bool entry) {
         if (t.kind == TokKind::End) error(t, "unexpected end of file: missing '}'");
         if (t.kind == TokKind::Ident && t.sym) {
             if (auto* pp = std::get_if<std::shared_ptr<const Pigment>>(&t.sym->data)) {
+                const bool uv = p.uv_mapping;  // `uv_mapping P`: P is what is uv-mapped
                 p = **pp;
+                p.uv_mapping = p.uv_mapping || uv;
                 continue;
             }
         }
@@ -481,6 +603,10 @@ void Parser::parse_pigment_body(Pigment& p, bool entry) {
         }
         if (parse_pattern_modifier(t, p.pattern)) continue;
         switch (t.kw) {
+            case Kw::k_uv_mapping:  // the rest of the block is the uv-mapped pigment
+                p.uv_mapping = true;
+                p.pattern.warps.clear();
+                continue;
             case Kw::k_color_map: case Kw::k_colour_map:
                 if (pattern_info(p.pattern.type).list_items() || (pattern_info(p.pattern.type).flags & kAverage))
                     error(t, "cannot use color_map with this pattern type");
@@ -547,7 +673,9 @@ void Parser::parse_normal_body(NormalPerturbation& n, bool entry) {
         if (t.kind == TokKind::End) error(t, "unexpected end of file: missing '}'");
         if (t.kind == TokKind::Ident && t.sym) {
             if (auto* np = std::get_if<std::shared_ptr<const NormalPerturbation>>(&t.sym->data)) {
+                const bool uv = n.uv_mapping;
                 n = *np ? **np : NormalPerturbation{};
+                n.uv_mapping = n.uv_mapping || uv;
                 continue;
             }
         }
@@ -590,6 +718,10 @@ void Parser::parse_normal_body(NormalPerturbation& n, bool entry) {
         }
         if (parse_pattern_modifier(t, n.pattern)) continue;
         switch (t.kw) {
+            case Kw::k_uv_mapping:
+                n.uv_mapping = true;
+                n.pattern.warps.clear();
+                continue;
             case Kw::k_bump_size: n.amount = parse_float(); continue;
             case Kw::k_accuracy: n.accuracy = parse_float(); continue;
             case Kw::k_no_bump_scale: n.no_bump_scale = optional_bool(); continue;
@@ -664,7 +796,9 @@ void Parser::parse_texture_body(Texture& tex, bool entry) {
         if (t.kind == TokKind::End) error(t, "unexpected end of file: missing '}'");
         if (t.kind == TokKind::Ident && t.sym) {
             if (auto* tp = std::get_if<std::shared_ptr<const Texture>>(&t.sym->data)) {
+                const bool uv = tex.uv_mapping;
                 tex = **tp;
+                tex.uv_mapping = tex.uv_mapping || uv;
                 continue;
             }
         }
@@ -674,6 +808,10 @@ void Parser::parse_texture_body(Texture& tex, bool entry) {
         Transform tr;
         if (parse_transform_item(t, tr)) {
             transform_layers(tex, tr);
+            continue;
+        }
+        if (t.is(Kw::k_uv_mapping)) {  // the rest of the block is the uv-mapped texture
+            tex.uv_mapping = true;
             continue;
         }
         if (!tex.patterned()) {
@@ -755,6 +893,7 @@ void Parser::parse_texture_body(Texture& tex, bool entry) {
 // Transform_Textures): the patterns of a plain texture's pigment and normal, or a patterned
 // texture's own pattern (its entries see the point as that pattern moved it).
 void transform_layers(Texture& tex, const Transform& t) {
+    if (tex.uv_mapping) return;  // POV-Ray leaves uv-mapped textures in uv space
     if (tex.pattern) {
         auto p = std::make_shared<Pattern>(*tex.pattern);
         p->add_transform(t);
@@ -762,12 +901,12 @@ void transform_layers(Texture& tex, const Transform& t) {
         return;
     }
     for (auto& l : tex.layers) {
-        if (l.pigment && !l.pigment->solid()) {
+        if (l.pigment && !l.pigment->solid() && !l.pigment->uv_mapping) {
             auto p = std::make_shared<Pigment>(*l.pigment);
             p->pattern.add_transform(t);
             l.pigment = p;
         }
-        if (l.normal) {
+        if (l.normal && !l.normal->uv_mapping) {
             auto n = std::make_shared<NormalPerturbation>(*l.normal);
             n->pattern.add_transform(t);
             l.normal = n;

@@ -136,8 +136,7 @@ void Parser::parse_global_settings() {
                 optional_bool();
                 break;
             case Kw::k_irid_wavelength:
-                warning_once("gs-" + t.text, t, "global_settings " + t.text + " ignored");
-                parse_color();
+                scene_.settings.irid_wavelength = parse_color().rgb;
                 break;
             case Kw::k_noise_generator:
                 scene_.settings.noise_generator = parse_int("noise_generator", 1, 3);

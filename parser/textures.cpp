@@ -181,7 +181,19 @@ std::shared_ptr<const Finish> Parser::parse_finish_block(const Finish& base) {
                 break;
             }
             case Kw::k_crand: f.crand = parse_float(); break;
-            case Kw::k_irid:
+            case Kw::k_irid: {  // irid { amount [thickness t] [turbulence v] } (Parse_Finish)
+                const Token open = expect('{', "after irid");
+                BarrierScope blocks(*this, false);
+                DepthGuard guard(*this, open);
+                f.irid = parse_float();
+                for (;;) {
+                    if (accept(Kw::k_thickness)) f.irid_thickness = parse_float();
+                    else if (accept(Kw::k_turbulence)) f.irid_turbulence = Vec3(parse_vector3().x);
+                    else break;
+                }
+                expect('}', "to close irid");
+                break;
+            }
             case Kw::k_subsurface:
                 f.unsupported = t.text;
                 f.where = loc_of(t);

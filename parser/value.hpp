@@ -42,6 +42,7 @@ struct ObjectVal {
     Object obj;
     std::vector<Light> lights;
     bool light_only = false;
+    bool uv_mapping = false;  // the object's uv_mapping: textures given after it are uv-mapped
     // A shape the renderer cannot draw yet (e.g. a quadric from shapes.inc): declaring
     // it is fine, putting it (or a CSG containing it) into the scene is an error.
     // Every such shape below this object, in the order written (a render reports the first).

@@ -15,6 +15,30 @@
 namespace pov {
 
 namespace tex { struct ImageMap; }  // tracer/texture/image_map.hpp: an image read once per scene
+struct Pigment;  // scene/texture.hpp: pigment_pattern's pigment
+
+// mandel, julia and magnet (POV-Ray 3.7 pattern.cpp, the fractal patterns): iterations, the
+// exponent (mandel/julia 2..33), magnet's formula (1 or 2), the Julia constant, and the
+// value given to points that escape (exterior type 0..8 and factor) or stay (interior 0..6).
+struct FractalParams {
+    int iterations = 0;
+    int exponent = 2;
+    int magnet = 1;  // magnet formula 1 or 2
+    bool julia = false;  // magnet: the julia form
+    Vec2 c{0.0};  // julia, magnet julia
+    int exterior = 1, interior = 0;
+    double efactor = 1.0, ifactor = 1.0;
+};
+
+// slope (POV-Ray 3.7 parstxtr.cpp / pattern.cpp): the normal against a direction (or towards
+// a point), optionally mixed with the altitude along a second direction.
+struct SlopeParams {
+    Vec3 slope{0.0, 1.0, 0.0};  // normalised
+    Vec3 altitude{0.0};         // normalised, or zero
+    double slope_len = 1.0, altit_len = 0.0;  // weights (sum 1)
+    Vec2 slope_mod{0.0}, altit_mod{0.0};      // offset, range (0: none)
+    bool point_at = false;
+};
 
 // Pattern flags (POV-Ray 3.7 parser/parstxtr.cpp, Parse_Pattern):
 //   kNoFreq   frequency forced to 0 (no frequency/phase/wave step: list patterns, quilted)
@@ -48,6 +72,12 @@ enum PatternFlag : unsigned {
     X(gradient, Ramp, 0)                              \
     X(granite, Ramp, kNoise)                          \
     X(hexagon, Ramp, kNoFreq | kList3)                \
+    X(julia, Ramp, 0)                                 \
+    X(magnet, Ramp, 0)                                \
+    X(mandel, Ramp, 0)                                \
+    X(pigment_pattern, Ramp, 0)                       \
+    X(slope, Ramp, 0)                                 \
+    X(aoi, Ramp, 0)                                   \
     X(image_map, Ramp, kNoFreq)                       \
     X(image_pattern, Ramp, 0)                         \
     X(bump_map, Ramp, kNoFreq | kNormalOnly)          \
@@ -133,6 +163,9 @@ struct Pattern {
     double agate_turb = 1.0;
     double facets_size = 0.1, facets_coords = 0.0, facets_metric = 2.0;
     int noise_generator = 0;  // 0: the scene's
+    FractalParams fractal;    // mandel, julia, magnet
+    SlopeParams slope;        // slope
+    std::shared_ptr<const Pigment> pigment;  // pigment_pattern
     std::shared_ptr<const tex::ImageMap> image;  // image_map, image_pattern, bump_map (parser/images.cpp)
     // The value pipeline (POV-Ray's Evaluate_TPat).
     double frequency = 1.0;

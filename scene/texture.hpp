@@ -46,6 +46,8 @@ struct Pigment {
     std::vector<Entry> pigments;       // MapKind::Pigment
     std::string unsupported;           // keyword, when a part of it cannot be drawn yet
     SourceLoc where;                   // where the pigment (or the unsupported part) was written
+    // uv_mapping: evaluated at <u, v, 0> of the surface, not moved by object transforms.
+    bool uv_mapping = false;
 
     bool solid() const { return pattern.is_plain(); }
 };
@@ -62,6 +64,7 @@ struct NormalPerturbation {
     std::vector<Entry> normals;  // normal_map or list items (null normal: unperturbed)
     std::string unsupported;     // empty = drawable
     SourceLoc where;
+    bool uv_mapping = false;     // as Pigment::uv_mapping
 };
 
 struct Reflection {
@@ -112,6 +115,9 @@ struct Texture {
     std::shared_ptr<const Pattern> pattern;  // null: plain (layered) texture
     struct Entry { double value; std::shared_ptr<const Texture> texture; };
     std::vector<Entry> map;
+    // uv_mapping (in the texture, or the object's): the whole texture is evaluated at
+    // <u, v, 0> of the surface and is not moved by object transforms.
+    bool uv_mapping = false;
     bool patterned() const { return pattern != nullptr; }
 };
 

@@ -25,6 +25,7 @@ struct SurfaceInfo {
     // The prepared (render) form of texture / interior_texture (tracer/texture/material.hpp).
     const tex::TextureEval* tex = nullptr;           // never null
     const tex::TextureEval* interior_tex = nullptr;  // null when interior_texture is
+    bool uses_uv = false;  // a texture needs the surface's uv coordinates (uv_mapping)
     ObjectFlags flags;
 };
 

@@ -11,6 +11,7 @@
 #include "tracer/geometry/csg_tree.hpp"
 #include "tracer/geometry/mesh.hpp"
 #include "tracer/geometry/scene_builder.hpp"
+#include "tracer/geometry/shape_uv.hpp"
 #include "tracer/geometry/spans.hpp"
 #include "tracer/geometry/torus.hpp"
 
@@ -294,8 +295,8 @@ void fill_hit(const BuiltScene& bs, const Ray& ray, const Candidate& c, SurfaceH
     }
     hit.normal = n;
     hit.geometric_normal = g;
-    hit.uv = uv;
     hit.info = l.info_for(c.b.part);
+    hit.uv = hit.info->uses_uv ? shape_uv(l.shape, op, c.b.part, hit.point) : uv;
     l.corner_infos(c.b.part, op, hit);
     hit.solid_id = bs.solids[std::size_t(c.solid)].id;
     // A sheet has no inside; call it "entering" when the ray meets its front (normal) side.
@@ -316,6 +317,7 @@ void fill_shadow_hit(const BuiltScene& bs, const Ray& ray, const Candidate& c, S
     hit.normal = c.b.flip ? -n : n;
     hit.geometric_normal = hit.normal;
     hit.info = l.info_for(c.b.part);
+    if (hit.info->uses_uv) hit.uv = shape_uv(l.shape, op, c.b.part, hit.point);
     hit.solid_id = bs.solids[std::size_t(c.solid)].id;
     if (c.sheet) {
         // the geometric normal decides a sheet's side, as in fill_hit

@@ -243,6 +243,7 @@ private:
         si.flags = r.flags;
         si.tex = out_.textures->texture(*si.texture);
         if (si.interior_texture) si.interior_tex = out_.textures->texture(*si.interior_texture);
+        si.uses_uv = si.tex->uses_uv || (si.interior_tex && si.interior_tex->uses_uv);
         if (r.texture) out_.keep_alive.push_back(r.texture);
         if (r.interior_texture) out_.keep_alive.push_back(r.interior_texture);
         if (r.interior) out_.keep_alive.push_back(r.interior);

@@ -115,6 +115,8 @@ private:
 
     // Diffuse, phong and specular from every light for one texture layer.
     // `shadow_cache` holds per light the filtered light colour once tested (-1 = untested).
+    RGB irid_factor(const Finish& fin, const Vec3& light_dir, const Vec3& eye_dir, const Vec3& normal,
+                    const Vec3& point) const;
     RGB lights_for_layer(const Finish& finish, const Vec3& point, const Vec3& dir,
                          const Vec3& normal, const RGB& pigment, double attenuation,
                          const SurfaceInfo& info, const InteriorStack& media, TraceContext& ctx,

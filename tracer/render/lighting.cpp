@@ -5,11 +5,13 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <numbers>
 #include <vector>
 
 #include "tracer/render/constants.hpp"
 #include "tracer/render/integrator.hpp"
 #include "tracer/render/optics.hpp"
+#include "tracer/texture/noise.hpp"
 
 namespace pov::trace {
 
@@ -52,7 +54,8 @@ double crand_number(const Vec3& p, size_t light) {
 
 // Product over layers of (f C + t) (POV-Ray's ComputeShadowTexture); caustics fakes
 // focusing by the view angle. A patterned texture blends its two neighbours' filters.
-RGB shadow_filter(const tex::TextureEval& t, const Vec3& p, double caustics, double dv) {
+RGB shadow_filter(const tex::TextureEval& t, const Vec3& p_in, double caustics, double dv) {
+    const Vec3 p = t.uv ? tex::uv_point() : p_in;
     if (t.patterned()) {
         const Vec3 tp = t.pattern->warp(p);
         if (t.average) {
@@ -135,6 +138,24 @@ double Integrator::light_attenuation(const PreparedLight& pl, const Vec3& dir,
     return a;
 }
 
+// POV-Ray 3.7's ComputeIridColour (render/trace.cpp): the film thickness (jittered by a fixed
+// turbulence when irid has one) gives a phase from the two angles of incidence, and each
+// channel is scaled by 1 + amount * cos(phase / wavelength).
+RGB Integrator::irid_factor(const Finish& fin, const Vec3& light_dir, const Vec3& eye_dir, const Vec3& normal,
+                            const Vec3& point) const {
+    double thickness = fin.irid_thickness;
+    if (fin.irid_turbulence.x != 0.0) {
+        double n = tex::turbulence(point, tex::Turbulence{5, 0.5, 2.0}, pov_.settings.noise_generator);
+        n = 2.0 * n - 1.0;
+        thickness *= 1.0 + n * fin.irid_turbulence.x;
+    }
+    const double interference = 2.0 * std::numbers::pi * thickness *
+                                (std::abs(glm::dot(normal, light_dir)) + std::abs(glm::dot(normal, eye_dir)));
+    const RGB& wl = pov_.settings.irid_wavelength;
+    return RGB(1.0 + fin.irid * std::cos(interference / wl.r), 1.0 + fin.irid * std::cos(interference / wl.g),
+               1.0 + fin.irid * std::cos(interference / wl.b));
+}
+
 RGB Integrator::lights_for_layer(const Finish& fin, const Vec3& point, const Vec3& d,
                                  const Vec3& normal, const RGB& pigment, double attenuation,
                                  const SurfaceInfo& info, const InteriorStack& media,
@@ -193,6 +214,10 @@ RGB Integrator::lights_for_layer(const Finish& fin, const Vec3& point, const Vec
         }
         if (is_black(lc)) continue;
 
+        // irid tints this light's whole contribution: summed apart first (else summed in
+        // place, in the order of the terms)
+        RGB lo(0.0);
+        RGB& acc = fin.irid > 0.0 ? lo : out;
         if (diffuse > 0.0) {
             const double cos_in = std::abs(n_dot_l);
             double intensity = fin.brilliance != 1.0 ? std::pow(cos_in, fin.brilliance) : cos_in;
@@ -201,35 +226,37 @@ RGB Integrator::lights_for_layer(const Finish& fin, const Vec3& point, const Vec
             // intensity (its sequence depends on the thread's render order, so it is not
             // reproduced; this one is a hash of the point and the light: deterministic).
             if (fin.crand > 0.0) intensity -= crand_number(point, i) * fin.crand;
-            out += intensity * pigment * lc;
+            acc += intensity * pigment * lc;
         }
-        if (!highlights) continue;
-        if (phong) {
-            const double c = glm::dot(mirror, ldir);
-            if (c > 0.0) {
-                const double intensity = (!phong_cutoff || c > 0.0008)
-                                             ? fin.phong * std::pow(c, fin.phong_size)
-                                             : 0.0;
-                const RGB cs = fin.metallic > 0.0
-                                   ? lc * metallic_tint(fin.metallic, n_dot_l, pigment)
-                                   : lc;
-                out += intensity * cs;
-            }
-        }
-        if (specular) {
-            const Vec3 h = 0.5 * (minus_d + ldir);
-            const double hl = glm::length(h);
-            if (hl > 0.0) {
-                const double c = glm::dot(h, normal) / hl;
+        if (highlights) {
+            if (phong) {
+                const double c = glm::dot(mirror, ldir);
                 if (c > 0.0) {
-                    const double intensity = fin.specular * std::pow(c, specular_exponent);
+                    const double intensity = (!phong_cutoff || c > 0.0008)
+                                                 ? fin.phong * std::pow(c, fin.phong_size)
+                                                 : 0.0;
                     const RGB cs = fin.metallic > 0.0
                                        ? lc * metallic_tint(fin.metallic, n_dot_l, pigment)
                                        : lc;
-                    out += intensity * cs;
+                    acc += intensity * cs;
+                }
+            }
+            if (specular) {
+                const Vec3 h = 0.5 * (minus_d + ldir);
+                const double hl = glm::length(h);
+                if (hl > 0.0) {
+                    const double c = glm::dot(h, normal) / hl;
+                    if (c > 0.0) {
+                        const double intensity = fin.specular * std::pow(c, specular_exponent);
+                        const RGB cs = fin.metallic > 0.0
+                                           ? lc * metallic_tint(fin.metallic, n_dot_l, pigment)
+                                           : lc;
+                        acc += intensity * cs;
+                    }
                 }
             }
         }
+        if (fin.irid > 0.0) out += lo * irid_factor(fin, ldir, d, normal, point);
     }
     return out;
 }
@@ -273,6 +300,8 @@ RGB Integrator::point_shadow(const Vec3& point, const Vec3& dir, double depth,
         const tex::TextureEval* tex = (leaving && info.interior_tex) ? info.interior_tex : info.tex;
         const double caustics = info.interior->caustics;
         const double dv = caustics != 0.0 ? std::abs(glm::dot(leaving ? -h.normal : h.normal, dir)) : 0.0;
+        const tex::ShadingContext sc{h.point, leaving ? -h.normal : h.normal, dir, h.uv};
+        const tex::ShadingScope scope(&sc);
         const RGB f = shadow_filter(*tex, h.point, caustics, dv);
         if (is_black(f)) {
             blocked = true;  // opaque blocker: the light is gone whatever else is in the way

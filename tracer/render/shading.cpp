@@ -11,6 +11,20 @@
 
 namespace pov::trace {
 
+namespace {
+Vec3 reflection_direction(const Vec3& d, const Vec3& normal, const Vec3& raw_normal) {
+    Vec3 dir = d - 2.0 * glm::dot(d, normal) * normal;
+    // A perturbed normal can send the ray below the surface (POV-Ray's ComputeReflection
+    // fix): reflect about the true normal instead, or once more about it.
+    const double below = glm::dot(dir, raw_normal);
+    if (below < 0.0) {
+        if (glm::dot(dir, normal) < 0.0) dir = d - 2.0 * glm::dot(d, raw_normal) * raw_normal;
+        else dir += (-2.0 * below) * raw_normal;
+    }
+    return glm::normalize(dir);
+}
+}  // namespace
+
 Integrator::Integrator(const RenderScene& scene, const RenderSettings& settings)
     : scene_(scene),
       pov_(scene.scene()),
@@ -133,6 +147,9 @@ TraceColour Integrator::shade_surface(const Ray& ray, const SurfaceHit& hit, con
     const Vec3 normal = leaving ? -hit.normal : hit.normal;
     const tex::TextureEval* texture = (leaving && info.interior_tex != nullptr) ? info.interior_tex : info.tex;
     TextureWarps warps;
+    // slope, aoi and uv_mapping read the surface through the shading context
+    const tex::ShadingContext sc{hit.point, normal, ray.dir, hit.uv};
+    const tex::ShadingScope scope(&sc);
     return shade_texture(ray, hit, info, *texture, hit.point, normal, warps, ctx, level, weight, media);
 }
 
@@ -140,9 +157,11 @@ TraceColour Integrator::shade_surface(const Ray& ray, const SurfaceHit& hit, con
 // ...) shades its two neighbouring textures fully and blends the results; the children see
 // the point as this texture's pattern warped it, and their normals are warped through it.
 TraceColour Integrator::shade_texture(const Ray& ray, const SurfaceHit& hit, const SurfaceInfo& info,
-                                      const tex::TextureEval& texture, const Vec3& epoint,
+                                      const tex::TextureEval& texture, const Vec3& epoint_in,
                                       const Vec3& normal, TextureWarps& warps, TraceContext& ctx,
                                       int level, double weight, const InteriorStack& media) const {
+    // POV-Ray's UV_MAP_PATTERN texture: shaded at <u, v, 0> instead of the surface point
+    const Vec3 epoint = texture.uv ? tex::uv_point() : epoint_in;
     if (texture.patterned()) {
         const tex::PatternEval& pat = *texture.pattern;
         const Vec3 tp = pat.warp(epoint);
@@ -283,7 +302,9 @@ TraceColour Integrator::shade_texture(const Ray& ray, const SurfaceHit& hit, con
         if (tir && std::abs(top_normal.x - lr.normal.x) <= kEpsilon &&
             std::abs(top_normal.y - lr.normal.y) <= kEpsilon && std::abs(top_normal.z - lr.normal.z) <= kEpsilon)
             continue;
-        const TraceColour r = reflect(ray, p, lr.normal, normal, ctx, level, lr.weight, media);
+        TraceColour r = reflect(ray, p, lr.normal, normal, ctx, level, lr.weight, media);
+        if (lr.finish->irid > 0.0)  // POV-Ray tints the reflected light by irid too
+            r.rgb *= irid_factor(*lr.finish, reflection_direction(ray.dir, lr.normal, normal), ray.dir, lr.normal, p);
         if (lr.exponent_inv != 1.0)
             result.rgb += lr.reflectivity * glm::pow(r.rgb, RGB(lr.exponent_inv));
         else
@@ -297,15 +318,7 @@ TraceColour Integrator::reflect(const Ray& ray, const Vec3& point, const Vec3& n
                                 const InteriorStack& media) const {
     Ray r;
     r.origin = point;
-    Vec3 dir = ray.dir - 2.0 * glm::dot(ray.dir, normal) * normal;
-    // A perturbed normal can send the ray below the surface (POV-Ray's ComputeReflection
-    // fix): reflect about the true normal instead, or once more about it.
-    const double below = glm::dot(dir, raw_normal);
-    if (below < 0.0) {
-        if (glm::dot(dir, normal) < 0.0) dir = ray.dir - 2.0 * glm::dot(ray.dir, raw_normal) * raw_normal;
-        else dir += (-2.0 * below) * raw_normal;
-    }
-    r.dir = glm::normalize(dir);
+    r.dir = reflection_direction(ray.dir, normal, raw_normal);
     ++ctx.counts->reflected;
     // Reflected rays never see the background's alpha (POV-Ray clears alphaBackground).
     const bool alpha = ctx.alpha_background;

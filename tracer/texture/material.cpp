@@ -46,8 +46,13 @@ constexpr double kPyramid[4][3] = {{0.942809041, -0.333333333, 0.0},
                                    {0.0, 1.0, 0.0}};
 }  // namespace
 
+Vec3 uv_point() {
+    const ShadingContext* c = shading_context();
+    return c ? Vec3(c->uv.x, c->uv.y, 0.0) : Vec3(0.0);
+}
+
 RGBFT PigmentEval::eval_patterned(const Vec3& world) const {
-    const Vec3 tp = pat.warp(world);
+    const Vec3 tp = pat.warp(uv ? uv_point() : world);
     if (pat.type == PatternType::image_map) return image_map_colour(*pat.image, tp);
     if (average) {  // POV-Ray's Do_Average_Pigments (weights in float)
         RGBFT sum;
@@ -82,7 +87,8 @@ RGBFT PigmentEval::eval_patterned(const Vec3& world) const {
     return {p.rgb + f * (c.rgb - p.rgb), p.filter + f * (c.filter - p.filter), p.transmit + f * (c.transmit - p.transmit)};
 }
 
-void NormalEval::perturb(Vec3& n, const Vec3& world) const {
+void NormalEval::perturb(Vec3& n, const Vec3& world_point) const {
+    const Vec3 world = uv ? uv_point() : world_point;
     const bool nbs = no_bump_scale;
     if (!values.empty()) {  // normal_map or list of normals
         const Vec3 tp = pat.warp(world);
@@ -117,6 +123,12 @@ void NormalEval::perturb(Vec3& n, const Vec3& world) const {
     n = pat.unwarp_normal(n, nbs);
 }
 
+PatternEval TexturePool::prepare(const Pattern& p) {
+    PatternEval e(p, noise_generator_);
+    if (p.pigment) e.pigment = pigment(*p.pigment);  // pigment_pattern
+    return e;
+}
+
 const PigmentEval* TexturePool::pigment(const Pigment& p) {
     if (auto it = done_.find(&p); it != done_.end()) return static_cast<const PigmentEval*>(it->second);
     PigmentEval& e = pigments_.emplace_back();
@@ -128,7 +140,9 @@ const PigmentEval* TexturePool::pigment(const Pigment& p) {
         return &e;
     }
     e.solid = false;
-    e.pat = PatternEval(p.pattern, noise_generator_);
+    e.uv = p.uv_mapping;
+    e.pat = prepare(p.pattern);
+    e.uses_uv = e.uv || (e.pat.pigment && e.pat.pigment->uses_uv);
     if (p.pattern.type == PatternType::image_map) {
         e.opaque = image_map_opaque(*p.pattern.image);
         return &e;
@@ -141,6 +155,7 @@ const PigmentEval* TexturePool::pigment(const Pigment& p) {
             const PigmentEval* c = pigment(*en.pigment);
             e.pigments.push_back(c);
             e.opaque = e.opaque && c->opaque;
+            e.uses_uv = e.uses_uv || c->uses_uv;
         }
     } else {
         const ColorMap map = p.map_kind == Pigment::MapKind::Color ? p.map : default_color_map(p.pattern.type);
@@ -158,7 +173,9 @@ const NormalEval* TexturePool::normal(const NormalPerturbation& n) {
     if (auto it = done_.find(&n); it != done_.end()) return static_cast<const NormalEval*>(it->second);
     NormalEval& e = normals_.emplace_back();
     done_[&n] = &e;
-    e.pat = PatternEval(n.pattern, noise_generator_);
+    e.pat = prepare(n.pattern);
+    e.uv = n.uv_mapping;
+    e.uses_uv = e.uv || (e.pat.pigment && e.pat.pigment->uses_uv);
     e.amount = double(float(n.amount));
     e.accuracy = double(float(n.accuracy));
     e.no_bump_scale = n.no_bump_scale;
@@ -169,6 +186,7 @@ const NormalEval* TexturePool::normal(const NormalPerturbation& n) {
     for (const auto& en : n.normals) {
         e.values.push_back(double(float(en.value)));
         e.normals.push_back(en.normal && !en.normal->pattern.is_plain() ? normal(*en.normal) : nullptr);
+        if (e.normals.back()) e.uses_uv = e.uses_uv || e.normals.back()->uses_uv;
     }
     return &e;
 }
@@ -177,8 +195,11 @@ const TextureEval* TexturePool::texture(const Texture& t) {
     if (auto it = done_.find(&t); it != done_.end()) return static_cast<const TextureEval*>(it->second);
     TextureEval& e = textures_.emplace_back();
     done_[&t] = &e;
+    e.uv = t.uv_mapping;
+    e.uses_uv = e.uv;
     if (t.patterned()) {
-        e.pattern = &patterns_.emplace_back(*t.pattern, noise_generator_);
+        e.pattern = &patterns_.emplace_back(prepare(*t.pattern));
+        if (e.pattern->pigment) e.uses_uv = e.uses_uv || e.pattern->pigment->uses_uv;
         e.average = (pattern_info(t.pattern->type).flags & kAverage) != 0;
         e.opaque = true;
         for (const auto& en : t.map) {
@@ -186,6 +207,7 @@ const TextureEval* TexturePool::texture(const Texture& t) {
             const TextureEval* c = texture(*en.texture);
             e.children.push_back(c);
             e.opaque = e.opaque && c->opaque;
+            e.uses_uv = e.uses_uv || c->uses_uv;
         }
         return &e;
     }
@@ -195,6 +217,7 @@ const TextureEval* TexturePool::texture(const Texture& t) {
         le.finish = l.finish.get();
         if (l.normal && !l.normal->pattern.is_plain()) le.normal = normal(*l.normal);
         e.opaque = e.opaque || le.pigment->opaque;
+        e.uses_uv = e.uses_uv || le.pigment->uses_uv || (le.normal && le.normal->uses_uv);
         e.layers.push_back(le);
     }
     return &e;

@@ -22,17 +22,13 @@ struct MapPick {
 };
 MapPick search_map(const std::vector<double>& values, double v);
 
-// What a shading point offers the evaluators (the shading frame).
-struct ShadingPoint {
-    Vec3 point{0.0};        // world
-    Vec3 raw_normal{0.0};   // unit, facing the ray
-    Vec3 geometric_normal{0.0};
-    Vec2 uv{0.0};
-    bool has_uv = false;
-};
+// <u, v, 0> of the point being shaded (uv_mapping), from the ShadingContext.
+Vec3 uv_point();
 
 struct PigmentEval {
     bool solid = true;
+    bool uv = false;             // uv_mapping: evaluated at uv_point()
+    bool uses_uv = false;        // it or a part of it is uv-mapped
     RGBFT color;                 // solid
     PatternEval pat;
     std::vector<double> values;  // map values (float precision)
@@ -47,6 +43,8 @@ struct PigmentEval {
 
 struct NormalEval {
     PatternEval pat;
+    bool uv = false;        // uv_mapping
+    bool uses_uv = false;
     double amount = 0.5;    // float precision
     double accuracy = 0.02;
     bool no_bump_scale = false;
@@ -72,6 +70,8 @@ struct TextureEval {
     std::vector<const TextureEval*> children;
     bool opaque = false;  // shadows: some layer is opaque everywhere (every child, if patterned)
     bool average = false;  // average: the weighted mean of every child's result
+    bool uv = false;       // uv_mapping: shaded at uv_point() instead of the surface point
+    bool uses_uv = false;  // it or a part of it needs the surface's uv coordinates
     bool patterned() const { return pattern != nullptr; }
 };
 
@@ -85,6 +85,7 @@ public:
     const NormalEval* normal(const NormalPerturbation& n);
 
 private:
+    PatternEval prepare(const Pattern& p);
     int noise_generator_;
     std::deque<TextureEval> textures_;
     std::deque<PigmentEval> pigments_;

@@ -58,6 +58,13 @@ void black_hole(Vec3& p, const Warp& w) {
 }
 }  // namespace
 
+namespace {
+thread_local const ShadingContext* t_context = nullptr;
+}
+const ShadingContext* shading_context() { return t_context; }
+ShadingScope::ShadingScope(const ShadingContext* c) : prev_(t_context) { t_context = c; }
+ShadingScope::~ShadingScope() { t_context = prev_; }
+
 PatternEval::PatternEval(const Pattern& p, int scene_noise_generator) {
     type = p.type;
     const PatternFunctions& f = pattern_functions(p.type);
@@ -82,6 +89,12 @@ PatternEval::PatternEval(const Pattern& p, int scene_noise_generator) {
     facets_coords = p.facets_coords;
     facets_metric = p.facets_metric;
     image = p.image.get();
+    fractal = p.fractal;
+    slope = p.slope;
+    for (int i = 0; i < 3; ++i) {  // POV-Ray's shortcut for an axis-aligned slope or altitude
+        if (slope_base == 0 && std::abs(slope.slope[i]) == 1.0) slope_base = slope.slope[i] > 0 ? i + 1 : -(i + 1);
+        if (altit_base == 0 && std::abs(slope.altitude[i]) == 1.0) altit_base = slope.altitude[i] > 0 ? i + 1 : -(i + 1);
+    }
     noise_generator = p.noise_generator != 0 ? p.noise_generator : scene_noise_generator;
     frequency = double(float(p.frequency));
     phase = double(float(p.phase));

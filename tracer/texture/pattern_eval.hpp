@@ -8,6 +8,30 @@
 namespace pov::tex {
 
 struct PatternEval;
+struct PigmentEval;  // material.hpp
+
+// What the surface offers the few patterns that look beyond the point (slope, aoi,
+// uv_mapping): POV-Ray passes its Intersection and Ray to every pattern; povtrace sets this
+// per shading point instead (ShadingScope), so the pattern functions keep one signature.
+struct ShadingContext {
+    Vec3 point{0.0};       // world intersection point
+    Vec3 normal{0.0, 1.0, 0.0};  // unit normal facing the ray (POV-Ray's PNormal before the layers)
+    Vec3 ray_dir{0.0, 0.0, 1.0};
+    Vec2 uv{0.0};          // the shape's uv coordinates (see tracer/geometry/shape_uv.hpp)
+};
+// The context of the point being shaded on this thread (null outside shading).
+const ShadingContext* shading_context();
+// Sets the context for its lifetime and restores the previous one (reflected and refracted
+// rays shade other points in between).
+class ShadingScope {
+public:
+    explicit ShadingScope(const ShadingContext* c);
+    ~ShadingScope();
+    ShadingScope(const ShadingScope&) = delete;
+    ShadingScope& operator=(const ShadingScope&) = delete;
+private:
+    const ShadingContext* prev_;
+};
 // A pattern's raw value at a warped point (before frequency, phase and wave).
 using PatternFn = double (*)(const Vec3& p, const PatternEval& pat);
 // A closed-form normal perturbation (bumps, dents, ...): adds to `n` at the warped point.
@@ -44,6 +68,10 @@ struct PatternEval {
     double agate_turb = 1.0;
     double facets_size = 0.1, facets_coords = 0.0, facets_metric = 2.0;
     int noise_generator = 2;  // resolved (never 0)
+    FractalParams fractal;    // mandel, julia, magnet
+    SlopeParams slope;
+    int slope_base = 0, altit_base = 0;  // +-(axis + 1) when that vector is an axis, else 0
+    const PigmentEval* pigment = nullptr;  // pigment_pattern (owned by the TexturePool)
     const ImageMap* image = nullptr;  // image_map, image_pattern, bump_map (owned by the scene)
     // value pipeline
     double frequency = 1.0, phase = 0.0;  // float precision, as POV-Ray keeps them

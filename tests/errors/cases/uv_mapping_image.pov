@@ -1,2 +1,2 @@
-// uv_mapping of an image_map (povtrace's shapes have no uv coordinates yet)
+// a uv-mapped image_map reads its file like any other (a truncated PNG is an error)
 sphere { 0, 1 pigment { uv_mapping image_map { png "truncated.png" } } }

@@ -51,18 +51,18 @@ const char* kTwoFeatures =
     "global_settings { assumed_gamma 1 }\n"
     "camera { location <0, 0, -5> look_at 0 }\n"
     "light_source { <5, 5, -5> rgb 1 }\n"
-    "sphere { 0, 1 pigment { mandel } }\n"
+    "sphere { 0, 1 pigment { tiling } }\n"
     "blob { threshold 0.5 sphere { 0, 1, 1 } }\n"
-    "sphere { 1, 1 pigment { mandel } }\n";
+    "sphere { 1, 1 pigment { tiling } }\n";
 
 }  // namespace
 
-TEST_CASE("povtrace --check lists a mandel pigment and a blob with their locations, exit 1", "[cli][check]") {
+TEST_CASE("povtrace --check lists a tiling pigment and a blob with their locations, exit 1", "[cli][check]") {
     const fs::path scene = scratch() / "two.pov";
     write_file(scene, kTwoFeatures);
     const Run r = povtrace("--check +I" + scene.string());
     CHECK(r.exit_code == 1);
-    CHECK(r.out == scene.string() + ":5:25: unsupported: pigment pattern 'mandel' (2 places)\n" + scene.string() +
+    CHECK(r.out == scene.string() + ":5:25: unsupported: pigment pattern 'tiling' (2 places)\n" + scene.string() +
                        ":6:1: unsupported: blob\n");
 }
 
@@ -74,10 +74,10 @@ TEST_CASE("povtrace --check: exit 0 and no output for a supported scene, a parse
     CHECK(r.out.empty());
 
     const fs::path bad = scratch() / "bad.pov";
-    write_file(bad, "#version 3.7;\nsphere { 0, 1 pigment { mandel } }\nsphere { 0 }\n");
+    write_file(bad, "#version 3.7;\nsphere { 0, 1 pigment { tiling } }\nsphere { 0 }\n");
     r = povtrace("--check +I" + bad.string());
     CHECK(r.exit_code == 2);
-    CHECK(r.out == bad.string() + ":2:25: unsupported: pigment pattern 'mandel'\n");
+    CHECK(r.out == bad.string() + ":2:25: unsupported: pigment pattern 'tiling'\n");
     CHECK_THAT(r.err, Catch::Contains(bad.string() + ":3:12: error: "));
     CHECK_THAT(r.err, Catch::Contains("sphere { 0 }\n           ^"));
 }
@@ -89,8 +89,8 @@ TEST_CASE("a render still stops at the first unsupported feature, with the norma
     fs::remove(image);
     const Run r = povtrace("+I" + scene.string() + " +O" + image.string() + " +W8 +H8");
     CHECK(r.exit_code == 1);
-    CHECK(r.err == scene.string() + ":5:25: error: pigment pattern 'mandel' is not supported yet\n"
-                                    "sphere { 0, 1 pigment { mandel } }\n"
+    CHECK(r.err == scene.string() + ":5:25: error: pigment pattern 'tiling' is not supported yet\n"
+                                    "sphere { 0, 1 pigment { tiling } }\n"
                                     "                        ^\n");
     CHECK(r.out.empty());
     CHECK_FALSE(fs::exists(image));

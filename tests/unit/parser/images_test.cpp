@@ -80,6 +80,6 @@ TEST_CASE("image errors name the place", "[parser][image]") {
                Contains("invalid interpolate value 1 (2, 3 or 4)"));
     CHECK_THAT(parse_error("sphere { 0, 1 pigment { image_map { png \"" + kImages + "tiles.png\" repeat <0, 1> } } }"),
                Contains("zero or negative image repeat vector"));
-    CHECK_THAT(parse_error("sphere { 0, 1 uv_mapping pigment { rgb 1 } }"),
-               Contains("uv_mapping is not supported yet"));
+    CHECK_THAT(parse_error("sphere { 0, 1 pigment { rgb 1 } uv_mapping }"),
+               Contains("uv_mapping must be specified before texture"));
 }

@@ -245,14 +245,14 @@ sphere { 0, 1 material { texture { pigment { rgbf <1, 1, 1, 0.9> } finish { F sp
 }
 
 TEST_CASE("unsupported patterns are errors only when used", "[objects][textures][errors]") {
-    CHECK_NOTHROW(parse("#declare P = pigment { mandel 20 color_map { [0 rgb 0] [1 rgb 1] } }\nsphere { 0, 1 }"));
-    const std::string e = parse_error("#declare P = pigment { mandel 20 }\n#declare Q = P;\nsphere { 0, 1 pigment { Q } }");
-    CHECK(e.find("test.pov:1:24: error: pigment pattern 'mandel' is not supported yet") != std::string::npos);
+    CHECK_NOTHROW(parse("#declare P = pigment { tiling 20 color_map { [0 rgb 0] [1 rgb 1] } }\nsphere { 0, 1 }"));
+    const std::string e = parse_error("#declare P = pigment { tiling 20 }\n#declare Q = P;\nsphere { 0, 1 pigment { Q } }");
+    CHECK(e.find("test.pov:1:24: error: pigment pattern 'tiling' is not supported yet") != std::string::npos);
     CHECK(parse_error("sphere { 0, 1 normal { facets 0.5 } }").find("normal pattern 'facets' is not supported yet") != std::string::npos);
     // inside a pigment_map entry and a texture_map entry
-    CHECK(parse_error("sphere { 0, 1 pigment { bozo pigment_map { [0 rgb 1] [1 mandel 20 scale 2] } } }").find("test.pov:1:57: error: pigment pattern 'mandel' is not supported yet") != std::string::npos);
-    CHECK(parse_error("sphere { 0, 1 texture { bozo texture_map { [0 pigment { rgb 1 }] [1 pigment { julia <0, 0>, 10 }] } } }").find("pigment pattern 'julia' is not supported yet") != std::string::npos);
-    CHECK(parse_error("sphere { 0, 1 finish { irid { 0.3 } } }").find("finish 'irid' is not supported yet") != std::string::npos);
+    CHECK(parse_error("sphere { 0, 1 pigment { bozo pigment_map { [0 rgb 1] [1 tiling 20 scale 2] } } }").find("test.pov:1:57: error: pigment pattern 'tiling' is not supported yet") != std::string::npos);
+    CHECK(parse_error("sphere { 0, 1 texture { bozo texture_map { [0 pigment { rgb 1 }] [1 pigment { tiling 1 }] } } }").find("pigment pattern 'tiling' is not supported yet") != std::string::npos);
+    CHECK(parse_error("sphere { 0, 1 finish { subsurface { translucency 0.3 } } }").find("finish 'subsurface' is not supported yet") != std::string::npos);
     CHECK(parse("sphere { 0, 1 normal { } }").scene.objects[0].texture->layers[0].normal == nullptr);
     // shapes not supported yet: declaring is fine, using is the error
     CHECK_NOTHROW(parse("#declare Q = blob { sphere { 0, 1, 1 } }\nsphere { 0, 1 }"));
