@@ -180,6 +180,8 @@ public:
     bool parse_pattern_modifier(const Token& t, Pattern& pat);
     Warp parse_warp_block(const Token& kw);
     void parse_slope(SlopeParams& s);
+    void parse_density_file(Pattern& pat);
+    void parse_tiles(Texture& tex);
     // image_map/bump_map/image_pattern { ... } (images.cpp); a bump_map's bump_size goes to
     // image_bump_size_
     void parse_image_block(const Token& kw, Pattern& pat);
@@ -235,6 +237,7 @@ private:
     const ParseOptions& options_;
     std::optional<double> image_bump_size_;
     std::map<std::string, std::shared_ptr<const tex::ImageMap>> image_files_;  // read once: path + decoding
+    std::map<std::string, std::shared_ptr<const tex::DensityFile>> density_files_;  // df3 files, read once
     bool noise_generator_given_ = false;  // global_settings noise_generator written
 public:
     bool no_less_than_ = false;  // '<' after a float starts a vector, not a comparison

@@ -5,7 +5,11 @@
 #include <cmath>
 #include <cstdio>
 
+#include <filesystem>
+#include <optional>
+
 #include "parser/parser.hpp"
+#include "tracer/texture/density_file.hpp"
 
 namespace pov::parse {
 
@@ -17,8 +21,8 @@ bool is_unsupported_pattern_keyword(Kw k) {
     switch (k) {
         case Kw::k_function:
         case Kw::k_pavement:
-        case Kw::k_tiling: case Kw::k_density_file: case Kw::k_object:
-        case Kw::k_material_map: case Kw::k_tiles:
+        case Kw::k_tiling: case Kw::k_object:
+        case Kw::k_material_map:
             return true;
         default: return false;
     }
@@ -119,9 +123,32 @@ bool Parser::parse_pattern_keyword(const Token& t, Pattern& pat) {
             break;
         }
         case PatternType::slope: parse_slope(pat.slope); break;
+        case PatternType::density_file: parse_density_file(pat); break;
         default: break;
     }
     return true;
+}
+
+// density_file df3 "name": the file found as #include finds it (then with ".df3"), read
+// once per scene; a short file or one whose size fits no voxel width is an error here.
+void Parser::parse_density_file(Pattern& pat) {
+    const Token kw = next();
+    if (!kw.is(Kw::k_df3)) error(kw, "expected df3 after density_file");
+    const Token name_tok = peek();
+    const std::string name = parse_string();
+    const SourceFile* from = sources_.empty() ? nullptr : sources_.back().file;
+    std::string path = find_include(name, from, false);
+    if (path.empty() && std::filesystem::path(name).extension().empty()) path = find_include(name + ".df3", from, false);
+    if (path.empty()) error(name_tok, "cannot find density file \"" + name + "\"");
+    auto it = density_files_.find(path);
+    if (it == density_files_.end()) {
+        std::string err;
+        std::optional<tex::DensityFile> d = tex::read_df3(path, err);
+        if (!d) error(name_tok, err);
+        it = density_files_.emplace(path, std::make_shared<const tex::DensityFile>(std::move(*d))).first;
+    }
+    pat.density = it->second;
+    pat.interpolate = 0;
 }
 
 // slope <v> | slope { [point_at] <v> [, lo, hi] [altitude <a> [, lo, hi]] } (POV-Ray 3.7
@@ -339,6 +366,10 @@ bool Parser::parse_pattern_modifier(const Token& t, Pattern& pat) {
             }
             return true;
         }
+        case Kw::k_interpolate:
+            if (pat.type != PatternType::density_file) error(t, "interpolate can only be used with density_file here");
+            pat.interpolate = int(std::trunc(parse_float()));
+            return true;
         case Kw::k_exponent: {
             if (pat.type != PatternType::mandel && pat.type != PatternType::julia)
                 error(t, "exponent can only be used with mandel or julia");
@@ -810,6 +841,10 @@ void Parser::parse_texture_body(Texture& tex, bool entry) {
             transform_layers(tex, tr);
             continue;
         }
+        if (t.is(Kw::k_tiles)) {
+            parse_tiles(tex);
+            continue;
+        }
         if (t.is(Kw::k_uv_mapping)) {  // the rest of the block is the uv-mapped texture
             tex.uv_mapping = true;
             continue;
@@ -887,6 +922,48 @@ void Parser::parse_texture_body(Texture& tex, bool entry) {
         }
         error(t, "unexpected '" + t.text + "' in texture");
     }
+}
+
+// tiles { texture {...}... tile2 texture {...}... } (POV-Ray 3.7 parstxtr.cpp, Parse_Tiles):
+// a checker of two textures, the first tile at 1 and tile2 at 0; several textures in one
+// tile are layers, the last on top.
+void Parser::parse_tiles(Texture& tex) {
+    const Token open = expect('{', "after tiles");
+    BarrierScope blocks(*this, false);
+    DepthGuard guard(*this, open);
+    auto tile = [&]() -> std::shared_ptr<const Texture> {
+        std::shared_ptr<const Texture> layered;
+        while (peek().is(Kw::k_texture)) {
+            const Token kw = next();
+            auto t = parse_texture_block();
+            if (!layered) {
+                layered = t;
+                continue;
+            }
+            if (layered->patterned() || t->patterned()) error(kw, "layering a patterned texture is not supported yet");
+            auto both = std::make_shared<Texture>(*t);
+            both->layers.insert(both->layers.end(), layered->layers.begin(), layered->layers.end());
+            layered = both;
+        }
+        return layered;
+    };
+    auto first = tile();
+    if (!first) error(open, "first texture missing from tiles");
+    const Token t2 = next();
+    if (!t2.is(Kw::k_tile2)) error(t2, "expected tile2 in tiles");
+    auto second = tile();
+    if (!second) {
+        auto d = std::make_shared<Texture>();
+        d->layers.push_back(default_layer());
+        second = d;
+    }
+    expect('}', "to close tiles");
+    auto pat = std::make_shared<Pattern>();
+    pat->type = PatternType::checker;
+    pat->frequency = 0.0;  // a list pattern
+    tex = Texture{};
+    tex.pattern = pat;
+    tex.map = {{0.0, second}, {1.0, first}};
 }
 
 // Transforms a texture written in world space along with the object it is on (POV-Ray's

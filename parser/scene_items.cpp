@@ -142,7 +142,10 @@ void Parser::parse_global_settings() {
                 scene_.settings.noise_generator = parse_int("noise_generator", 1, 3);
                 noise_generator_given_ = true;
                 break;
-            case Kw::k_max_intersections: case Kw::k_number_of_waves:
+            case Kw::k_number_of_waves:  // POV-Ray takes the float's integer part
+                scene_.settings.number_of_waves = std::max(0, int(std::trunc(parse_float())));
+                break;
+            case Kw::k_max_intersections:
             case Kw::k_mm_per_unit:
                 warning_once("gs-" + t.text, t, "global_settings " + t.text + " ignored");
                 parse_float();

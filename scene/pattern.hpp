@@ -15,6 +15,7 @@
 namespace pov {
 
 namespace tex { struct ImageMap; }  // tracer/texture/image_map.hpp: an image read once per scene
+namespace tex { struct DensityFile; }  // tracer/texture/density_file.hpp: a df3 file read once per scene
 struct Pigment;  // scene/texture.hpp: pigment_pattern's pigment
 
 // mandel, julia and magnet (POV-Ray 3.7 pattern.cpp, the fractal patterns): iterations, the
@@ -68,6 +69,7 @@ enum PatternFlag : unsigned {
     X(cubic, Ramp, kNoFreq | kList6)                  \
     X(cylindrical, Ramp, 0)                           \
     X(dents, Ramp, kNoise)                            \
+    X(density_file, Ramp, 0)                          \
     X(facets, Ramp, kNoise | kNormalOnly | kTodo)             \
     X(gradient, Ramp, 0)                              \
     X(granite, Ramp, kNoise)                          \
@@ -166,6 +168,8 @@ struct Pattern {
     FractalParams fractal;    // mandel, julia, magnet
     SlopeParams slope;        // slope
     std::shared_ptr<const Pigment> pigment;  // pigment_pattern
+    std::shared_ptr<const tex::DensityFile> density;  // density_file
+    int interpolate = 0;                     // density_file: 0 none, 1 trilinear, else tricubic
     std::shared_ptr<const tex::ImageMap> image;  // image_map, image_pattern, bump_map (parser/images.cpp)
     // The value pipeline (POV-Ray's Evaluate_TPat).
     double frequency = 1.0;

@@ -14,7 +14,8 @@ struct GlobalSettings {
     int max_trace_level = 5;
     double adc_bailout = 1.0 / 255.0;
     RGB ambient_light{1.0};
-    RGB irid_wavelength{0.70, 0.52, 0.48};  // irid's wavelengths (POV-Ray 3.7's defaults)
+    RGB irid_wavelength{0.70, 0.52, 0.48};
+    int number_of_waves = 10;  // sources of the waves and ripples patterns  // irid's wavelengths (POV-Ray 3.7's defaults)
     int noise_generator = 2;  // global_settings noise_generator (1 for #version < 3.5)
 };
 

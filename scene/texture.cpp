@@ -53,6 +53,9 @@ ColorMap default_color_map(PatternType t) {
             return make({{0.0, white}, {0.5, RGB(0.95, 0.75, 0.5)}, {0.5, RGB(0.9, 0.7, 0.5)}, {0.6, RGB(0.9, 0.7, 0.4)},
                          {0.6, RGB(1.0, 0.7, 0.4)}, {1.0, RGB(0.6, 0.3, 0.0)}});
         case PatternType::marble: return make({{0.0, RGB(0.9, 0.8, 0.8)}, {0.9, RGB(0.9, 0.08, 0.08)}, {0.9, RGB(0.0)}});
+        case PatternType::mandel:  // POV-Ray gives it only to exponent 2 (see PigmentEval)
+            return make({{0.001, RGB(0.0)}, {0.001, RGB(0, 1, 1)}, {0.012, RGB(1, 1, 0)}, {0.015, RGB(1, 0, 1)},
+                         {0.1, RGB(0, 1, 1)}});
         case PatternType::hexagon: return hex;
         case PatternType::checker: return make({{0.0, blue}, {1.0, green}});
         case PatternType::square: case PatternType::triangular: case PatternType::cubic: return cubic;

@@ -24,7 +24,8 @@ struct ColorMap {
 };
 
 // POV-Ray 3.7's default colour map of a pattern (texture/pigment.cpp: bozo, wood, agate,
-// radial, marble, brick, hexagon, checker and the other list patterns; else black to white).
+// radial, marble, mandel, brick, hexagon, checker and the other list patterns; else black to
+// white).
 // List patterns take their missing items from it, entry i for item i.
 ColorMap default_color_map(PatternType t);
 

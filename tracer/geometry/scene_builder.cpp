@@ -224,7 +224,7 @@ LeafSpec to_render(const Glyph& g, const SourceLoc&) {
 class Builder {
 public:
     Builder(const Scene& scene, BuiltScene& out) : scene_(scene), out_(out) {
-        out_.textures = std::make_unique<tex::TexturePool>(scene.settings.noise_generator);
+        out_.textures = std::make_unique<tex::TexturePool>(scene.settings.noise_generator, scene.settings.number_of_waves);
         auto pig = std::make_shared<Pigment>();  // default: solid black
         auto fin = std::make_shared<Finish>();
         out_.default_texture.layers.push_back(TextureLayer{pig, fin, nullptr});

@@ -1,10 +1,12 @@
-// Patterns that read more than the point: pigment_pattern (a pigment's grey value), slope
-// and aoi (the surface normal and the ray, from the ShadingContext). POV-Ray 3.7
+// Patterns that read more than the point: pigment_pattern (a pigment's grey value),
+// density_file (a df3 voxel file), slope and aoi (the surface normal and the ray, from the
+// ShadingContext). POV-Ray 3.7
 // pattern/pattern.cpp: pigment_pattern, slope_pattern, aoi_pattern.
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 
+#include "tracer/texture/density_file.hpp"
 #include "tracer/texture/material.hpp"
 #include "tracer/texture/pattern_funcs.hpp"
 
@@ -49,6 +51,10 @@ double raw_slope(const Vec3& p, const PatternEval& pat) {
     if (s.altit_mod.y != 0.0) v2 = (v2 - s.altit_mod.x) / s.altit_mod.y;
     const double v = s.slope_len * v1 + s.altit_len * v2;
     return wrap_unit(v, v - 1.0 < kEps && v >= 1.0);
+}
+
+double raw_density_file(const Vec3& p, const PatternEval& pat) {
+    return pat.density ? pat.density->sample(p, pat.interpolate) : 0.0;
 }
 
 double raw_aoi(const Vec3&, const PatternEval&) {

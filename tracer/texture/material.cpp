@@ -126,6 +126,7 @@ void NormalEval::perturb(Vec3& n, const Vec3& world_point) const {
 PatternEval TexturePool::prepare(const Pattern& p) {
     PatternEval e(p, noise_generator_);
     if (p.pigment) e.pigment = pigment(*p.pigment);  // pigment_pattern
+    e.waves = &waves_;
     return e;
 }
 
@@ -158,7 +159,11 @@ const PigmentEval* TexturePool::pigment(const Pigment& p) {
             e.uses_uv = e.uses_uv || c->uses_uv;
         }
     } else {
-        const ColorMap map = p.map_kind == Pigment::MapKind::Color ? p.map : default_color_map(p.pattern.type);
+        // POV-Ray's default maps go by its pattern types, where mandel of another exponent is
+        // another type (with the grey default)
+        const bool plain_default = p.pattern.type == PatternType::mandel && p.pattern.fractal.exponent != 2;
+        const ColorMap map = p.map_kind == Pigment::MapKind::Color ? p.map
+                             : default_color_map(plain_default ? PatternType::Plain : p.pattern.type);
         e.opaque = true;
         for (const auto& en : map.entries) {
             e.values.push_back(double(float(en.value)));

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "scene/texture.hpp"
+#include "tracer/texture/noise.hpp"
 #include "tracer/texture/pattern_eval.hpp"
 
 namespace pov::tex {
@@ -79,7 +80,8 @@ struct TextureEval {
 // shared).
 class TexturePool {
 public:
-    explicit TexturePool(int noise_generator = 2) : noise_generator_(noise_generator) {}
+    explicit TexturePool(int noise_generator = 2, int number_of_waves = kDefaultNumberOfWaves)
+        : noise_generator_(noise_generator), waves_(make_wave_table(number_of_waves)) {}
     const TextureEval* texture(const Texture& t);
     const PigmentEval* pigment(const Pigment& p);
     const NormalEval* normal(const NormalPerturbation& n);
@@ -87,6 +89,7 @@ public:
 private:
     PatternEval prepare(const Pattern& p);
     int noise_generator_;
+    WaveTable waves_;  // waves and ripples sources for the scene's number_of_waves
     std::deque<TextureEval> textures_;
     std::deque<PigmentEval> pigments_;
     std::deque<NormalEval> normals_;

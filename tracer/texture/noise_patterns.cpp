@@ -139,7 +139,7 @@ double raw_marble(const Vec3& p, const PatternEval& pat) {
 }
 
 double raw_ripples(const Vec3& p, const PatternEval& pat) {
-    const WaveTable& w = waves_table();
+    const WaveTable& w = pat.waves ? *pat.waves : waves_table();
     const std::size_t n = w.sources.size();
     double s = 0.0;
     for (std::size_t i = 0; i < n; ++i) {
@@ -151,7 +151,7 @@ double raw_ripples(const Vec3& p, const PatternEval& pat) {
 }
 
 double raw_waves(const Vec3& p, const PatternEval& pat) {
-    const WaveTable& w = waves_table();
+    const WaveTable& w = pat.waves ? *pat.waves : waves_table();
     const std::size_t n = w.sources.size();
     double s = 0.0;
     for (std::size_t i = 0; i < n; ++i) {
@@ -209,7 +209,7 @@ void normal_wrinkles_fn(const Vec3& p, const PatternEval&, double amount, Vec3& 
 }
 
 void normal_ripples_fn(const Vec3& p, const PatternEval& pat, double amount, Vec3& n) {
-    const WaveTable& w = waves_table();
+    const WaveTable& w = pat.waves ? *pat.waves : waves_table();
     const double count = double(w.sources.size());
     for (const Vec3& s : w.sources) {
         const Vec3 d = p - s;
@@ -221,7 +221,7 @@ void normal_ripples_fn(const Vec3& p, const PatternEval& pat, double amount, Vec
 }
 
 void normal_waves_fn(const Vec3& p, const PatternEval& pat, double amount, Vec3& n) {
-    const WaveTable& w = waves_table();
+    const WaveTable& w = pat.waves ? *pat.waves : waves_table();
     const double count = double(w.sources.size());
     for (std::size_t i = 0; i < w.sources.size(); ++i) {
         const Vec3 d = p - w.sources[i];

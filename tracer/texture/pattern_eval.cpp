@@ -90,6 +90,8 @@ PatternEval::PatternEval(const Pattern& p, int scene_noise_generator) {
     facets_metric = p.facets_metric;
     image = p.image.get();
     fractal = p.fractal;
+    density = p.density.get();
+    interpolate = p.interpolate;
     slope = p.slope;
     for (int i = 0; i < 3; ++i) {  // POV-Ray's shortcut for an axis-aligned slope or altitude
         if (slope_base == 0 && std::abs(slope.slope[i]) == 1.0) slope_base = slope.slope[i] > 0 ? i + 1 : -(i + 1);

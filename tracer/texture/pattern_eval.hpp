@@ -9,6 +9,8 @@ namespace pov::tex {
 
 struct PatternEval;
 struct PigmentEval;  // material.hpp
+struct DensityFile;  // density_file.hpp
+struct WaveTable;    // noise.hpp
 
 // What the surface offers the few patterns that look beyond the point (slope, aoi,
 // uv_mapping): POV-Ray passes its Intersection and Ray to every pattern; povtrace sets this
@@ -72,6 +74,9 @@ struct PatternEval {
     SlopeParams slope;
     int slope_base = 0, altit_base = 0;  // +-(axis + 1) when that vector is an axis, else 0
     const PigmentEval* pigment = nullptr;  // pigment_pattern (owned by the TexturePool)
+    const DensityFile* density = nullptr;  // density_file (owned by the scene)
+    const WaveTable* waves = nullptr;      // waves, ripples: the scene's number_of_waves (null: 10)
+    int interpolate = 0;
     const ImageMap* image = nullptr;  // image_map, image_pattern, bump_map (owned by the scene)
     // value pipeline
     double frequency = 1.0, phase = 0.0;  // float precision, as POV-Ray keeps them
