@@ -14,8 +14,33 @@
 
 namespace pov {
 
-namespace tex { struct ImageMap; }
-namespace fn { struct Function; }  // scene/function.hpp  // tracer/texture/image_map.hpp: an image read once per scene
+namespace tex { struct ImageMap; }  // tracer/texture/image_map.hpp: an image read once per scene
+namespace fn { struct Function; }  // scene/function.hpp
+namespace tex { struct DensityFile; }  // tracer/texture/density_file.hpp: a df3 file read once per scene
+struct Pigment;  // scene/texture.hpp: pigment_pattern's pigment
+
+// mandel, julia and magnet (POV-Ray 3.7 pattern.cpp, the fractal patterns): iterations, the
+// exponent (mandel/julia 2..33), magnet's formula (1 or 2), the Julia constant, and the
+// value given to points that escape (exterior type 0..8 and factor) or stay (interior 0..6).
+struct FractalParams {
+    int iterations = 0;
+    int exponent = 2;
+    int magnet = 1;  // magnet formula 1 or 2
+    bool julia = false;  // magnet: the julia form
+    Vec2 c{0.0};  // julia, magnet julia
+    int exterior = 1, interior = 0;
+    double efactor = 1.0, ifactor = 1.0;
+};
+
+// slope (POV-Ray 3.7 parstxtr.cpp / pattern.cpp): the normal against a direction (or towards
+// a point), optionally mixed with the altitude along a second direction.
+struct SlopeParams {
+    Vec3 slope{0.0, 1.0, 0.0};  // normalised
+    Vec3 altitude{0.0};         // normalised, or zero
+    double slope_len = 1.0, altit_len = 0.0;  // weights (sum 1)
+    Vec2 slope_mod{0.0}, altit_mod{0.0};      // offset, range (0: none)
+    bool point_at = false;
+};
 
 // Pattern flags (POV-Ray 3.7 parser/parstxtr.cpp, Parse_Pattern):
 //   kNoFreq   frequency forced to 0 (no frequency/phase/wave step: list patterns, quilted)
@@ -45,11 +70,18 @@ enum PatternFlag : unsigned {
     X(cubic, Ramp, kNoFreq | kList6)                  \
     X(cylindrical, Ramp, 0)                           \
     X(dents, Ramp, kNoise)                            \
+    X(density_file, Ramp, 0)                          \
     X(facets, Ramp, kNoise | kNormalOnly | kTodo)             \
     X(function, Ramp, 0)                              \
     X(gradient, Ramp, 0)                              \
     X(granite, Ramp, kNoise)                          \
     X(hexagon, Ramp, kNoFreq | kList3)                \
+    X(julia, Ramp, 0)                                 \
+    X(magnet, Ramp, 0)                                \
+    X(mandel, Ramp, 0)                                \
+    X(pigment_pattern, Ramp, 0)                       \
+    X(slope, Ramp, 0)                                 \
+    X(aoi, Ramp, 0)                                   \
     X(image_map, Ramp, kNoFreq)                       \
     X(image_pattern, Ramp, 0)                         \
     X(bump_map, Ramp, kNoFreq | kNormalOnly)          \
@@ -135,8 +167,13 @@ struct Pattern {
     double agate_turb = 1.0;
     double facets_size = 0.1, facets_coords = 0.0, facets_metric = 2.0;
     int noise_generator = 0;  // 0: the scene's
-    std::shared_ptr<const tex::ImageMap> image;
-    std::shared_ptr<const fn::Function> function;  // function { ... } (a float function of x, y, z)  // image_map, image_pattern, bump_map (parser/images.cpp)
+    FractalParams fractal;    // mandel, julia, magnet
+    SlopeParams slope;        // slope
+    std::shared_ptr<const Pigment> pigment;  // pigment_pattern
+    std::shared_ptr<const tex::DensityFile> density;  // density_file
+    int interpolate = 0;                     // density_file: 0 none, 1 trilinear, else tricubic
+    std::shared_ptr<const tex::ImageMap> image;  // image_map, image_pattern, bump_map (parser/images.cpp)
+    std::shared_ptr<const fn::Function> function;  // function { ... } (a float function of x, y, z)
     // The value pipeline (POV-Ray's Evaluate_TPat).
     double frequency = 1.0;
     double phase = 0.0;

@@ -24,7 +24,8 @@ struct ColorMap {
 };
 
 // POV-Ray 3.7's default colour map of a pattern (texture/pigment.cpp: bozo, wood, agate,
-// radial, marble, brick, hexagon, checker and the other list patterns; else black to white).
+// radial, marble, mandel, brick, hexagon, checker and the other list patterns; else black to
+// white).
 // List patterns take their missing items from it, entry i for item i.
 ColorMap default_color_map(PatternType t);
 
@@ -46,6 +47,8 @@ struct Pigment {
     std::vector<Entry> pigments;       // MapKind::Pigment
     std::string unsupported;           // keyword, when a part of it cannot be drawn yet
     SourceLoc where;                   // where the pigment (or the unsupported part) was written
+    // uv_mapping: evaluated at <u, v, 0> of the surface, not moved by object transforms.
+    bool uv_mapping = false;
 
     bool solid() const { return pattern.is_plain(); }
 };
@@ -62,6 +65,7 @@ struct NormalPerturbation {
     std::vector<Entry> normals;  // normal_map or list items (null normal: unperturbed)
     std::string unsupported;     // empty = drawable
     SourceLoc where;
+    bool uv_mapping = false;     // as Pigment::uv_mapping
 };
 
 struct Reflection {
@@ -112,6 +116,9 @@ struct Texture {
     std::shared_ptr<const Pattern> pattern;  // null: plain (layered) texture
     struct Entry { double value; std::shared_ptr<const Texture> texture; };
     std::vector<Entry> map;
+    // uv_mapping (in the texture, or the object's): the whole texture is evaluated at
+    // <u, v, 0> of the surface and is not moved by object transforms.
+    bool uv_mapping = false;
     bool patterned() const { return pattern != nullptr; }
 };
 

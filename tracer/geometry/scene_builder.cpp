@@ -254,7 +254,7 @@ LeafSpec to_render(const Isosurface& s, const SourceLoc& where) {
 class Builder {
 public:
     Builder(const Scene& scene, BuiltScene& out) : scene_(scene), out_(out) {
-        out_.textures = std::make_unique<tex::TexturePool>(scene.settings.noise_generator);
+        out_.textures = std::make_unique<tex::TexturePool>(scene.settings.noise_generator, scene.settings.number_of_waves);
         auto pig = std::make_shared<Pigment>();  // default: solid black
         auto fin = std::make_shared<Finish>();
         out_.default_texture.layers.push_back(TextureLayer{pig, fin, nullptr});
@@ -274,6 +274,7 @@ private:
         si.flags = r.flags;
         si.tex = out_.textures->texture(*si.texture);
         if (si.interior_texture) si.interior_tex = out_.textures->texture(*si.interior_texture);
+        si.uses_uv = si.tex->uses_uv || (si.interior_tex && si.interior_tex->uses_uv);
         if (r.texture) out_.keep_alive.push_back(r.texture);
         if (r.interior_texture) out_.keep_alive.push_back(r.interior_texture);
         if (r.interior) out_.keep_alive.push_back(r.interior);
