@@ -290,6 +290,7 @@ bool Parser::parse_object_modifier(const Token& t, ObjectVal& ov, Kw shape) {
             warning_once("no_radiosity", t, "radiosity is not supported; no_radiosity ignored");
             return true;
         case Kw::k_split_union: optional_bool(); return true;
+        case Kw::k_hierarchy: optional_bool(); return true;  // blob, height_field, mesh: a bounding choice
         case Kw::k_cutaway_textures: return true;
         case Kw::k_uv_mapping:
             // the object's textures would be drawn in 3-D space instead of its uv coordinates

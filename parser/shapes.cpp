@@ -1,6 +1,7 @@
 // Parsers of the primitive shapes (see shapes.hpp).
 #include "parser/shapes.hpp"
 #include "parser/text.hpp"
+#include "tracer/texture/image.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,51 +10,62 @@ namespace pov::parse {
 
 namespace {
 
+// The fixed items of a shape, in order, with optional commas between them: read_items(p, a, b)
+// reads a vector or a float (by the variable's type) for each.
+void read_item(Parser& p, Vec3& v) { v = p.parse_vector3(); }
+void read_item(Parser& p, Vec2& v) { v = p.parse_vector2(); }
+void read_item(Parser& p, double& v) { v = p.parse_float(); }
+template <class... T>
+void read_items(Parser& p, T&... items) {
+    bool first = true;
+    (((first ? void(first = false) : p.optional_comma()), read_item(p, items)), ...);
+}
+
+// n 2-D points, each after an optional comma; check(i, point, its token, the points so far)
+// may reject one with an error.
+template <class Check>
+std::vector<Vec2> read_points(Parser& p, int n, Check&& check) {
+    std::vector<Vec2> pts;
+    pts.reserve(std::size_t(n));
+    for (int i = 0; i < n; ++i) {
+        p.optional_comma();
+        const Token at = p.peek();
+        const Vec2 v = p.parse_vector2();
+        check(i, v, at, pts);
+        pts.push_back(v);
+    }
+    return pts;
+}
+
 Geometry parse_sphere(Parser& p, const Token&) {
     Sphere s;
-    s.center = p.parse_vector3();
-    p.optional_comma();
-    s.radius = p.parse_float();
+    read_items(p, s.center, s.radius);
     return s;
 }
 
 Geometry parse_box(Parser& p, const Token&) {
     Box b;
-    b.corner1 = p.parse_vector3();
-    p.optional_comma();
-    b.corner2 = p.parse_vector3();
+    read_items(p, b.corner1, b.corner2);
     return b;
 }
 
 Geometry parse_cylinder(Parser& p, const Token& kw) {
     Cylinder c;
-    c.base = p.parse_vector3();
-    p.optional_comma();
-    c.cap = p.parse_vector3();
-    p.optional_comma();
-    c.radius = p.parse_float();
+    read_items(p, c.base, c.cap, c.radius);
     if (c.base == c.cap) p.error(kw, "cylinder with equal base and cap points");
     return c;
 }
 
 Geometry parse_cone(Parser& p, const Token& kw) {
     Cone c;
-    c.base = p.parse_vector3();
-    p.optional_comma();
-    c.base_radius = p.parse_float();
-    p.optional_comma();
-    c.cap = p.parse_vector3();
-    p.optional_comma();
-    c.cap_radius = p.parse_float();
+    read_items(p, c.base, c.base_radius, c.cap, c.cap_radius);
     if (c.base == c.cap) p.error(kw, "cone with equal base and cap points");
     return c;
 }
 
 Geometry parse_plane(Parser& p, const Token& kw) {
     Plane pl;
-    pl.normal = p.parse_vector3();
-    p.optional_comma();
-    pl.distance = p.parse_float();
+    read_items(p, pl.normal, pl.distance);
     if (pl.normal == Vec3(0.0)) p.error(kw, "plane with a zero normal");
     return pl;
 }
@@ -61,31 +73,19 @@ Geometry parse_plane(Parser& p, const Token& kw) {
 // quadric { <A,B,C>, <D,E,F>, <G,H,I>, J }
 Geometry parse_quadric(Parser& p, const Token&) {
     Quadric q;
-    q.squares = p.parse_vector3();
-    p.optional_comma();
-    q.mixed = p.parse_vector3();
-    p.optional_comma();
-    q.linear = p.parse_vector3();
-    p.optional_comma();
-    q.constant = p.parse_float();
+    read_items(p, q.squares, q.mixed, q.linear, q.constant);
     return q;
 }
 
 Geometry parse_torus(Parser& p, const Token&) {
     Torus t;
-    t.major = p.parse_float();
-    p.optional_comma();
-    t.minor = p.parse_float();
+    read_items(p, t.major, t.minor);
     return t;
 }
 
 Geometry parse_disc(Parser& p, const Token&) {
     Disc d;
-    d.center = p.parse_vector3();
-    p.optional_comma();
-    d.normal = p.parse_vector3();
-    p.optional_comma();
-    d.radius = p.parse_float();
+    read_items(p, d.center, d.normal, d.radius);
     if (p.accept(',')) d.hole_radius = p.parse_float();
     else if (p.starts_expression(p.peek())) d.hole_radius = p.parse_float();
     return d;
@@ -93,21 +93,13 @@ Geometry parse_disc(Parser& p, const Token&) {
 
 Geometry parse_triangle(Parser& p, const Token&) {
     Triangle t;
-    for (int i = 0; i < 3; ++i) {
-        if (i) p.optional_comma();
-        t.p[i] = p.parse_vector3();
-    }
+    read_items(p, t.p[0], t.p[1], t.p[2]);
     return t;
 }
 
 Geometry parse_smooth_triangle(Parser& p, const Token&) {
     SmoothTriangle t;
-    for (int i = 0; i < 3; ++i) {
-        if (i) p.optional_comma();
-        t.p[i] = p.parse_vector3();
-        p.optional_comma();
-        t.n[i] = p.parse_vector3();
-    }
+    read_items(p, t.p[0], t.n[0], t.p[1], t.n[1], t.p[2], t.n[2]);
     return t;
 }
 
@@ -208,21 +200,216 @@ Geometry parse_sor(Parser& p, const Token& kw) {
     Sor s;
     const int n = p.parse_int("the number of sor points", 0, 100000000);
     if (n < 4) p.error(kw, "a sor (surface of revolution) needs at least four points");
-    for (int i = 0; i < n; ++i) {
-        p.optional_comma();
-        const Token at = p.peek();
-        const Vec2 v = p.parse_vector2();
-        if (v.x < 0.0 || (i > 1 && i < n - 1 && v.y <= s.points.back().y))
+    s.points = read_points(p, n, [&](int i, const Vec2& v, const Token& at, const std::vector<Vec2>& pts) {
+        if (v.x < 0.0 || (i > 1 && i < n - 1 && v.y <= pts.back().y))
             p.error(at, "incorrect point in surface of revolution (a negative radius, or a height not above the "
                         "previous point's)");
-        if (i >= 2 && std::abs(v.y - s.points[std::size_t(i) - 2].y) < 1e-10)
+        if (i >= 2 && std::abs(v.y - pts[std::size_t(i) - 2].y) < 1e-10)
             p.error(at, "incorrect point in surface of revolution (the same height as the point two before)");
-        s.points.push_back(v);
-    }
+    });
     if (p.accept(Kw::k_open)) s.open = true;
     return s;
 }
 
+// [linear_spline | quadratic_spline | cubic_spline | bezier_spline]; false if none follows.
+bool spline_keyword(Parser& p, SplineType& t) {
+    if (p.accept(Kw::k_linear_spline)) t = SplineType::Linear;
+    else if (p.accept(Kw::k_quadratic_spline)) t = SplineType::Quadratic;
+    else if (p.accept(Kw::k_cubic_spline)) t = SplineType::Cubic;
+    else if (p.accept(Kw::k_bezier_spline)) t = SplineType::Bezier;
+    else return false;
+    return true;
+}
+
+// Checks a spline's point count as POV-Ray does (Parse_Prism / Parse_Lathe); `kind` names the shape.
+void check_spline_count(Parser& p, const Token& at, const char* kind, SplineType t, int n, int linear_min,
+                        int quadratic_min, int cubic_min) {
+    const char* name = t == SplineType::Linear ? "linear" : t == SplineType::Quadratic ? "quadratic" : t == SplineType::Cubic ? "cubic" : nullptr;
+    const int need = t == SplineType::Linear ? linear_min : t == SplineType::Quadratic ? quadratic_min : cubic_min;
+    if (!name) {
+        if (n <= 0 || (n & 3) != 0)
+            p.error(at, std::string(kind) + " with Bezier splines must have four points per segment (" + std::to_string(n) + " given)");
+        return;
+    }
+    if (n < need)
+        p.error(at, std::string(kind) + " with " + name + " splines must have at least " + std::to_string(need) +
+                        " points (" + std::to_string(n) + " given)");
+}
+
+// prism { [spline] [linear_sweep | conic_sweep] h1, h2, n, <x, z>... [open] }
+Geometry parse_prism(Parser& p, const Token& kw) {
+    Prism pr;
+    for (;;) {
+        if (spline_keyword(p, pr.spline)) continue;
+        if (p.accept(Kw::k_linear_sweep)) pr.conic = false;
+        else if (p.accept(Kw::k_conic_sweep)) pr.conic = true;
+        else break;
+    }
+    read_items(p, pr.h1, pr.h2);
+    p.optional_comma();
+    if (pr.h1 > pr.h2) std::swap(pr.h1, pr.h2);
+    const Token at = p.peek();
+    const int n = p.parse_int("the number of prism points", 0, 100000000);
+    check_spline_count(p, at, "a prism", pr.spline, n, 3, 5, 6);
+    pr.points = read_points(p, n, [](int, const Vec2&, const Token&, const std::vector<Vec2>&) {});
+    if (p.accept(Kw::k_open)) pr.open = true;
+    // closed outlines (Parse_Prism): a linear one is closed with a warning, a curved one that
+    // is not closed is ignored with a warning, as POV-Ray does
+    const auto& P = pr.points;
+    constexpr double eps = 1e-10;
+    auto same = [&](const Vec2& a, const Vec2& b) { return std::abs(a.x - b.x) < eps && std::abs(a.y - b.y) < eps; };
+    bool closed = false;
+    Vec2 first(0.0);
+    if (pr.spline != SplineType::Bezier) {
+        int i = pr.spline == SplineType::Linear ? 1 : 2;
+        first = pr.spline == SplineType::Linear ? P[0] : P[1];
+        const int skip = pr.spline == SplineType::Linear ? 1 : pr.spline == SplineType::Quadratic ? 2 : 3;
+        for (; i < n; ++i) {
+            closed = false;
+            if (same(first, P[std::size_t(i)])) {
+                i += skip;
+                if (i < n) first = P[std::size_t(i)];
+                closed = true;
+            }
+        }
+    } else {
+        closed = true;
+        int loop = 0;
+        for (int i = 4; i < n; i += 4) {
+            if (!same(P[std::size_t(i)], P[std::size_t(i) - 1])) {
+                if (!same(P[std::size_t(i) - 1], P[std::size_t(loop)])) {
+                    closed = false;
+                    break;
+                }
+                loop = i;
+            }
+        }
+        if (!same(P[std::size_t(n) - 1], P[std::size_t(loop)])) closed = false;
+    }
+    if (!closed) {
+        if (pr.spline == SplineType::Linear) {
+            pr.points.push_back(first);
+            p.warning(kw, "linear prism not closed; closing it (as POV-Ray does)");
+        } else {
+            pr.degenerate = true;
+            p.warning(kw, "prism not closed; ignoring it (as POV-Ray does)");
+        }
+    }
+    return pr;
+}
+
+// lathe { [spline] n, <r, y>... }
+Geometry parse_lathe(Parser& p, const Token&) {
+    Lathe la;
+    spline_keyword(p, la.spline);
+    const Token at = p.peek();
+    const int n = p.parse_int("the number of lathe points", 0, 100000000);
+    check_spline_count(p, at, "a lathe", la.spline, n, 2, 3, 4);
+    la.points = read_points(p, n, [&](int i, const Vec2& v, const Token& t, const std::vector<Vec2>&) {
+        if (i > 0 && i < n - 1 && v.x < 0.0) p.error(t, "incorrect point in lathe (a negative radius)");
+    });
+    return la;
+}
+
+// height_field { type "file" [water_level w] [smooth] [hierarchy [bool]] }: POV-Ray's heights
+// (backend/support/imageutil.cpp, image_height_at): palette index * 256, grey * 65535, 16-bit
+// colour grey * 65535, 8-bit colour (red * 256 + green) * 255, truncated to 16 bits; no gamma.
+Geometry parse_height_field(Parser& p, const Token& kw) {
+    static const Kw types[] = {Kw::k_png, Kw::k_gif, Kw::k_tga, Kw::k_iff, Kw::k_ppm, Kw::k_pgm, Kw::k_jpeg,
+                               Kw::k_tiff, Kw::k_sys, Kw::k_exr, Kw::k_hdr};
+    static const char* exts[] = {".png", ".gif", ".tga", ".iff", ".ppm", ".pgm", ".jpg", ".tif", ".png", ".exr", ".hdr"};
+    const char* ext = nullptr;
+    if (p.peek().is(Kw::k_function) || p.peek().is(Kw::k_pot))
+        p.unsupported_stop(p.peek(), "height_field " + p.peek().text);
+    for (std::size_t i = 0; i < std::size(types); ++i)
+        if (p.accept(types[i])) {
+            ext = exts[i];
+            break;
+        }
+    const Token name_tok = p.peek();
+    const std::string name = p.parse_string();
+    std::string path = p.find_file(name);
+    if (path.empty() && ext && name.find('.') == std::string::npos) path = p.find_file(name + ext);
+    if (path.empty()) p.error(name_tok, "cannot find height_field image \"" + name + "\"");
+    std::string err;
+    const std::optional<tex::ImageData> img = tex::load_image(path, err);
+    if (!img) p.error(name_tok, err);
+    if (img->width < 2 || img->height < 2) p.error(name_tok, "a height_field image needs at least 2 x 2 pixels");
+    HeightField hf;
+    hf.w = img->width;
+    hf.h = img->height;
+    auto heights = std::make_shared<std::vector<double>>(std::size_t(hf.w) * std::size_t(hf.h));
+    for (int y = 0; y < hf.h; ++y)
+        for (int x = 0; x < hf.w; ++x) {
+            const std::size_t k = std::size_t(y) * std::size_t(hf.w) + std::size_t(x);
+            const float* px = img->at(x, y);
+            double v;
+            if (img->indexed) v = double(img->indices[k]) * 256.0;
+            else if (img->is_gray) v = double(px[0] * 65535.0f);
+            else if (img->bits_per_sample > 8 || img->is_float)
+                v = double(float(0.297 * px[0] + 0.589 * px[1] + 0.114 * px[2]) * 65535.0f);
+            else v = (double(px[0]) * 256.0 + double(px[1])) * 255.0;
+            (*heights)[k] = std::trunc(std::clamp(v, 0.0, 65535.0));
+        }
+    hf.heights = heights;
+    for (;;) {
+        if (p.accept(Kw::k_water_level)) hf.water_level = p.parse_float();
+        else if (p.accept(Kw::k_smooth)) hf.smooth = true;
+        else if (p.accept(Kw::k_hierarchy)) p.optional_bool();
+        else break;
+    }
+    (void)kw;
+    return hf;
+}
+
+// blob { threshold t  sphere { c, r, [strength] s }  cylinder { a, b, r, [strength] s }
+// component s, r, c ... }: components with their own transforms.
+Geometry parse_blob(Parser& p, const Token& kw) {
+    Blob b;
+    for (;;) {
+        if (p.accept(Kw::k_threshold)) {
+            b.threshold = p.parse_float();
+            continue;
+        }
+        if (p.accept(Kw::k_component)) {
+            BlobComponent c;
+            read_items(p, c.strength, c.radius, c.a);
+            b.components.push_back(c);
+            continue;
+        }
+        const Token t = p.peek();
+        if (!t.is(Kw::k_sphere) && !t.is(Kw::k_cylinder)) break;
+        p.next();
+        p.expect('{', ("after " + t.text + " in a blob").c_str());
+        BlobComponent c;
+        c.cylinder = t.is(Kw::k_cylinder);
+        if (c.cylinder) read_items(p, c.a, c.b, c.radius);
+        else read_items(p, c.a, c.radius);
+        p.optional_comma();
+        p.accept(Kw::k_strength);
+        c.strength = p.parse_float();
+        if (c.cylinder && glm::length(c.b - c.a) < 1e-10) p.error(t, "degenerate cylindrical component in blob");
+        for (;;) {
+            const Token m = p.next();
+            if (m.is('}')) break;
+            Transform tr;
+            if (p.parse_transform_item(m, tr)) {
+                c.transform = c.transform.then(tr);
+                continue;
+            }
+            if (m.is(Kw::k_texture) || m.is(Kw::k_pigment) || m.is(Kw::k_finish) || m.is(Kw::k_normal)) {
+                p.unsupported(m, "blob component textures");
+                p.skip_block(m);
+                continue;
+            }
+            if (m.kind == TokKind::End) p.error(m, "unexpected end of file: missing '}'");
+            p.error(m, "unexpected '" + m.text + "' in a blob component");
+        }
+        b.components.push_back(c);
+    }
+    if (b.components.empty()) p.error(kw, "a blob needs at least one component (sphere, cylinder or component)");
+    return b;
+}
 }  // namespace
 
 ShapeParser shape_parser(Kw k) {
@@ -245,14 +432,17 @@ ShapeParser shape_parser(Kw k) {
         case Kw::k_polynomial: return parse_polynomial;
         case Kw::k_superellipsoid: return parse_superellipsoid;
         case Kw::k_sor: return parse_sor;
+        case Kw::k_prism: return parse_prism;
+        case Kw::k_lathe: return parse_lathe;
+        case Kw::k_height_field: return parse_height_field;
+        case Kw::k_blob: return parse_blob;
         default: return nullptr;
     }
 }
 
 bool unsupported_shape_keyword(Kw k) {
     switch (k) {
-        case Kw::k_blob: case Kw::k_lathe: case Kw::k_prism:
-        case Kw::k_height_field: case Kw::k_julia_fractal: case Kw::k_isosurface:
+        case Kw::k_julia_fractal: case Kw::k_isosurface:
         case Kw::k_parametric: case Kw::k_bicubic_patch: case Kw::k_sphere_sweep: case Kw::k_light_group:
             return true;
         default: return false;

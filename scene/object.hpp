@@ -62,6 +62,39 @@ struct Superellipsoid { double e = 1.0, n = 1.0; };
 // sor { n, <radius, height>... }: n >= 4, the inner points' heights increasing.
 struct Sor { std::vector<Vec2> points; bool open = false; bool sturm = false; };
 
+// The spline of a prism or lathe outline.
+enum class SplineType { Linear, Quadratic, Cubic, Bezier };
+
+// height_field: POV-Ray's heights (0..65535) from the image, top row first, w by h.
+struct HeightField {
+    int w = 0, h = 0;
+    std::shared_ptr<const std::vector<double>> heights;
+    double water_level = 0.0;
+    bool smooth = false;
+};
+
+// blob { threshold t  sphere { c, r, s } cylinder { a, b, r, s } component s, r, c }.
+struct BlobComponent {
+    bool cylinder = false;
+    Vec3 a{0.0}, b{0.0};  // sphere: centre in a
+    double radius = 1.0, strength = 1.0;
+    Transform transform;  // the component's own transforms (in blob space)
+};
+struct Blob { std::vector<BlobComponent> components; double threshold = 1.0; bool sturm = false; };
+
+// prism { [spline] [sweep] h1, h2, n, <x, z>... [open] }
+struct Prism {
+    SplineType spline = SplineType::Linear;
+    bool conic = false;
+    double h1 = 0.0, h2 = 1.0;
+    std::vector<Vec2> points;
+    bool open = false, sturm = false;
+    bool degenerate = false;  // an unclosed curved outline: POV-Ray ignores the prism
+};
+
+// lathe { [spline] n, <r, y>... }
+struct Lathe { SplineType spline = SplineType::Linear; std::vector<Vec2> points; bool sturm = false; };
+
 // One or more closed planar outlines (POV-Ray polygon semantics: even-odd over all points).
 struct Polygon { std::vector<Vec3> points; };
 
@@ -77,7 +110,7 @@ struct Csg {
 
 using Geometry = std::variant<Sphere, Box, Cylinder, Cone, Plane, Torus, Disc, Triangle,
                               SmoothTriangle, Mesh, Polygon, Csg, Quadric, Poly,
-                              Superellipsoid, Sor, Glyph>;
+                              Superellipsoid, Sor, Glyph, HeightField, Blob, Prism, Lathe>;
 
 struct ObjectFlags {
     bool no_shadow = false;

@@ -221,6 +221,214 @@ LeafSpec to_render(const Glyph& g, const SourceLoc&) {
     return {GlyphShape{make_glyph(g.outline, g.depth)}, {}};
 }
 
+LeafSpec to_render(const HeightField& h, const SourceLoc&) {
+    if (h.w < 2 || h.h < 2 || !h.heights) return {};
+    // grid units -> the unit box: POV-Ray's scale <1/(w-1), 1/65536, 1/(h-1)>
+    Transform frame = Transform::scale(Vec3(1.0 / (h.w - 1), 1.0 / 65536.0, 1.0 / (h.h - 1)));
+    return {HeightFieldShape{make_height_field(h.w, h.h, *h.heights, h.water_level, h.smooth)}, frame};
+}
+
+LeafSpec to_render(const Blob& b, const SourceLoc& where) {
+    if (b.components.empty()) throw SceneError(where, "a blob needs at least one component");
+    auto els = std::make_shared<std::vector<BlobElement>>();
+    AABB box;
+    for (const BlobComponent& c : b.components) {
+        const double r2 = c.radius * c.radius, s = c.strength;
+        BlobElement e;
+        e.r2 = r2;
+        e.c0 = r2 > 0.0 ? s / (r2 * r2) : 0.0;
+        e.c1 = r2 > 0.0 ? -2.0 * s / r2 : 0.0;
+        e.c2 = s;
+        const glm::dmat3 tinv(c.transform.inv);
+        const Vec3 tinv_t(c.transform.inv[3]);
+        std::vector<Vec3> centres;
+        if (!c.cylinder) {
+            e.kind = BlobElement::Sphere;
+            e.m = tinv;
+            e.m_t = tinv_t - c.a;
+            els->push_back(e);
+            centres.push_back(Vec3(0.0));
+        } else {
+            const Vec3 axis = c.b - c.a;
+            const double len = glm::length(axis);
+            if (!(len > 1e-10)) throw SceneError(where, "degenerate cylindrical component in blob");
+            const Vec3 w = axis / len;
+            const Vec3 helper = std::abs(w.x) < 0.9 ? Vec3(1.0, 0.0, 0.0) : Vec3(0.0, 1.0, 0.0);
+            const Vec3 u = glm::normalize(glm::cross(helper, w)), v = glm::cross(w, u);
+            const glm::dmat3 Rt = glm::transpose(glm::dmat3(u, v, w));
+            e.kind = BlobElement::Cylinder;
+            e.len = len;
+            e.m = Rt * tinv;
+            e.m_t = Rt * (tinv_t - c.a);
+            els->push_back(e);
+            BlobElement cap = e;
+            cap.kind = BlobElement::BaseCap;
+            els->push_back(cap);
+            cap.kind = BlobElement::ApexCap;
+            cap.m_t = e.m_t - Vec3(0.0, 0.0, len);
+            els->push_back(cap);
+            centres.push_back(Vec3(0.0));
+            centres.push_back(Vec3(0.0, 0.0, len));
+        }
+        // the element's region in blob space: the image of balls of radius r
+        const glm::dmat3 A = glm::inverse(e.m);
+        for (const Vec3& lc : centres) {
+            const Vec3 cc = A * (lc - e.m_t);
+            Vec3 ext;
+            for (int i = 0; i < 3; ++i)
+                ext[i] = std::abs(c.radius) * std::sqrt(A[0][i] * A[0][i] + A[1][i] * A[1][i] + A[2][i] * A[2][i]);
+            box.extend(cc - ext);
+            box.extend(cc + ext);
+        }
+    }
+    BlobShape shape;
+    shape.elements = els;
+    shape.threshold = b.threshold;
+    shape.box = padded(box);
+    return {shape, {}};
+}
+
+namespace {
+// One segment of a prism or lathe outline starting at point i (POV-Ray's splines: quadratic and
+// cubic interpolate P[i+1]..P[i+2], the others shaping the tangents; Bezier through P[i]..P[i+3]).
+CurveSeg curve_segment(SplineType t, const std::vector<Vec2>& P, std::size_t i, bool bezier_reversed) {
+    CurveSeg c;
+    switch (t) {
+    case SplineType::Linear:
+        c.degree = 1;
+        c.C = P[i + 1] - P[i];
+        c.D = P[i];
+        c.p0 = P[i];
+        c.p1 = P[i + 1];
+        break;
+    case SplineType::Quadratic:
+        c.degree = 2;
+        c.B = 0.5 * P[i] - P[i + 1] + 0.5 * P[i + 2];
+        c.C = -0.5 * P[i] + 0.5 * P[i + 2];
+        c.D = P[i + 1];
+        c.p0 = P[i + 1];
+        c.p1 = P[i + 2];
+        break;
+    case SplineType::Cubic:
+        c.A = -0.5 * P[i] + 1.5 * P[i + 1] - 1.5 * P[i + 2] + 0.5 * P[i + 3];
+        c.B = P[i] - 2.5 * P[i + 1] + 2.0 * P[i + 2] - 0.5 * P[i + 3];
+        c.C = -0.5 * P[i] + 0.5 * P[i + 2];
+        c.D = P[i + 1];
+        c.p0 = P[i + 1];
+        c.p1 = P[i + 2];
+        break;
+    case SplineType::Bezier: {
+        // prism: s = 0 at P[i+3]; lathe: s = 0 at P[i]
+        const Vec2 a = bezier_reversed ? P[i + 3] : P[i], b = bezier_reversed ? P[i + 2] : P[i + 1],
+                   cc = bezier_reversed ? P[i + 1] : P[i + 2], e = bezier_reversed ? P[i] : P[i + 3];
+        c.A = e - 3.0 * cc + 3.0 * b - a;
+        c.B = 3.0 * cc - 6.0 * b + 3.0 * a;
+        c.C = 3.0 * b - 3.0 * a;
+        c.D = a;
+        c.p0 = a;
+        c.p1 = e;
+        break;
+    }
+    }
+    return c;
+}
+
+// The extent of a segment: its ends and the extrema of each coordinate inside.
+void extend_by_segment(const CurveSeg& c, Vec2& lo, Vec2& hi) {
+    auto add = [&](const Vec2& q) {
+        lo = glm::min(lo, q);
+        hi = glm::max(hi, q);
+    };
+    add(c.p0);
+    add(c.p1);
+    for (int k = 0; k < 2; ++k) {
+        const double qa = 3.0 * c.A[k], qb = 2.0 * c.B[k], qc = c.C[k];
+        double r[2];
+        int n = 0;
+        if (qa != 0.0) {
+            const double disc = qb * qb - 4.0 * qa * qc;
+            if (disc >= 0.0) {
+                r[n++] = (-qb + std::sqrt(disc)) / (2.0 * qa);
+                r[n++] = (-qb - std::sqrt(disc)) / (2.0 * qa);
+            }
+        } else if (qb != 0.0) {
+            r[n++] = -qc / qb;
+        }
+        for (int j = 0; j < n; ++j)
+            if (r[j] > 0.0 && r[j] < 1.0) add(c.at(r[j]));
+    }
+}
+}  // namespace
+
+LeafSpec to_render(const Prism& pr, const SourceLoc& where) {
+    if (pr.degenerate) return {};
+    const std::vector<Vec2>& P = pr.points;
+    const std::size_t n = P.size();
+    PrismShape s;
+    s.h1 = pr.h1;
+    s.h2 = pr.h2;
+    s.conic = pr.conic;
+    s.open = pr.open;
+    // POV-Ray's walk over the points (Compute_Prism): a sub-outline ends where its first point
+    // comes back, and the next one starts after it
+    Vec2 first = pr.spline == SplineType::Linear ? P[0] : P[std::min<std::size_t>(1, n - 1)];
+    constexpr double eps = 1e-10;
+    auto same = [&](const Vec2& a, const Vec2& b) { return std::abs(a.x - b.x) < eps && std::abs(a.y - b.y) < eps; };
+    for (std::size_t i = 0; i + 1 < n; ++i) {
+        const std::size_t need = pr.spline == SplineType::Linear ? 1 : pr.spline == SplineType::Quadratic ? 2 : 3;
+        if (i + need >= n) throw SceneError(where, "too few points in prism (an outline not closed, or control points missing)");
+        s.segs.push_back(curve_segment(pr.spline, P, i, true));
+        switch (pr.spline) {
+        case SplineType::Linear:
+            if (same(P[i + 1], first)) {
+                ++i;
+                if (i + 1 < n) first = P[i + 1];
+            }
+            break;
+        case SplineType::Quadratic:
+            if (same(P[i + 2], first)) {
+                i += 2;
+                if (i + 2 < n) first = P[i + 2];
+            }
+            break;
+        case SplineType::Cubic:
+            if (same(P[i + 2], first)) {
+                i += 3;
+                if (i + 2 < n) first = P[i + 2];
+            }
+            break;
+        case SplineType::Bezier: i += 3; break;
+        }
+    }
+    if (s.segs.empty()) return {};
+    s.lo = Vec2(kInf);
+    s.hi = Vec2(-kInf);
+    for (const CurveSeg& c : s.segs) extend_by_segment(c, s.lo, s.hi);
+    return {s, {}};
+}
+
+LeafSpec to_render(const Lathe& la, const SourceLoc&) {
+    const std::vector<Vec2>& P = la.points;
+    LatheShape s;
+    std::size_t nseg = 0, step = 1;
+    switch (la.spline) {
+    case SplineType::Linear: nseg = P.size() - 1; break;
+    case SplineType::Quadratic: nseg = P.size() - 2; break;
+    case SplineType::Cubic: nseg = P.size() - 3; break;
+    case SplineType::Bezier: nseg = P.size() / 4; step = 4; break;
+    }
+    Vec2 lo(kInf), hi(-kInf);
+    for (std::size_t k = 0; k < nseg; ++k) {
+        s.segs.push_back(curve_segment(la.spline, P, k * step, false));
+        extend_by_segment(s.segs.back(), lo, hi);
+    }
+    if (s.segs.empty()) return {};
+    s.ymin = lo.y;
+    s.ymax = hi.y;
+    s.rmax = std::max(std::abs(lo.x), std::abs(hi.x));
+    return {s, {}};
+}
+
 class Builder {
 public:
     Builder(const Scene& scene, BuiltScene& out) : scene_(scene), out_(out) {

@@ -10,6 +10,7 @@
 #include <variant>
 #include <vector>
 
+#include "tracer/geometry/crossings.hpp"
 #include "tracer/geometry/spans.hpp"
 #include "tracer/geometry/text.hpp"
 
@@ -95,6 +96,69 @@ struct SorShape {
     double radius2(double y) const;
 };
 SorShape make_sor(const std::vector<Vec2>& points, bool open);
+// height_field (height_field.cpp) in POV-Ray's grid units: x in [0, w-1], z in [0, h-1] (z = 0
+// is the image's bottom row), heights 0..65535 (the map to the unit box is the leaf frame).
+// Inside: below the surface max(height, water) over the footprint, unbounded below, as POV-Ray.
+struct HeightFieldData {
+    int w = 0, h = 0;                 // vertices per row / column
+    std::vector<double> height;       // h rows of w
+    double water = 0.0;               // the floor of the box: max(min height, water_level) - 0.001
+    double top = 0.0;                 // max height + 0.001
+    bool smooth = false;
+    std::vector<Vec3> vertex_normals; // smooth: per vertex, in the unit box's space, unit
+    static constexpr int kBlock = 8;  // cells per block side of the culling grid
+    int bw = 0, bh = 0;               // blocks per row / column
+    std::vector<double> bmin, bmax;   // height range of each block's vertices
+    double at(int x, int z) const { return height[std::size_t(z) * std::size_t(w) + std::size_t(x)]; }
+};
+struct HeightFieldShape {
+    std::shared_ptr<const HeightFieldData> data;
+    POV_RENDER_SHAPE_MEMBERS
+};
+// `rows`: heights as POV-Ray computes them from the image, top image row first.
+std::shared_ptr<const HeightFieldData> make_height_field(int w, int h, const std::vector<double>& rows, double water_level,
+                                                         bool smooth);
+
+// blob (blob.cpp): components with POV-Ray's field s (1 - q/r^2)^2 where q < r^2, q the squared
+// distance in the component's own frame (sphere: to its centre; cylinder: to its axis, plus
+// hemispheres at both ends). Inside: field > threshold (exactly; POV-Ray: > threshold - 1e-6).
+struct BlobElement {
+    enum Kind { Sphere, Cylinder, BaseCap, ApexCap } kind = Sphere;
+    glm::dmat3 m{1.0};   // blob space -> element space (linear part)
+    Vec3 m_t{0.0};       // ... translation
+    double r2 = 1.0, len = 0.0;
+    double c0 = 0.0, c1 = 0.0, c2 = 0.0;  // field = c0 q^2 + c1 q + c2 inside the element
+    double field(const Vec3& p) const;
+};
+struct BlobShape {
+    std::shared_ptr<const std::vector<BlobElement>> elements;
+    double threshold = 1.0;
+    AABB box;
+    POV_RENDER_SHAPE_MEMBERS
+    double field(const Vec3& p) const;
+};
+
+// prism (prism.cpp): closed outlines in the xz plane swept from height h1 to h2 (linear sweep),
+// or scaled by y from the apex at the origin (conic sweep: the outline at y = 1); even-odd over
+// all segments, as POV-Ray. Parts: 2 * segment (+1: flip the normal), caps -2/-4 (base/top)
+// encoded as 2 * (nseg + 0/1).
+struct PrismShape {
+    std::vector<CurveSeg> segs;
+    double h1 = 0.0, h2 = 1.0;
+    bool conic = false, open = false;
+    Vec2 lo{0.0}, hi{0.0};  // bounds of the outline
+    POV_RENDER_SHAPE_MEMBERS
+    bool in_outline(double x, double z) const;
+};
+
+// lathe (lathe.cpp): the curve (x(s), y(s)) revolved about y; inside by the even-odd rule on
+// a horizontal ray to +radius, as POV-Ray. Parts: 2 * segment (+1: flip the normal).
+struct LatheShape {
+    std::vector<CurveSeg> segs;
+    double ymin = 0.0, ymax = 1.0, rmax = 1.0;
+    POV_RENDER_SHAPE_MEMBERS
+};
+
 class MeshAccel;  // mesh.hpp
 struct MeshShape {
     std::shared_ptr<const MeshAccel> mesh;
@@ -104,7 +168,8 @@ struct MeshShape {
 
 using Shape = std::variant<SphereShape, BoxShape, PlaneShape, ConeShape, TorusShape, DiscShape,
                            TriangleShape, PolygonShape, MeshShape, QuadricShape, PolyShape,
-                           SuperellipsoidShape, SorShape, GlyphShape>;
+                           SuperellipsoidShape, SorShape, GlyphShape, HeightFieldShape, BlobShape, PrismShape,
+                           LatheShape>;
 
 template <class S>
 concept RenderShape = requires(const S& s, const Leaf* leaf, const Vec3& v, double t, Hits& out, Vec2& uv, int part) {

@@ -15,13 +15,6 @@
 
 namespace pov::trace {
 
-namespace {
-struct Crossing {
-    double t;
-    int part;
-};
-}  // namespace
-
 double SorShape::radius2(double y) const {
     if (segs.empty()) return 0.0;
     std::size_t i = std::size_t(std::upper_bound(y0.begin(), y0.end(), y) - y0.begin());
