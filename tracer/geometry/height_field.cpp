@@ -20,8 +20,6 @@ namespace {
 // for t in [ta, tb], in order: f(ix, iz, t0, t1) with consecutive ranges sharing their ends.
 template <class F>
 void grid_walk(double ox, double oz, double dx, double dz, double ta, double tb, double cell, int nx, int nz, F&& f) {
-    const double tm = 0.5 * (ta + tb);
-    (void)tm;
     const double x = ox + ta * dx, z = oz + ta * dz;
     int ix = std::clamp(int(std::floor(x / cell)), 0, nx - 1);
     int iz = std::clamp(int(std::floor(z / cell)), 0, nz - 1);
@@ -129,16 +127,17 @@ bool HeightFieldShape::inside(const Vec3& p) const {
     if (p.x < 0.0 || p.x >= W || p.z < 0.0 || p.z >= H) return false;
     if (p.y >= g.top) return false;
     if (p.y < g.water) return true;
-    const int px = int(p.x), pz = int(p.z);
+    // below the triangle through the raw heights (the visible surface): POV-Ray's test lifts
+    // the corners under water first, which differs from its visible surface in the cells the
+    // water line crosses (docs/shapes.md)
+    const int px = std::min(int(p.x), g.w - 2), pz = std::min(int(p.z), g.h - 2);
     const double x = p.x - px, z = p.z - pz;
     double y;
-    if (x + z < 1.0) {
-        const double y1 = std::max(g.at(px, pz), g.water), y2 = std::max(g.at(px + 1, pz), g.water),
-                     y3 = std::max(g.at(px, pz + 1), g.water);
+    if (x + z <= 1.0) {
+        const double y1 = g.at(px, pz), y2 = g.at(px + 1, pz), y3 = g.at(px, pz + 1);
         y = y1 + (y2 - y1) * x + (y3 - y1) * z;
     } else {
-        const double y1 = std::max(g.at(px + 1, pz + 1), g.water), y2 = std::max(g.at(px, pz + 1), g.water),
-                     y3 = std::max(g.at(px + 1, pz), g.water);
+        const double y1 = g.at(px + 1, pz + 1), y2 = g.at(px, pz + 1), y3 = g.at(px + 1, pz);
         y = y1 + (y2 - y1) * (1.0 - x) + (y3 - y1) * (1.0 - z);
     }
     return p.y < y;
