@@ -117,6 +117,10 @@ povtrace_image_test(flat_shapes         40  0.005)
 povtrace_image_test(macro_reference     40  0.005)   # macros by reference, `0.75 <0,1,0>`
 povtrace_image_test(flat_box_room       40  0.005)   # walls of zero thickness
 povtrace_image_test(old_finish_glass    40  0.005)   # ior/refraction written in finish{}
+povtrace_image_test(blob                40  0.005)
+povtrace_image_test(prism               40  0.005)
+povtrace_image_test(lathe               40  0.005)
+povtrace_image_test(height_field        40  0.005)
 # Focal blur: POV-Ray's aperture samples are pseudo-random but a fixed function of the
 # pixel position; povtrace draws the same ones (tracer/render/pov_random.hpp), so the
 # normal thresholds hold (measured 72.4 dB, 0.04% of pixels off by > 2/255).

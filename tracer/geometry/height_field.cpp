@@ -88,8 +88,7 @@ std::shared_ptr<const HeightFieldData> make_height_field(int w, int h, const std
         }
     if (smooth) {
         // POV-Ray's vertex normals: the sum of the unit normals of the (up to four) triangles
-        // around the vertex in grid units, normalised and stored as 16-bit integers; here
-        // then carried to the unit box (the grid's scale) and normalised again.
+        // around the vertex in grid units, normalised and stored as 16-bit integers.
         d->vertex_normals.resize(d->height.size());
         auto tri = [&](int x0, int z0, int x1, int z1, int x2, int z2, Vec3& n) {
             if (x0 < 0 || z0 < 0 || x1 < 0 || z1 < 0 || x2 < 0 || z2 < 0 || x0 > cw || x1 > cw || x2 > cw || z0 > ch ||
@@ -112,10 +111,8 @@ std::shared_ptr<const HeightFieldData> make_height_field(int w, int h, const std
                 tri(x, z, x, z - 1, x + 1, z, n);
                 const double l = glm::length(n);
                 n = l > 0.0 ? n / l : Vec3(0.0, 1.0, 0.0);
-                n = Vec3(std::trunc(32767.0 * n.x), std::trunc(32767.0 * n.y), std::trunc(32767.0 * n.z));
-                Vec3 u(n.x * double(cw), n.y * 65536.0, n.z * double(ch));
-                const double ul = glm::length(u);
-                d->vertex_normals[std::size_t(z) * std::size_t(w) + std::size_t(x)] = ul > 0.0 ? u / ul : Vec3(0, 1, 0);
+                d->vertex_normals[std::size_t(z) * std::size_t(w) + std::size_t(x)] =
+                    Vec3(std::trunc(32767.0 * n.x), std::trunc(32767.0 * n.y), std::trunc(32767.0 * n.z));
             }
     }
     return d;
@@ -255,11 +252,16 @@ Vec3 HeightFieldShape::normal(const Vec3& p, int, Vec2&) const {
     const int px = std::clamp(int(p.x), 0, g.w - 2), pz = std::clamp(int(p.z), 0, g.h - 2);
     const double x = std::clamp(p.x - px, 0.0, 1.0), z = std::clamp(p.z - pz, 0.0, 1.0);
     if (g.smooth) {
-        auto vn = [&](int a, int b) { return g.vertex_normals[std::size_t(b) * std::size_t(g.w) + std::size_t(a)]; };
+        // as POV-Ray: each corner's normal carried to world space and normalised there, then
+        // blended bilinearly; returned in grid units (the leaf's normal map carries it out)
+        auto vn = [&](int a, int b) {
+            const Vec3 n = to_world * g.vertex_normals[std::size_t(b) * std::size_t(g.w) + std::size_t(a)];
+            const double l = glm::length(n);
+            return l > 0.0 ? n / l : n;
+        };
         const double u = 1.0 - x, v = 1.0 - z;
         const Vec3 n = v * (u * vn(px, pz) + x * vn(px + 1, pz)) + z * (u * vn(px, pz + 1) + x * vn(px + 1, pz + 1));
-        // back from the unit box to grid units (the leaf frame carries it out again)
-        return Vec3(n.x / double(g.w - 1), n.y / 65536.0, n.z / double(g.h - 1));
+        return from_world * n;
     }
     if (x + z <= 1.0) {
         const double y1 = g.at(px, pz), y2 = g.at(px + 1, pz), y3 = g.at(px, pz + 1);

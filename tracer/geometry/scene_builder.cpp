@@ -473,6 +473,10 @@ private:
         Leaf& l = out_.tree.leaves.emplace_back();
         l.shape = std::move(shape);
         l.set_transform(world);
+        if (auto* hf = std::get_if<HeightFieldShape>(&l.shape)) {  // smooth normals need the world map
+            hf->to_world = l.normal3;
+            hf->from_world = glm::inverse(l.normal3);
+        }
         l.info = make_info(r);
         Node n;
         n.kind = NodeKind::Leaf;

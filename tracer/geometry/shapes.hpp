@@ -105,7 +105,7 @@ struct HeightFieldData {
     double water = 0.0;               // the floor of the box: max(min height, water_level) - 0.001
     double top = 0.0;                 // max height + 0.001
     bool smooth = false;
-    std::vector<Vec3> vertex_normals; // smooth: per vertex, in the unit box's space, unit
+    std::vector<Vec3> vertex_normals; // smooth: per vertex, in grid units (POV-Ray's 16-bit values)
     static constexpr int kBlock = 8;  // cells per block side of the culling grid
     int bw = 0, bh = 0;               // blocks per row / column
     std::vector<double> bmin, bmax;   // height range of each block's vertices
@@ -113,6 +113,9 @@ struct HeightFieldData {
 };
 struct HeightFieldShape {
     std::shared_ptr<const HeightFieldData> data;
+    // the leaf's normal map (grid units -> world) and its inverse, set when the scene is
+    // built: smooth normals are normalised in world space as POV-Ray does
+    glm::dmat3 to_world{1.0}, from_world{1.0};
     POV_RENDER_SHAPE_MEMBERS
 };
 // `rows`: heights as POV-Ray computes them from the image, top image row first.
