@@ -62,6 +62,7 @@ target_link_libraries(povtrace_grammar INTERFACE taocpp::pegtl)
 file(GLOB_RECURSE PARSER_SOURCES CONFIGURE_DEPENDS parser/*.cpp)
 add_library(povtrace_parser STATIC ${PARSER_SOURCES})
 target_link_libraries(povtrace_parser PUBLIC povtrace_scene povtrace_grammar povtrace_texture)  # images are read while parsing
+target_link_libraries(povtrace_parser PUBLIC povtrace_geometry)  # trace() intersects the object while parsing
 if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   # The keyword table is one PEGTL sor<> of ~500 alternatives: deeper than clang's default fold limit.
   target_compile_options(povtrace_parser PRIVATE -fbracket-depth=1024)

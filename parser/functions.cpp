@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "parser/parser.hpp"
+#include "parser/trace.hpp"
 
 namespace pov::parse {
 
@@ -76,6 +77,28 @@ bool object_extent(const Object& o, const Transform& parent, Vec3& lo, Vec3& hi,
                    Vec3(g->outline->xmax / u, g->outline->ymax / u, g->depth + 1e-6), t, lo, hi);
         return true;
     }
+    if (const auto* b = std::get_if<Blob>(&o.geometry)) {
+        // POV-Ray's box of a blob (blob.cpp, Compute_BBox): the bounding spheres of the
+        // components of positive strength (a cylinder's: about its middle, radius^2 = r^2 +
+        // (length/2)^2), each carried through the component's transforms
+        Vec3 blo(std::numeric_limits<double>::infinity()), bhi(-std::numeric_limits<double>::infinity());
+        for (const BlobComponent& c : b->components) {
+            if (!(c.strength > 0.0)) continue;
+            Vec3 centre = c.a;
+            double r = std::abs(c.radius);
+            if (c.cylinder) {
+                centre = 0.5 * (c.a + c.b);
+                r = std::sqrt(c.radius * c.radius + 0.25 * glm::dot(c.b - c.a, c.b - c.a));
+            }
+            extend_box(centre - Vec3(r), centre + Vec3(r), c.transform, blo, bhi);
+        }
+        if (!(blo.x <= bhi.x)) {
+            what = "a blob without a component of positive strength";
+            return false;
+        }
+        extend_box(blo, bhi, t, lo, hi);
+        return true;
+    }
     if (const auto* c = std::get_if<Csg>(&o.geometry)) {
         bool first = true;
         for (const Object& ch : c->children) {
@@ -128,7 +151,8 @@ Val Parser::parse_builtin(const Token& kw) {
                 error(id, kw.text + " of " + what + " is not supported yet");
             return vec3(kw.kw == Kw::k_min_extent ? lo : hi);
         }
-        case Kw::k_inside: case Kw::k_trace:
+        case Kw::k_trace: return parse_trace_call(*this, kw);
+        case Kw::k_inside:
         case Kw::k_vturbulence: case Kw::k_internal: case Kw::k_bitwise_and: case Kw::k_bitwise_or:
         case Kw::k_bitwise_xor: case Kw::k_spline: {
             unsupported(kw, kw.text);

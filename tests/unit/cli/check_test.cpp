@@ -52,18 +52,18 @@ const char* kTwoFeatures =
     "camera { location <0, 0, -5> look_at 0 }\n"
     "light_source { <5, 5, -5> rgb 1 }\n"
     "sphere { 0, 1 pigment { mandel } }\n"
-    "blob { threshold 0.5 sphere { 0, 1, 1 } }\n"
+    "julia_fractal { <0.4, 0.2, 0, 0> }\n"
     "sphere { 1, 1 pigment { mandel } }\n";
 
 }  // namespace
 
-TEST_CASE("povtrace --check lists a mandel pigment and a blob with their locations, exit 1", "[cli][check]") {
+TEST_CASE("povtrace --check lists a mandel pigment and a julia_fractal with their locations, exit 1", "[cli][check]") {
     const fs::path scene = scratch() / "two.pov";
     write_file(scene, kTwoFeatures);
     const Run r = povtrace("--check +I" + scene.string());
     CHECK(r.exit_code == 1);
     CHECK(r.out == scene.string() + ":5:25: unsupported: pigment pattern 'mandel' (2 places)\n" + scene.string() +
-                       ":6:1: unsupported: blob\n");
+                       ":6:1: unsupported: julia_fractal\n");
 }
 
 TEST_CASE("povtrace --check: exit 0 and no output for a supported scene, a parse error as in a render with exit 2", "[cli][check]") {

@@ -28,16 +28,16 @@ std::string where(const pov::UnsupportedFeature& u) {
 
 }  // namespace
 
-TEST_CASE("check mode lists a mandel pigment and a blob, each at its place", "[parser][check]") {
+TEST_CASE("check mode lists a mandel pigment and a julia_fractal, each at its place", "[parser][check]") {
     const std::string scene =
         "sphere { 0, 1 pigment { mandel } }\n"
-        "blob { threshold 0.5 sphere { 0, 1, 1 } }\n"
+        "julia_fractal { <0.4, 0.2, 0, 0> }\n"
         "sphere { 2, 1 }\n";
     const Checked c = check(scene);
     REQUIRE(c.found.size() == 2);
     CHECK(c.found[0].feature == "pigment pattern 'mandel'");
     CHECK(where(c.found[0]) == "test.pov:1:25");
-    CHECK(c.found[1].feature == "blob");
+    CHECK(c.found[1].feature == "julia_fractal");
     CHECK(where(c.found[1]) == "test.pov:2:1");
     // parsing went on past both: the last sphere is in the scene
     REQUIRE_FALSE(c.scene.objects.empty());
@@ -51,7 +51,7 @@ TEST_CASE("check mode goes on past unsupported blocks, modifiers, functions and 
     const Checked c = check(
         "camera { fisheye location <0, 0, -5> look_at 0 angle 180 }\n"                  // 1
         "fog { distance 10 rgb 1 }\n"                                                  // 2
-        "union { sphere { 0, 1 } lathe { linear_spline 2, <0, 0>, <1, 1> } torus { 1, 0.1 } }\n"  // 3
+        "union { sphere { 0, 1 } julia_fractal { <0.4, 0.2, 0, 0> } torus { 1, 0.1 } }\n"  // 3
         "#declare F = function { x + y }\n"                                            // 4
         "sphere { 0, F(1, 2, 3) + 1 interior { media { absorption 1 } } }\n"           // 5
         "sphere { 0, 1 normal { facets 0.5 } }\n"                                      // 6
@@ -59,7 +59,7 @@ TEST_CASE("check mode goes on past unsupported blocks, modifiers, functions and 
     std::vector<std::string> got;
     for (const auto& u : c.found) got.push_back(u.feature + " @ " + where(u));
     CHECK(got == std::vector<std::string>{
-                     "fisheye camera @ test.pov:1:10", "fog @ test.pov:2:1", "lathe @ test.pov:3:25",
+                     "fisheye camera @ test.pov:1:10", "fog @ test.pov:2:1", "julia_fractal @ test.pov:3:25",
                      "function @ test.pov:5:13", "media @ test.pov:5:39", "normal pattern 'facets' @ test.pov:6:24",
                      "light_source looks_like @ test.pov:7:24"});
     // the camera's other settings still apply (and a fisheye's angle may be 180 or more)
@@ -72,7 +72,7 @@ TEST_CASE("check mode: a parse error after an unsupported feature is still an er
     opt.message_sink = [](const std::string&) {};
     opt.unsupported_sink = [&](const pov::UnsupportedFeature& u) { found.push_back(u); };
     try {
-        pov::parse::load_scene_from_string("blob { threshold 0.5 }\nsphere { 0, 1 pigment { rgb } }\n", "test.pov", opt);
+        pov::parse::load_scene_from_string("julia_fractal { <0.4, 0.2, 0, 0> }\nsphere { 0, 1 pigment { rgb } }\n", "test.pov", opt);
         FAIL("no error");
     } catch (const pov::CheckStopped&) {
         FAIL("a parse error is not an unsupported feature");
@@ -80,5 +80,5 @@ TEST_CASE("check mode: a parse error after an unsupported feature is still an er
         CHECK(e.loc().line == 2);
     }
     REQUIRE(found.size() == 1);
-    CHECK(found[0].feature == "blob");
+    CHECK(found[0].feature == "julia_fractal");
 }
