@@ -93,6 +93,7 @@ struct CurveSeg {
     Vec2 A{0.0}, B{0.0}, C{0.0}, D{0.0};
     Vec2 p0{0.0}, p1{0.0};  // P(0), P(1) as given by the control points
     int degree = 3;         // 1, 2 or 3
+    Vec2 lo{-kInf}, hi{kInf};  // the segment's extent (inside tests skip segments beyond it)
     Vec2 at(double s) const { return ((A * s + B) * s + C) * s + D; }
     Vec2 tangent(double s) const { return (3.0 * A * s + 2.0 * B) * s + C; }
 };

@@ -41,6 +41,7 @@ bool LatheShape::inside(const Vec3& p) const {
     if (r > rmax) return false;
     bool in = false;
     for (const CurveSeg& c : segs) {
+        if (p.y < c.lo.y || p.y > c.hi.y || c.hi.x < r) continue;  // no crossing beyond r there
         const double g[4] = {c.D.y - p.y, c.C.y, c.B.y, c.A.y};
         sign_changes_01(g, c.degree, c.p0.y - p.y, c.p1.y - p.y, [&](double s) {
             if (point_at(c, s).x >= r) in = !in;

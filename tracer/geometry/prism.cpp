@@ -47,6 +47,7 @@ bool PrismShape::in_outline(double x, double z) const {
     if (x < lo.x || x > hi.x || z < lo.y || z > hi.y) return false;
     bool in = false;
     for (const CurveSeg& c : segs) {
+        if (z < c.lo.y || z > c.hi.y || c.hi.x <= x) continue;  // no crossing right of x there
         const double g[4] = {c.D.y - z, c.C.y, c.B.y, c.A.y};
         sign_changes_01(g, c.degree, c.p0.y - z, c.p1.y - z, [&](double s) {
             if (point_at(c, s).x > x) in = !in;

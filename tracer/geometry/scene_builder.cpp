@@ -403,7 +403,13 @@ LeafSpec to_render(const Prism& pr, const SourceLoc& where) {
     if (s.segs.empty()) return {};
     s.lo = Vec2(kInf);
     s.hi = Vec2(-kInf);
-    for (const CurveSeg& c : s.segs) extend_by_segment(c, s.lo, s.hi);
+    for (CurveSeg& c : s.segs) {
+        c.lo = Vec2(kInf);
+        c.hi = Vec2(-kInf);
+        extend_by_segment(c, c.lo, c.hi);
+        s.lo = glm::min(s.lo, c.lo);
+        s.hi = glm::max(s.hi, c.hi);
+    }
     return {s, {}};
 }
 
@@ -420,7 +426,12 @@ LeafSpec to_render(const Lathe& la, const SourceLoc&) {
     Vec2 lo(kInf), hi(-kInf);
     for (std::size_t k = 0; k < nseg; ++k) {
         s.segs.push_back(curve_segment(la.spline, P, k * step, false));
-        extend_by_segment(s.segs.back(), lo, hi);
+        CurveSeg& c = s.segs.back();
+        c.lo = Vec2(kInf);
+        c.hi = Vec2(-kInf);
+        extend_by_segment(c, c.lo, c.hi);
+        lo = glm::min(lo, c.lo);
+        hi = glm::max(hi, c.hi);
     }
     if (s.segs.empty()) return {};
     s.ymin = lo.y;
