@@ -211,6 +211,41 @@ inline std::vector<SolidCase> closed_solids() {
                  [](const V3L& p, LD m) {
                      return p.z > m && p.z < 2 - m && (1 - p.x * p.x) / 2 - std::abs(p.y) > m * std::sqrt(2.0L);
                  }});
+    // blob of one sphere component (r 1.5, strength 1, threshold 0.25): the ball of radius
+    // 1.5 sqrt(1 - sqrt(0.25)) (docs/shapes.md); its spans come from a quartic
+    v.push_back({"blob_sphere",
+                 [] {
+                     pov::Blob b;
+                     pov::BlobComponent c;
+                     c.radius = 1.5;
+                     b.components.push_back(c);
+                     b.threshold = 0.25;
+                     return obj(b);
+                 },
+                 [=](const V3L& p, LD m) {
+                     const LD d = 1.5L * std::sqrt(0.5L);
+                     return m < d && dotl(p, p) < sq(d - m);
+                 }, 1.1});
+    // prism (linear spline, two segments joined at every corner) and lathe (a linear profile of
+    // a cylinder): the box and the cylinder again, through the crossings-and-inside method
+    v.push_back({"prism_square",
+                 [] {
+                     pov::Prism pr;
+                     pr.h1 = -1;
+                     pr.h2 = 1;
+                     pr.points = {{-1, -1}, {0, -1}, {1, -1}, {1, 1}, {-1, 1}, {-1, -1}};
+                     return obj(pr);
+                 },
+                 [](const V3L& p, LD m) {
+                     return std::abs(p.x) < 1 - m && std::abs(p.y) < 1 - m && std::abs(p.z) < 1 - m;
+                 }});
+    v.push_back({"lathe_cylinder",
+                 [] {
+                     pov::Lathe l;
+                     l.points = {{0, -1}, {1, -1}, {1, 1}, {0, 1}};
+                     return obj(l);
+                 },
+                 [=](const V3L& p, LD m) { return std::abs(p.y) < 1 - m && m < 1 && p.x * p.x + p.z * p.z < sq(1 - m); }});
     v.push_back({"cylinder", [] { return cylinder(Vec3(0, -1, 0), Vec3(0, 1, 0), 1.0); },
                  [=](const V3L& p, LD m) { return std::abs(p.y) < 1 - m && m < 1 && p.x * p.x + p.z * p.z < sq(1 - m); }});
     // cone: radius 1 at y = -1 to 0.2 at y = 1 (slope 0.4: distance to the side ~ radial gap / 1.08)
