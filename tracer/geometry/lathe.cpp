@@ -104,7 +104,24 @@ void LatheShape::hits(const Leaf* leaf, const Vec3& o, const Vec3& d, double wlo
             auto gend = [&](const Vec2& q) { return ka * q.y * q.y + kb * q.y + kc - ky * q.x * q.x; };
             sign_changes_01(g, 2 * c.degree, gend(c.p0), gend(c.p1), [&](double s) {
                 const Vec2 q = point_at(c, s);
-                xs.push_back({(q.y - p.y) / d.y, 2 * i});
+                double t = (q.y - p.y) / d.y;
+                // s is ill-conditioned for lines close to horizontal (two roots close together,
+                // amplified by 1 / d.y): Newton on (s, t) for rho(t)^2 = x(s)^2, y(t) = y(s)
+                double u = s;
+                for (int it = 0; it < 4; ++it) {
+                    const Vec2 cq = c.at(u), ct = c.tangent(u);
+                    const Vec3 r = p + t * d;
+                    const double f1 = r.x * r.x + r.z * r.z - cq.x * cq.x, f2 = r.y - cq.y;
+                    const double j11 = 2.0 * (r.x * d.x + r.z * d.z), j12 = -2.0 * cq.x * ct.x;
+                    const double j21 = d.y, j22 = -ct.y;
+                    const double det = j11 * j22 - j12 * j21;
+                    if (!(std::abs(det) > 0.0)) break;
+                    const double dt = (f1 * j22 - j12 * f2) / det, du = (j11 * f2 - j21 * f1) / det;
+                    if (!std::isfinite(dt) || !std::isfinite(du) || std::abs(du) > 0.5) break;
+                    t -= dt;
+                    u -= du;
+                }
+                xs.push_back({t, 2 * i});
             });
         }
     } else if (a2 > 0.0) {
