@@ -56,6 +56,7 @@ constexpr const char* val_name() {
     else if constexpr (std::is_same_v<T, std::shared_ptr<const MacroDef>>) return "macro";
     else if constexpr (std::is_same_v<T, std::shared_ptr<const ColorMap>>) return "color_map";
     else if constexpr (std::is_same_v<T, std::shared_ptr<FileVal>>) return "file identifier";
+    else if constexpr (std::is_same_v<T, std::shared_ptr<const Media>>) return "media";
     else static_assert(!kUnnamed<T>, "give this kind of value a name");
 }
 

@@ -32,7 +32,25 @@ void transform_texture(std::shared_ptr<const Texture>& tex, const Transform& t, 
 
 // Textures are kept in world space; an object's transform carries the textures of
 // the object and of all its CSG children along (POV-Ray's Transform_Object).
-void transform_object_textures(Object& o, const Transform& t, TexCache& cache) {
+using InteriorCache = std::unordered_map<const Interior*, std::shared_ptr<const Interior>>;
+
+// Interior media densities move with the object (POV-Ray's Transform_Interior); children
+// sharing an interior keep sharing the moved one.
+void transform_interior(std::shared_ptr<const Interior>& in, const Transform& t, InteriorCache& cache) {
+    if (!in || in->media.empty()) return;
+    auto it = cache.find(in.get());
+    if (it != cache.end()) {
+        in = it->second;
+        return;
+    }
+    auto copy = std::make_shared<Interior>(*in);
+    transform_media(copy->media, t);
+    cache[in.get()] = copy;
+    in = copy;
+}
+
+void transform_object_textures(Object& o, const Transform& t, TexCache& cache, InteriorCache& icache) {
+    transform_interior(o.interior, t, icache);
     transform_texture(o.texture, t, cache);
     transform_texture(o.interior_texture, t, cache);
     if (auto* m = std::get_if<Mesh>(&o.geometry)) {
@@ -45,7 +63,7 @@ void transform_object_textures(Object& o, const Transform& t, TexCache& cache) {
         }
     }
     if (auto* c = std::get_if<Csg>(&o.geometry))
-        for (auto& child : c->children) transform_object_textures(child, t, cache);
+        for (auto& child : c->children) transform_object_textures(child, t, cache, icache);
 }
 
 void transform_light(Light& l, const Transform& t) {
@@ -68,7 +86,8 @@ std::shared_ptr<const Texture> layer_on_top(const std::shared_ptr<const Texture>
 void Parser::apply_transform(ObjectVal& ov, const Transform& t) {
     ov.obj.transform = ov.obj.transform.then(t);
     TexCache cache;
-    transform_object_textures(ov.obj, t, cache);
+    InteriorCache icache;
+    transform_object_textures(ov.obj, t, cache, icache);
     for (auto& l : ov.lights) transform_light(l, t);
 }
 
@@ -573,7 +592,8 @@ std::shared_ptr<const ObjectVal> Parser::parse_light(const Token& kw) {
             case Kw::k_circular: l.area_light.circular = optional_bool(); break;
             case Kw::k_orient: l.area_light.orient = optional_bool(); break;
             case Kw::k_area_illumination: optional_bool(); break;
-            case Kw::k_media_interaction: case Kw::k_media_attenuation: optional_bool(); break;
+            case Kw::k_media_interaction: l.media_interaction = optional_bool(); break;
+            case Kw::k_media_attenuation: l.media_attenuation = optional_bool(); break;
             case Kw::k_photons:
                 warning_once("photons", t, "photons are not supported; photons{} ignored");
                 skip_block(t);

@@ -24,6 +24,8 @@ namespace pov::parse {
 // Moves the patterned pigments and normals of every layer of `tex` by `t` (textures are kept in
 // world space and follow the object they are on). Solid colours are left shared.
 void transform_layers(Texture& tex, const Transform& t);
+// Moves the densities of media with the object they are in (parser/media.cpp).
+void transform_media(std::vector<Media>& media, const Transform& t);
 
 class Parser {
 public:
@@ -171,6 +173,11 @@ public:
     std::shared_ptr<const NormalPerturbation> parse_normal_block(const NormalPerturbation* base);
     std::shared_ptr<const Texture> parse_texture_block();
     std::shared_ptr<const Interior> parse_interior_block();
+    // media.cpp: media{ ... } and density{ ... } (a density is a pigment whose colour
+    // scales the media coefficients); density_map is allowed while density_mode_ is set.
+    Media parse_media_block();
+    std::shared_ptr<const Pigment> parse_density_block();
+    bool density_mode_ = false;
     std::shared_ptr<const MaterialVal> parse_material_block();
     std::shared_ptr<const ColorMap> parse_color_map_block();
     std::shared_ptr<const Texture> parse_layered_texture();  // texture{..} [texture{..}]...

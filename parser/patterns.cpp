@@ -487,8 +487,12 @@ void Parser::parse_pigment_body(Pigment& p, bool entry) {
                 p.map = *parse_color_map_block();
                 p.map_kind = Pigment::MapKind::Color;
                 continue;
+            case Kw::k_density_map:
+                if (!density_mode_) error(t, "density_map can only be used in a density");
+                [[fallthrough]];
             case Kw::k_pigment_map: {
-                if (pattern_info(p.pattern.type).list_items()) error(t, "cannot use pigment_map with this pattern type");
+                if (density_mode_ && t.is(Kw::k_pigment_map)) error(t, "pigment_map can only be used in a pigment");
+                if (pattern_info(p.pattern.type).list_items()) error(t, "cannot use " + t.text + " with this pattern type");
                 const Token open = expect('{', "after pigment_map");
                 BarrierScope blocks(*this, false);
                 DepthGuard guard(*this, open);

@@ -293,7 +293,8 @@ void Parser::parse_top_level() {
                     parse_float();
                     continue;
                 case Kw::k_global_settings: parse_global_settings(); continue;
-                case Kw::k_sky_sphere: case Kw::k_fog: case Kw::k_rainbow: case Kw::k_media:
+                case Kw::k_media: scene_.atmosphere.push_back(parse_media_block()); continue;
+                case Kw::k_sky_sphere: case Kw::k_fog: case Kw::k_rainbow:
                     unsupported(t, t.text);
                     skip_block(t);
                     continue;
@@ -400,7 +401,9 @@ Val Parser::parse_rvalue() {
             }
             case Kw::k_pigment_map: case Kw::k_normal_map: case Kw::k_texture_map: case Kw::k_slope_map:
                 return parse_blend_map_value(t);
-            case Kw::k_spline: case Kw::k_density_map: case Kw::k_density: case Kw::k_media:
+            case Kw::k_media: return std::shared_ptr<const Media>(std::make_shared<Media>(parse_media_block()));
+            case Kw::k_density: return parse_density_block();
+            case Kw::k_spline: case Kw::k_density_map:
             case Kw::k_fog: case Kw::k_rainbow: case Kw::k_sky_sphere: {
                 unsupported(t, t.text);
                 skip_block(t);

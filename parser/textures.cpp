@@ -257,7 +257,7 @@ std::shared_ptr<const Interior> Parser::parse_interior_block() {
                 break;
             case Kw::k_dispersion: in.dispersion = parse_float(); break;
             case Kw::k_dispersion_samples: in.dispersion_samples = std::max(2, parse_int("dispersion_samples", -2147483647, 1000000)); break;
-            case Kw::k_media: unsupported(t, "media"); skip_block(t); break;
+            case Kw::k_media: in.media.push_back(parse_media_block()); break;
             default: error(t, "unexpected '" + t.text + "' in interior");
         }
     }

@@ -88,7 +88,8 @@ using Val = std::variant<double, VecVal, std::string, std::shared_ptr<ArrayVal>,
                          std::shared_ptr<const ObjectVal>, std::shared_ptr<const Transform>,
                          std::shared_ptr<const CameraSpec>, std::shared_ptr<const MacroDef>,
                          std::shared_ptr<const ColorMap>, std::shared_ptr<const UnsupportedVal>,
-                         std::shared_ptr<FileVal>, std::shared_ptr<const BlendMapVal>>;
+                         std::shared_ptr<FileVal>, std::shared_ptr<const BlendMapVal>,
+                         std::shared_ptr<const Media>>;
 
 // A named value in a symbol table.
 struct Value {

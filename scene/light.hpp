@@ -18,12 +18,15 @@ struct Light {
     RGB color{1.0};
     bool spotlight = false;
     bool parallel = false;
+    bool cylinder = false;  // cylinder light: radius/falloff are distances from the axis
     Vec3 point_at{0.0, 0.0, 1.0};
     double radius = 30.0, falloff = 45.0, tightness = 0.0;  // spotlight half-angles, degrees
     bool shadowless = false;
     double fade_distance = 0.0, fade_power = 0.0;
     bool area = false;
     AreaLight area_light;  // axes in world space
+    bool media_interaction = true;   // lights media (scattering) along view rays
+    bool media_attenuation = false;  // atmospheric media dim its shadow rays
     SourceLoc where;
 };
 

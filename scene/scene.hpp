@@ -23,6 +23,7 @@ struct Scene {
     Camera camera;
     RGBFT background{RGB(0.0), 0.0, 1.0};  // POV-Ray: black, fully transmitting (alpha 0)
     GlobalSettings settings;
+    std::vector<Media> atmosphere;  // top-level media{} (docs/media.md)
     double version = 3.7;  // the #version in force at the end of parsing
 
     // The gamma of the colours written in the file: assumed_gamma if given; 1.0 for

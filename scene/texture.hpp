@@ -7,6 +7,7 @@
 
 #include "scene/color.hpp"
 #include "scene/diagnostic.hpp"
+#include "scene/media.hpp"
 #include "scene/pattern.hpp"
 
 namespace pov {
@@ -125,6 +126,7 @@ struct Interior {
     int dispersion_samples = 7;
     // POV-Ray's Old_Refract: scales the light through the surface (`refraction` of finish{}).
     double refraction = 1.0;
+    std::vector<Media> media;  // interior media (docs/media.md)
 };
 
 }  // namespace pov

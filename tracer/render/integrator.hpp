@@ -3,6 +3,7 @@
 // §2-§4). Immutable after construction and shared by all threads; per-sample state lives in
 // a TraceContext owned by the caller.
 #include <array>
+#include <memory>
 #include <vector>
 
 #include "tracer/geometry/render_scene.hpp"
@@ -14,6 +15,9 @@
 #include "tracer/texture/material.hpp"
 
 namespace pov::trace {
+
+class MediaSet;         // tracer/render/media.hpp
+struct MediaSampler;
 
 // A traced colour: linear RGB plus the transmittance seen through it (alpha = 1 - transmit).
 struct TraceColour {
@@ -72,10 +76,25 @@ public:
     TraceColour trace(const Ray& ray, TraceContext& ctx, int level, double weight,
                       const InteriorStack& media, RayKind kind, bool continued) const;
 
+    ~Integrator();
     const CameraRays& camera() const { return camera_; }
     const std::vector<PreparedLight>& lights() const { return lights_; }
 
 private:
+    // ---- participating media (tracer/render/media.cpp, docs/media.md) ----
+    friend struct MediaSampler;
+    std::unique_ptr<const MediaSet> media_set_;  // null: the scene has no media
+    void init_media();
+    // Interior media over (0, depth) of the ray (when it hit a surface there) and atmospheric
+    // media, onto the colour seen at depth; POV-Ray's hollow rule decides whether they apply.
+    void apply_media(const Ray& ray, double depth, bool hit, TraceColour& c, const InteriorStack& media,
+                     TraceContext& ctx) const;
+    // The transmittance of the media along a shadow ray's piece (t0, t1): interior media of
+    // the solids around it and, if `atmosphere`, the atmospheric media.
+    RGB media_shadow(const Ray& ray, double t0, double t1, bool interior, bool atmosphere,
+                     TraceContext& ctx) const;
+    // ---- end of media ----
+
     struct LayerReflection {
         double weight = 0.0;
         RGB reflectivity{0.0};
@@ -130,7 +149,8 @@ private:
     // `blocker`: this thread's cache of the light's last opaque blocker (see
     // RenderScene::shadow_hits).
     RGB point_shadow(const Vec3& point, const Vec3& dir, double depth, const RGB& colour,
-                     const InteriorStack& media, TraceContext& ctx, int* blocker) const;
+                     const InteriorStack& media, TraceContext& ctx, int* blocker,
+                     bool atmosphere = false) const;
     RGB area_shadow(const PreparedLight& pl, const Vec3& point, const Vec3& centre_dir,
                     const RGB& colour, const InteriorStack& media, TraceContext& ctx,
                     int* blocker) const;

@@ -25,7 +25,7 @@ inline uint64_t medium_key(int solid_id, const Interior* in) {
     const bool is_default = in == nullptr ||
         (in->ior == d.ior && in->fade_distance == d.fade_distance &&
          in->fade_power == d.fade_power && in->fade_color == d.fade_color &&
-         in->caustics == d.caustics && in->dispersion == d.dispersion);
+         in->caustics == d.caustics && in->dispersion == d.dispersion && in->media.empty());
     if (is_default) return (uint64_t(uint32_t(solid_id)) << 1) | 1u;  // pointers are even
     return uint64_t(reinterpret_cast<uintptr_t>(in));
 }

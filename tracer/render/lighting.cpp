@@ -101,8 +101,8 @@ Vec3 area_offset(const AreaLight& al, int n1, int n2, const Vec3& axis1, const V
     return offset;
 }
 
-// Inlined into its callers (all in this file): it runs once per shadow ray.
-[[gnu::always_inline]] inline void Integrator::light_ray(const PreparedLight& pl, const Vec3& point, const Vec3& offset,
+// Inlined into its callers in this file (it runs once per shadow ray); media.cpp calls it too.
+void Integrator::light_ray(const PreparedLight& pl, const Vec3& point, const Vec3& offset,
                            Vec3& dir, double& depth) const {
     const Light& l = *pl.light;
     const Vec3 centre = l.location + offset;
@@ -246,12 +246,13 @@ RGB Integrator::shadow_colour(const PreparedLight& pl, const Vec3& point, const 
     if (last_blocker.size() < lights_.size()) last_blocker.resize(lights_.size(), -1);
     int* blocker = li < last_blocker.size() ? &last_blocker[li] : nullptr;
     if (pl.light->area) return area_shadow(pl, point, dir, colour, media, ctx, blocker);
-    return point_shadow(point, dir, depth, colour, media, ctx, blocker);
+    return point_shadow(point, dir, depth, colour, media, ctx, blocker,
+                        pl.light->media_interaction && pl.light->media_attenuation);
 }
 
 RGB Integrator::point_shadow(const Vec3& point, const Vec3& dir, double depth,
                              const RGB& colour, const InteriorStack& media,
-                             TraceContext& ctx, int* blocker) const {
+                             TraceContext& ctx, int* blocker, bool atmosphere) const {
     ++ctx.counts->shadow;
     const double tmax = depth - kShadowTolerance;
     if (!(tmax > kShadowTolerance)) return colour;
@@ -288,12 +289,34 @@ RGB Integrator::point_shadow(const Vec3& point, const Vec3& dir, double depth,
         return true;
     }, blocker);
     if (blocked || !clear) return RGB(0.0);
-    if (count == 0) return colour;
+    if (count == 0 && !(media_set_ && atmosphere)) return colour;
     Blocker* bs = big.empty() ? small.data() : big.data();
     // Fade needs the blockers in ray order, with the medium bookkeeping of POV-Ray's
     // shadow rays (start with the lit ray's media; toggle each blocker's medium).
     std::sort(bs, bs + count, [](const Blocker& a, const Blocker& b) { return a.t < b.t; });
     RGB c = colour;
+    // ---- media along the shadow ray (media.cpp): interior media on each piece that ends
+    // at a transparent blocker, atmospheric media (light media_attenuation) on every piece ----
+    if (media_set_) {
+        InteriorStack inside = media;
+        double prev_t = 0.0;
+        for (size_t i = 0; i < count; ++i) {
+            const Blocker& b = bs[i];
+            if (!is_black(c)) c *= media_shadow(ray, prev_t, b.t, true, atmosphere, ctx);
+            c *= b.filter;
+            if (inside.contains(b.key)) {
+                const Interior& in = *b.interior;
+                if (in.fade_power > 0.0) c *= interior_fade(in, b.t - prev_t);
+                inside.remove(b.key);
+            } else {
+                inside.push(b.key, b.interior);
+            }
+            prev_t = b.t;
+        }
+        if (atmosphere && !is_black(c)) c *= media_shadow(ray, prev_t, depth, false, true, ctx);
+        return c;
+    }
+    // ---- end of media ----
     // Without a fading blocker the medium bookkeeping below only multiplies the filters
     // in ray order: do just that, without copying the media.
     bool fading = false;
@@ -356,7 +379,8 @@ RGB Integrator::area_shadow(const PreparedLight& pl, const Vec3& point, const Ve
         Vec3 dir;
         double depth;
         light_ray(pl, point, offset, dir, depth);
-        cell = point_shadow(point, dir, depth, colour, media, ctx, blocker);
+        cell = point_shadow(point, dir, depth, colour, media, ctx, blocker,
+                            l.media_interaction && l.media_attenuation);
         return cell;
     };
 

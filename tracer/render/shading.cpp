@@ -7,6 +7,7 @@
 
 #include "tracer/render/constants.hpp"
 #include "tracer/render/integrator.hpp"
+#include "tracer/render/media.hpp"
 #include "tracer/render/optics.hpp"
 
 namespace pov::trace {
@@ -54,6 +55,7 @@ Integrator::Integrator(const RenderScene& scene, const RenderSettings& settings)
             }
         }
     camera_media_ = media_at(pov_.camera.location);
+    init_media();  // participating media (media.cpp)
     if (camera_.focal_blur())
         for (int dyi = 0; dyi < kBlurSubGrid; ++dyi)
             for (int dxi = 0; dxi < kBlurSubGrid; ++dxi)
@@ -96,9 +98,11 @@ TraceColour Integrator::trace(const Ray& ray, TraceContext& ctx, int level, doub
     if (level >= max_trace_level_ || weight < adc_bailout_) return {};
     if (!continued) ++level;
     SurfaceHit hit;
-    if (!scene_.closest_hit(ray, kMinIsectDepth, kMaxDistance, kind, hit))
-        return sky(ctx.alpha_background);
-    return shade(ray, hit, ctx, level, weight, media);
+    const bool found = scene_.closest_hit(ray, kMinIsectDepth, kMaxDistance, kind, hit);
+    TraceColour c = found ? shade(ray, hit, ctx, level, weight, media) : sky(ctx.alpha_background);
+    // ---- media: interior and atmospheric media along (origin, hit) (media.cpp) ----
+    if (media_set_) apply_media(ray, hit.t, found, c, media, ctx);
+    return c;
 }
 
 TraceColour Integrator::shade(const Ray& ray, const SurfaceHit& hit, TraceContext& ctx,
