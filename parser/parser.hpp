@@ -225,6 +225,8 @@ private:
     void set_object_normal(Object& o, const Token& t);
     void check_supported(const Object& o) const;
     void check_texture(const Texture* t) const;
+    void check_media(const std::vector<Media>& media) const;
+    void warn_media_not_hollow(const Object& o, const Interior* parent_interior, bool parent_hollow);
     std::string line_at(const SourceLoc& where) const;
 
     // scene items (scene_items.cpp)

@@ -199,7 +199,40 @@ void Parser::check_texture(const Texture* t) const {
     });
 }
 
+void Parser::check_media(const std::vector<Media>& media) const {
+    for (const Media& m : media)
+        for (const auto& d : m.density)
+            each_unsupported_pigment(d.get(), [&](const std::string& what, const SourceLoc& w) {
+                const std::string p = "pigment pattern";
+                const std::string name = what.rfind(p, 0) == 0 ? "density pattern" + what.substr(p.size()) : what;
+                unsupported(UnsupportedFeature{name, w, line_at(w), {}});
+            });
+}
+
+// POV-Ray's hollow rule: media (and atmospheric media) only act on rays whose every
+// enclosing object is hollow, so media in a non-hollow object never show; said once per object.
+void Parser::warn_media_not_hollow(const Object& o, const Interior* parent_interior, bool parent_hollow) {
+    const Interior* in = o.interior ? o.interior.get() : parent_interior;
+    const bool hollow = o.flags.hollow || parent_hollow;
+    const auto* csg = std::get_if<Csg>(&o.geometry);
+    if (o.interior && !o.interior->media.empty() && !hollow) {
+        bool child_hollow = false;  // children marked hollow show the media they share
+        if (csg)
+            for (const auto& child : csg->children) child_hollow = child_hollow || child.flags.hollow;
+        if (!child_hollow) {
+            message(format_diagnostic(o.where, "warning",
+                                      "media in an object that is not hollow: POV-Ray shows no media inside it "
+                                      "(add 'hollow')",
+                                      line_at(o.where)));
+            return;
+        }
+    }
+    if (csg)
+        for (const auto& child : csg->children) warn_media_not_hollow(child, in, hollow);
+}
+
 void Parser::check_supported(const Object& o) const {
+    if (o.interior) check_media(o.interior->media);
     check_texture(o.texture.get());
     check_texture(o.interior_texture.get());
     if (const auto* m = std::get_if<Mesh>(&o.geometry))
@@ -245,6 +278,7 @@ void Parser::add_top_level(std::shared_ptr<const ObjectVal> p) {
     if (!o.texture) o.texture = default_texture_;
     promote_old_finish(o, nullptr, nullptr);
     check_supported(o);
+    warn_media_not_hollow(o, nullptr, false);
     scene_.objects.push_back(std::move(o));
 }
 
@@ -293,7 +327,10 @@ void Parser::parse_top_level() {
                     parse_float();
                     continue;
                 case Kw::k_global_settings: parse_global_settings(); continue;
-                case Kw::k_media: scene_.atmosphere.push_back(parse_media_block()); continue;
+                case Kw::k_media:
+                    scene_.atmosphere.push_back(parse_media_block());
+                    check_media({scene_.atmosphere.back()});
+                    continue;
                 case Kw::k_sky_sphere: case Kw::k_fog: case Kw::k_rainbow:
                     unsupported(t, t.text);
                     skip_block(t);
