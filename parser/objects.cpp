@@ -543,6 +543,7 @@ void Parser::parse_mesh2(ObjectVal& ov, const Token& kw) {
 std::shared_ptr<const ObjectVal> Parser::parse_light(const Token& kw) {
     ObjectVal ov;
     ov.light_only = true;
+    std::shared_ptr<ObjectVal> looks;  // looks_like
     Light l;
     l.where = loc_of(kw);
     expect('{', "after light_source");
@@ -551,8 +552,13 @@ std::shared_ptr<const ObjectVal> Parser::parse_light(const Token& kw) {
         const Token& p = peek();
         if (p.kind == TokKind::Ident && p.sym && std::holds_alternative<std::shared_ptr<const ObjectVal>>(p.sym->data)) {
             const auto base = std::get<std::shared_ptr<const ObjectVal>>(next().sym->data);
-            if (!base->light_only) error(p, "expected a light_source identifier");
-            l = base->lights.front();
+            if (base->lights.empty()) error(p, "expected a light_source identifier");
+            l = base->lights.back();
+            if (!base->light_only) {  // a light with looks_like: its object comes along
+                ObjectVal shape = *base;
+                shape.lights.pop_back();
+                looks = std::make_shared<ObjectVal>(std::move(shape));
+            }
         } else {
             l.location = parse_vector3();
             optional_comma();
@@ -567,7 +573,39 @@ std::shared_ptr<const ObjectVal> Parser::parse_light(const Token& kw) {
         if (t.kind != TokKind::Keyword) error(t, "unexpected token in light_source");
         switch (t.kw) {
             case Kw::k_color: case Kw::k_colour: unget(t); l.color = parse_color().rgb; break;
-            case Kw::k_spotlight: l.spotlight = true; break;
+            case Kw::k_spotlight: l.spotlight = true; l.cylinder = false; break;
+            case Kw::k_cylinder:  // POV-Ray's cylinder light: its defaults, parallel rays
+                l.cylinder = true;
+                l.spotlight = false;
+                l.radius = 0.75;
+                l.falloff = 1.0;
+                l.tightness = 0.0;
+                l.parallel = true;
+                break;
+            case Kw::k_looks_like: {
+                // POV-Ray's looks_like: the object, moved to the light's location before its
+                // own modifiers, casts no shadow and follows the light's later transforms.
+                if (looks) error(t, "only one looks_like allowed per light_source");
+                expect('{', "after looks_like");
+                if (!tr.identity) {
+                    transform_light(l, tr);
+                    tr = Transform{};
+                }
+                Token o = next();
+                ObjectVal child;
+                if (o.kind == TokKind::Ident && o.sym && std::holds_alternative<std::shared_ptr<const ObjectVal>>(o.sym->data))
+                    child = *std::get<std::shared_ptr<const ObjectVal>>(o.sym->data);
+                else if (o.kind == TokKind::Keyword && is_object_keyword(o.kw))
+                    child = *parse_object(o);
+                else
+                    error(o, "expected an object in looks_like");
+                if (child.light_only) error(o, "looks_like needs an object, not a light_source");
+                apply_transform(child, Transform::translate(l.location));
+                parse_object_modifiers(child, Kw::k_object);
+                child.obj.flags.no_shadow = true;
+                looks = std::make_shared<ObjectVal>(std::move(child));
+                break;
+            }
             case Kw::k_parallel: l.parallel = true; break;
             case Kw::k_point_at: l.point_at = parse_vector3(); break;
             case Kw::k_radius: l.radius = parse_float(); break;
@@ -598,12 +636,20 @@ std::shared_ptr<const ObjectVal> Parser::parse_light(const Token& kw) {
                 warning_once("photons", t, "photons are not supported; photons{} ignored");
                 skip_block(t);
                 break;
-            case Kw::k_looks_like: case Kw::k_projected_through: case Kw::k_cylinder:
+            case Kw::k_projected_through:
                 unsupported(t, "light_source " + t.text);
-                if (!t.is(Kw::k_cylinder)) skip_block(t);
+                skip_block(t);
                 break;
             default: error(t, "unexpected '" + t.text + "' in light_source");
         }
+    }
+    if (looks) {
+        ObjectVal child = *looks;
+        if (!tr.identity) apply_transform(child, tr);
+        ov.obj = std::move(child.obj);
+        ov.unsupported = std::move(child.unsupported);
+        for (const Light& cl : child.lights) ov.lights.push_back(cl);
+        ov.light_only = false;
     }
     if (!tr.identity) transform_light(l, tr);
     ov.lights.push_back(l);

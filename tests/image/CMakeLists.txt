@@ -121,6 +121,20 @@ povtrace_image_test(old_finish_glass    40  0.005)   # ior/refraction written in
 # pixel position; povtrace draws the same ones (tracer/render/pov_random.hpp), so the
 # normal thresholds hold (measured 72.4 dB, 0.04% of pixels off by > 2/255).
 povtrace_image_test(depth_of_field      40  0.005)
+# Media and lights (docs/media.md). Method 3 is deterministic in POV-Ray (jitter 0), so the
+# normal thresholds hold (measured: emission, spot shaft, cylinder light inf dB; absorbing
+# glass 76.5 dB, 0.003% off; smoke 57 dB, 0.005% off; looks_like 102 dB, 0% off).
+povtrace_image_test(media_absorbing_glass 40 0.005)
+povtrace_image_test(media_emission      40  0.005)
+povtrace_image_test(media_spot_shaft    40  0.005)
+povtrace_image_test(media_smoke         40  0.005)
+povtrace_image_test(light_cylinder      40  0.005)
+povtrace_image_test(light_looks_like    40  0.005)
+# Methods 1 and 2 draw random sample points (POV-Ray's from a fixed table walked in render
+# order), so no renderer reproduces another's noise: POV-Ray against itself at +BS8 instead
+# of the default +BS32 gives 36.8 dB with 32.1% of pixels off by > 2/255 (all on the two
+# random balls); povtrace against POV-Ray gives 36.8 dB and 32.0%. Threshold: 35 dB, 36%.
+povtrace_image_test(media_methods       35  0.36)
 
 # Any example without a line above still gets a test, at the standard thresholds.
 file(GLOB _all_examples CONFIGURE_DEPENDS ${POVTRACE_EXAMPLES_DIR}/*.pov)

@@ -142,7 +142,7 @@ private:
     // POV-Ray's ComputeOneWhiteLightRay.
     void light_ray(const PreparedLight& pl, const Vec3& point, const Vec3& offset, Vec3& dir,
                    double& depth) const;
-    double light_attenuation(const PreparedLight& pl, const Vec3& dir, double depth) const;
+    double light_attenuation(const PreparedLight& pl, const Vec3& dir, double depth, const Vec3& point) const;
     // The light colour after blockers between point and light (TraceShadowRay).
     RGB shadow_colour(const PreparedLight& pl, const Vec3& point, const Vec3& dir, double depth,
                       const RGB& colour, const InteriorStack& media, TraceContext& ctx) const;

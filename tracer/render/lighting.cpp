@@ -124,10 +124,28 @@ void Integrator::light_ray(const PreparedLight& pl, const Vec3& point, const Vec
 }
 
 double Integrator::light_attenuation(const PreparedLight& pl, const Vec3& dir,
-                                     double depth) const {
+                                     double depth, const Vec3& point) const {
     const Light& l = *pl.light;
     double a = 1.0;
-    if (l.spotlight) {
+    if (l.cylinder) {
+        // Cylinder light (POV-Ray's Attenuate_Light): only on the lit side, within `falloff`
+        // of the axis; (1 - r / falloff)^tightness, smoothed between radius and falloff.
+        const Vec3 v1 = point - l.location;
+        const double k = glm::dot(v1, pl.axis);
+        if (!(k > 0.0)) return 0.0;
+        const double len = glm::length(v1 - k * pl.axis);
+        if (!(len < l.falloff)) return 0.0;
+        const double dist = 1.0 - len / l.falloff;
+        a = std::pow(dist, l.tightness);
+        if (l.radius > 0.0 && len > l.radius) {
+            // POV-Ray's cubic_spline(0, 1 - radius / falloff, dist): 0 at the falloff, 1 at the radius
+            const double hi = 1.0 - l.radius / l.falloff;
+            if (dist < hi) {
+                const double s = dist / hi;
+                a *= (3.0 - 2.0 * s) * s * s;
+            }
+        }
+    } else if (l.spotlight) {
         const double cos_theta = depth > 0.0 ? -glm::dot(dir, pl.axis) : glm::dot(dir, pl.axis);
         a = spotlight_factor(cos_theta, l.tightness, pl.cos_radius, pl.cos_falloff);
     }
@@ -165,7 +183,7 @@ RGB Integrator::lights_for_layer(const Finish& fin, const Vec3& point, const Vec
         double depth;
         light_ray(pl, point, Vec3(0.0), ldir, depth);
         // An unattenuated light's factor is exactly 1 (l.color * 1.0 == l.color).
-        RGB lc = pl.unattenuated ? l.color : l.color * light_attenuation(pl, ldir, depth);
+        RGB lc = pl.unattenuated ? l.color : l.color * light_attenuation(pl, ldir, depth, point);
         if (is_black(lc)) continue;  // outside a spotlight cone: no shadow ray either
 
         const double n_dot_l = glm::dot(normal, ldir);

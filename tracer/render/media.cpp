@@ -264,7 +264,7 @@ struct MediaSampler {
         double depth;
         in.light_ray(pl, p, Vec3(0.0), dir, depth);
         const Light& l = *pl.light;
-        colour = pl.unattenuated ? l.color : l.color * in.light_attenuation(pl, dir, depth);
+        colour = pl.unattenuated ? l.color : l.color * in.light_attenuation(pl, dir, depth, p);
         if (black(colour)) return false;
         colour = in.shadow_colour(pl, p, dir, depth, colour, stack, ctx);
         return !black(colour);

@@ -29,7 +29,7 @@ Integrator::Integrator(const RenderScene& scene, const RenderSettings& settings)
         pl.cos_radius = std::cos(glm::radians(l.radius));
         pl.cos_falloff = std::cos(glm::radians(l.falloff));
         // light_attenuation's own tests: no cone factor, and light_fade returns 1.
-        pl.unattenuated = !l.spotlight && !(l.fade_power > 0.0 && std::abs(l.fade_distance) > kEpsilon);
+        pl.unattenuated = !l.spotlight && !l.cylinder && !(l.fade_power > 0.0 && std::abs(l.fade_distance) > kEpsilon);
         pl.shadow_uses_rng = l.area && l.area_light.jitter;
         if (l.area && !l.area_light.jitter && !l.area_light.orient) {
             const AreaLight& al = l.area_light;
