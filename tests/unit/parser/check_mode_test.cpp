@@ -53,15 +53,15 @@ TEST_CASE("check mode goes on past unsupported blocks, modifiers, functions and 
         "fog { distance 10 rgb 1 }\n"                                                  // 2
         "union { sphere { 0, 1 } lathe { linear_spline 2, <0, 0>, <1, 1> } torus { 1, 0.1 } }\n"  // 3
         "#declare F = function { x + y }\n"                                            // 4
-        "sphere { 0, F(1, 2, 3) + 1 interior { media { absorption 1 } } }\n"           // 5
+        "sphere { 0, F(1, 2, 3) + 1 interior { media { density { density_file df3 \"x.df3\" } } } }\n"  // 5
         "sphere { 0, 1 normal { facets 0.5 } }\n"                                      // 6
-        "light_source { 0 rgb 1 looks_like { sphere { 0, 1 } } }\n");                  // 7
+        "light_source { 0 rgb 1 projected_through { sphere { 0, 1 } } }\n");           // 7
     std::vector<std::string> got;
     for (const auto& u : c.found) got.push_back(u.feature + " @ " + where(u));
     CHECK(got == std::vector<std::string>{
                      "fisheye camera @ test.pov:1:10", "fog @ test.pov:2:1", "lathe @ test.pov:3:25",
-                     "function @ test.pov:5:13", "media @ test.pov:5:39", "normal pattern 'facets' @ test.pov:6:24",
-                     "light_source looks_like @ test.pov:7:24"});
+                     "function @ test.pov:5:13", "density pattern 'density_file' @ test.pov:5:57", "normal pattern 'facets' @ test.pov:6:24",
+                     "light_source projected_through @ test.pov:7:24"});
     // the camera's other settings still apply (and a fisheye's angle may be 180 or more)
     CHECK(c.scene.camera.location.z == -5.0);
 }
