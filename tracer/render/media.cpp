@@ -87,8 +87,13 @@ double media_phase(int type, double eccentricity, double c) {
 }
 
 RGB MediaEval::density_at(const Vec3& p) const {
+    // The densities are ordered cheapest first (prepare); once the product is exactly zero
+    // (outside a spherical density, say) the rest cannot change it and are not evaluated.
     RGB c(1.0);
-    for (const tex::PigmentEval* d : density) c *= d->eval(p).rgb;
+    for (const tex::PigmentEval* d : density) {
+        c *= d->eval(p).rgb;
+        if (c.r == 0.0 && c.g == 0.0 && c.b == 0.0) break;
+    }
     return c;
 }
 
@@ -111,10 +116,23 @@ void MediaSet::add_interiors(const Object& o) {
 MediaEval MediaSet::prepare(const Media& m) {
     MediaEval e;
     e.media = &m;
+    // Cheap densities first (their product is the same in any order): plain colours, then
+    // patterns without turbulence or warps, then the rest, cellular patterns last.
+    std::vector<std::pair<int, const Pigment*>> order;
     for (const auto& d : m.density) {
-        e.density.push_back(pool_.pigment(*d));
+        int cost = 0;
+        if (!d->solid()) {
+            const Pattern& pt = d->pattern;
+            bool warped = pt.has_turbulence;
+            for (const Warp& w : pt.warps) warped = warped || w.kind != Warp::Kind::Transform;
+            cost = warped ? 2 : 1;
+            if (pt.type == PatternType::crackle || pt.type == PatternType::cells) cost = 3;
+        }
+        order.emplace_back(cost, d.get());
         e.plain = e.plain && d->solid();
     }
+    std::stable_sort(order.begin(), order.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    for (const auto& o : order) e.density.push_back(pool_.pigment(*o.second));
     e.constant = e.density.empty();
     e.extinction = m.absorption + m.extinction * m.scattering;
     e.use_emission = m.emission != RGB(0.0);
