@@ -327,7 +327,9 @@ bool Parser::parse_object_modifier(const Token& t, ObjectVal& ov, Kw shape) {
         default: break;
     }
     switch (t.kw) {
-        case Kw::k_looks_like: case Kw::k_media: case Kw::k_projected_through:
+        case Kw::k_media:  // not an object modifier in POV-Ray 3.7 (docs/media.md)
+            error(t, "media belongs in interior { } (POV-Ray 3.7 has no media directly in an object)");
+        case Kw::k_looks_like: case Kw::k_projected_through:
             unsupported(t, t.text);
             skip_block(t);
             return true;
@@ -629,7 +631,9 @@ std::shared_ptr<const ObjectVal> Parser::parse_light(const Token& kw) {
             case Kw::k_jitter: l.area_light.jitter = optional_bool(); break;
             case Kw::k_circular: l.area_light.circular = optional_bool(); break;
             case Kw::k_orient: l.area_light.orient = optional_bool(); break;
-            case Kw::k_area_illumination: optional_bool(); break;
+            case Kw::k_area_illumination:
+                if (optional_bool()) unsupported(t, "light_source area_illumination");
+                break;
             case Kw::k_media_interaction: l.media_interaction = optional_bool(); break;
             case Kw::k_media_attenuation: l.media_attenuation = optional_bool(); break;
             case Kw::k_photons:
