@@ -71,6 +71,14 @@ void transform_light(Light& l, const Transform& t) {
     l.point_at = t.point(l.point_at);
     l.area_light.axis1 = t.vector(l.area_light.axis1);
     l.area_light.axis2 = t.vector(l.area_light.axis2);
+    if (l.projected_through) {  // the projector moves with its light
+        auto o = std::make_shared<Object>(*l.projected_through);
+        o->transform = o->transform.then(t);
+        TexCache cache;
+        InteriorCache icache;
+        transform_object_textures(*o, t, cache, icache);
+        l.projected_through = o;
+    }
 }
 
 std::shared_ptr<const Texture> layer_on_top(const std::shared_ptr<const Texture>& below,
@@ -546,6 +554,7 @@ std::shared_ptr<const ObjectVal> Parser::parse_light(const Token& kw) {
     ObjectVal ov;
     ov.light_only = true;
     std::shared_ptr<ObjectVal> looks;  // looks_like
+    std::shared_ptr<ObjectVal> projector;  // projected_through
     Light l;
     l.where = loc_of(kw);
     expect('{', "after light_source");
@@ -640,12 +649,35 @@ std::shared_ptr<const ObjectVal> Parser::parse_light(const Token& kw) {
                 warning_once("photons", t, "photons are not supported; photons{} ignored");
                 skip_block(t);
                 break;
-            case Kw::k_projected_through:
-                unsupported(t, "light_source " + t.text);
-                skip_block(t);
+            case Kw::k_projected_through: {
+                // POV-Ray's projected_through: an object outside the scene; the light reaches
+                // a point only if the shadow ray crosses it, and later transforms move it too.
+                if (projector) error(t, "only one projected_through allowed per light_source");
+                expect('{', "after projected_through");
+                if (!tr.identity) {
+                    transform_light(l, tr);
+                    tr = Transform{};
+                }
+                Token o = next();
+                ObjectVal child;
+                if (o.kind == TokKind::Ident && o.sym && std::holds_alternative<std::shared_ptr<const ObjectVal>>(o.sym->data))
+                    child = *std::get<std::shared_ptr<const ObjectVal>>(o.sym->data);
+                else if (o.kind == TokKind::Keyword && is_object_keyword(o.kw))
+                    child = *parse_object(o);
+                else
+                    error(o, "expected an object in projected_through");
+                if (child.light_only) error(o, "projected_through needs an object, not a light_source");
+                parse_object_modifiers(child, Kw::k_object);
+                for (const auto& u : child.unsupported) unsupported(u);
+                projector = std::make_shared<ObjectVal>(std::move(child));
                 break;
+            }
             default: error(t, "unexpected '" + t.text + "' in light_source");
         }
+    }
+    if (projector) {  // the light's later transforms move it in transform_light below
+        if (!projector->obj.texture) projector->obj.texture = default_texture_;
+        l.projected_through = std::make_shared<Object>(projector->obj);
     }
     if (looks) {
         ObjectVal child = *looks;

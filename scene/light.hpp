@@ -1,8 +1,12 @@
 #pragma once
+#include <memory>
+
 #include "scene/color.hpp"
 #include "scene/diagnostic.hpp"
 
 namespace pov {
+
+struct Object;
 
 struct AreaLight {
     Vec3 axis1{1.0, 0.0, 0.0}, axis2{0.0, 0.0, 1.0};
@@ -27,6 +31,9 @@ struct Light {
     AreaLight area_light;  // axes in world space
     bool media_interaction = true;   // lights media (scattering) along view rays
     bool media_attenuation = false;  // atmospheric media dim its shadow rays
+    // projected_through { object }: light only along shadow rays that cross this object
+    // (world space, not part of the scene's objects).
+    std::shared_ptr<const Object> projected_through;
     SourceLoc where;
 };
 

@@ -123,13 +123,15 @@ povtrace_image_test(old_finish_glass    40  0.005)   # ior/refraction written in
 povtrace_image_test(depth_of_field      40  0.005)
 # Media and lights (docs/media.md). Method 3 is deterministic in POV-Ray (jitter 0), so the
 # normal thresholds hold (measured: emission, spot shaft, cylinder light inf dB; absorbing
-# glass 76.5 dB, 0.003% off; smoke 57 dB, 0.005% off; looks_like 102 dB, 0% off).
+# glass 76.5 dB, 0.003% off; smoke 57 dB, 0.005% off; looks_like 102 dB, 0% off;
+# projected_through inf dB).
 povtrace_image_test(media_absorbing_glass 40 0.005)
 povtrace_image_test(media_emission      40  0.005)
 povtrace_image_test(media_spot_shaft    40  0.005)
 povtrace_image_test(media_smoke         40  0.005)
 povtrace_image_test(light_cylinder      40  0.005)
 povtrace_image_test(light_looks_like    40  0.005)
+povtrace_image_test(light_projected_through 40 0.005)
 # Methods 1 and 2 draw random sample points (POV-Ray's from a fixed table walked in render
 # order), so no renderer reproduces another's noise: POV-Ray against itself at +BS8 instead
 # of the default +BS32 gives 36.8 dB with 32.1% of pixels off by > 2/255 (all on the two

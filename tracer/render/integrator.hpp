@@ -49,6 +49,8 @@ struct PreparedLight {
     // Area lights without jitter or orient: the offset of every grid sample from the centre
     // (index u * size2 + v), the same values area_shadow would compute for each point.
     std::vector<Vec3> area_offsets;
+    // projected_through: the object the light must pass (null: none).
+    const RenderScene* projector = nullptr;
 };
 
 // The offset from an area light's centre of grid sample (u, v) (POV-Ray's square grid, or
@@ -84,6 +86,9 @@ private:
     // ---- participating media (tracer/render/media.cpp, docs/media.md) ----
     friend struct MediaSampler;
     std::unique_ptr<const MediaSet> media_set_;  // null: the scene has no media
+    // projected_through objects of the lights, each as its own one-object scene
+    std::vector<std::unique_ptr<Scene>> projector_scenes_;
+    std::vector<std::unique_ptr<RenderScene>> projectors_;
     void init_media();
     // Interior media over (0, depth) of the ray (when it hit a surface there) and atmospheric
     // media, onto the colour seen at depth; POV-Ray's hollow rule decides whether they apply.
@@ -150,7 +155,7 @@ private:
     // RenderScene::shadow_hits).
     RGB point_shadow(const Vec3& point, const Vec3& dir, double depth, const RGB& colour,
                      const InteriorStack& media, TraceContext& ctx, int* blocker,
-                     bool atmosphere = false) const;
+                     bool atmosphere = false, const RenderScene* projector = nullptr) const;
     RGB area_shadow(const PreparedLight& pl, const Vec3& point, const Vec3& centre_dir,
                     const RGB& colour, const InteriorStack& media, TraceContext& ctx,
                     int* blocker) const;

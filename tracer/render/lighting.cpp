@@ -197,7 +197,7 @@ RGB Integrator::lights_for_layer(const Finish& fin, const Vec3& point, const Vec
         const double diffuse = backside ? fin.diffuse_back : fin.diffuse;
         // Highlights: not for shadowless (fill) lights nor for back-side illumination.
         const bool highlights = !(l.shadowless || backside);
-        if (!l.shadowless) {
+        if (!l.shadowless || pl.projector) {
             // A light that adds exactly nothing here needs no shadow ray: no diffuse term
             // (finish, opacity or pigment zero: mirrors, clear glass) and highlights that
             // miss (the c values tested are the ones the terms below compute).
@@ -264,13 +264,30 @@ RGB Integrator::shadow_colour(const PreparedLight& pl, const Vec3& point, const 
     if (last_blocker.size() < lights_.size()) last_blocker.resize(lights_.size(), -1);
     int* blocker = li < last_blocker.size() ? &last_blocker[li] : nullptr;
     if (pl.light->area) return area_shadow(pl, point, dir, colour, media, ctx, blocker);
+    if (pl.projector && pl.light->shadowless) {  // a fill light projected through an object
+        SurfaceHit h;
+        if (!pl.projector->closest_hit(Ray{point, dir}, kMinIsectDepth, kMaxDistance, RayKind::Shadow, h) ||
+            !(h.t < depth))
+            return RGB(0.0);
+        return colour;
+    }
     return point_shadow(point, dir, depth, colour, media, ctx, blocker,
-                        pl.light->media_interaction && pl.light->media_attenuation);
+                        pl.light->media_interaction && pl.light->media_attenuation, pl.projector);
 }
 
 RGB Integrator::point_shadow(const Vec3& point, const Vec3& dir, double depth,
                              const RGB& colour, const InteriorStack& media,
-                             TraceContext& ctx, int* blocker, bool atmosphere) const {
+                             TraceContext& ctx, int* blocker, bool atmosphere,
+                             const RenderScene* projector) const {
+    if (projector) {
+        // projected_through (POV-Ray's TracePointLightShadowRay): no light unless the ray to
+        // the light crosses the object; blockers count only up to 0.001 before that crossing.
+        SurfaceHit h;
+        if (!projector->closest_hit(Ray{point, dir}, kMinIsectDepth, kMaxDistance, RayKind::Shadow, h) ||
+            !(h.t < depth))
+            return RGB(0.0);
+        depth = std::min(depth, h.t - 1e-3 + kShadowTolerance);
+    }
     ++ctx.counts->shadow;
     const double tmax = depth - kShadowTolerance;
     if (!(tmax > kShadowTolerance)) return colour;
@@ -398,7 +415,7 @@ RGB Integrator::area_shadow(const PreparedLight& pl, const Vec3& point, const Ve
         double depth;
         light_ray(pl, point, offset, dir, depth);
         cell = point_shadow(point, dir, depth, colour, media, ctx, blocker,
-                            l.media_interaction && l.media_attenuation);
+                            l.media_interaction && l.media_attenuation, pl.projector);
         return cell;
     };
 

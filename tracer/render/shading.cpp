@@ -39,6 +39,15 @@ Integrator::Integrator(const RenderScene& scene, const RenderSettings& settings)
                     for (int v = 0; v < n2; ++v)
                         pl.area_offsets.push_back(area_offset(al, n1, n2, al.axis1, al.axis2, u, v, nullptr));
         }
+        if (l.projected_through) {  // projected_through: a one-object scene to intersect
+            auto sc = std::make_unique<Scene>();
+            sc->objects.push_back(*l.projected_through);
+            sc->settings = pov_.settings;
+            sc->version = pov_.version;
+            projectors_.push_back(std::make_unique<RenderScene>(*sc));
+            projector_scenes_.push_back(std::move(sc));
+            pl.projector = projectors_.back().get();
+        }
         lights_.push_back(pl);
     }
     // A solid that contains a point this far out along an axis is unbounded (a plane, an

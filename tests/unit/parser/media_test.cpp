@@ -79,3 +79,13 @@ TEST_CASE("cylinder light: POV-Ray's defaults", "[parser][lights]") {
     CHECK(l.radius == 0.75);
     CHECK(l.falloff == 1.0);
 }
+
+TEST_CASE("projected_through: kept out of the scene, moved with the light", "[parser][lights]") {
+    auto p = parse("light_source { <0, 4, 0> rgb 1 projected_through { sphere { 0, 0.5 } translate y } translate x }\n");
+    REQUIRE(p.scene.lights.size() == 1);
+    CHECK(p.scene.objects.empty());
+    REQUIRE(p.scene.lights[0].projected_through);
+    const pov::Vec3 c = p.scene.lights[0].projected_through->transform.point(pov::Vec3(0.0));
+    CHECK(c.x == Approx(1.0));
+    CHECK(c.y == Approx(1.0));
+}
