@@ -641,7 +641,9 @@ std::shared_ptr<const ObjectVal> Parser::parse_light(const Token& kw) {
             case Kw::k_circular: l.area_light.circular = optional_bool(); break;
             case Kw::k_orient: l.area_light.orient = optional_bool(); break;
             case Kw::k_area_illumination:
-                if (optional_bool()) unsupported(t, "light_source area_illumination");
+                if (optional_bool())
+                    warning_once("area_illumination", t,
+                                 "area_illumination is not supported yet; the area light is shaded from its centre");
                 break;
             case Kw::k_media_interaction: l.media_interaction = optional_bool(); break;
             case Kw::k_media_attenuation: l.media_attenuation = optional_bool(); break;

@@ -55,13 +55,13 @@ TEST_CASE("check mode goes on past unsupported blocks, modifiers, functions and 
         "#declare F = function { x + y }\n"                                            // 4
         "sphere { 0, F(1, 2, 3) + 1 interior { media { density { density_file df3 \"x.df3\" } } } }\n"  // 5
         "sphere { 0, 1 normal { facets 0.5 } }\n"                                      // 6
-        "light_source { 0 rgb 1 projected_through { sphere { 0, 1 } } }\n");           // 7
+        "light_group { light_source { 0 rgb 1 } sphere { 0, 1 } }\n");               // 7
     std::vector<std::string> got;
     for (const auto& u : c.found) got.push_back(u.feature + " @ " + where(u));
     CHECK(got == std::vector<std::string>{
                      "fisheye camera @ test.pov:1:10", "fog @ test.pov:2:1", "lathe @ test.pov:3:25",
                      "function @ test.pov:5:13", "density pattern 'density_file' @ test.pov:5:57", "normal pattern 'facets' @ test.pov:6:24",
-                     "light_source projected_through @ test.pov:7:24"});
+                     "light_group @ test.pov:7:1"});
     // the camera's other settings still apply (and a fisheye's angle may be 180 or more)
     CHECK(c.scene.camera.location.z == -5.0);
 }
