@@ -32,7 +32,25 @@ void transform_texture(std::shared_ptr<const Texture>& tex, const Transform& t, 
 
 // Textures are kept in world space; an object's transform carries the textures of
 // the object and of all its CSG children along (POV-Ray's Transform_Object).
-void transform_object_textures(Object& o, const Transform& t, TexCache& cache) {
+using InteriorCache = std::unordered_map<const Interior*, std::shared_ptr<const Interior>>;
+
+// Interior media densities move with the object (POV-Ray's Transform_Interior); children
+// sharing an interior keep sharing the moved one.
+void transform_interior(std::shared_ptr<const Interior>& in, const Transform& t, InteriorCache& cache) {
+    if (!in || in->media.empty()) return;
+    auto it = cache.find(in.get());
+    if (it != cache.end()) {
+        in = it->second;
+        return;
+    }
+    auto copy = std::make_shared<Interior>(*in);
+    transform_media(copy->media, t);
+    cache[in.get()] = copy;
+    in = copy;
+}
+
+void transform_object_textures(Object& o, const Transform& t, TexCache& cache, InteriorCache& icache) {
+    transform_interior(o.interior, t, icache);
     transform_texture(o.texture, t, cache);
     transform_texture(o.interior_texture, t, cache);
     if (auto* m = std::get_if<Mesh>(&o.geometry)) {
@@ -45,7 +63,7 @@ void transform_object_textures(Object& o, const Transform& t, TexCache& cache) {
         }
     }
     if (auto* c = std::get_if<Csg>(&o.geometry))
-        for (auto& child : c->children) transform_object_textures(child, t, cache);
+        for (auto& child : c->children) transform_object_textures(child, t, cache, icache);
 }
 
 void transform_light(Light& l, const Transform& t) {
@@ -53,6 +71,14 @@ void transform_light(Light& l, const Transform& t) {
     l.point_at = t.point(l.point_at);
     l.area_light.axis1 = t.vector(l.area_light.axis1);
     l.area_light.axis2 = t.vector(l.area_light.axis2);
+    if (l.projected_through) {  // the projector moves with its light
+        auto o = std::make_shared<Object>(*l.projected_through);
+        o->transform = o->transform.then(t);
+        TexCache cache;
+        InteriorCache icache;
+        transform_object_textures(*o, t, cache, icache);
+        l.projected_through = o;
+    }
 }
 
 std::shared_ptr<const Texture> layer_on_top(const std::shared_ptr<const Texture>& below,
@@ -68,7 +94,8 @@ std::shared_ptr<const Texture> layer_on_top(const std::shared_ptr<const Texture>
 void Parser::apply_transform(ObjectVal& ov, const Transform& t) {
     ov.obj.transform = ov.obj.transform.then(t);
     TexCache cache;
-    transform_object_textures(ov.obj, t, cache);
+    InteriorCache icache;
+    transform_object_textures(ov.obj, t, cache, icache);
     for (auto& l : ov.lights) transform_light(l, t);
 }
 
@@ -325,7 +352,9 @@ bool Parser::parse_object_modifier_inner(const Token& t, ObjectVal& ov, Kw shape
         default: break;
     }
     switch (t.kw) {
-        case Kw::k_looks_like: case Kw::k_media: case Kw::k_projected_through:
+        case Kw::k_media:  // not an object modifier in POV-Ray 3.7 (docs/media.md)
+            error(t, "media belongs in interior { } (POV-Ray 3.7 has no media directly in an object)");
+        case Kw::k_looks_like: case Kw::k_projected_through:
             unsupported(t, t.text);
             skip_block(t);
             return true;
@@ -541,6 +570,8 @@ void Parser::parse_mesh2(ObjectVal& ov, const Token& kw) {
 std::shared_ptr<const ObjectVal> Parser::parse_light(const Token& kw) {
     ObjectVal ov;
     ov.light_only = true;
+    std::shared_ptr<ObjectVal> looks;  // looks_like
+    std::shared_ptr<ObjectVal> projector;  // projected_through
     Light l;
     l.where = loc_of(kw);
     expect('{', "after light_source");
@@ -549,8 +580,13 @@ std::shared_ptr<const ObjectVal> Parser::parse_light(const Token& kw) {
         const Token& p = peek();
         if (p.kind == TokKind::Ident && p.sym && std::holds_alternative<std::shared_ptr<const ObjectVal>>(p.sym->data)) {
             const auto base = std::get<std::shared_ptr<const ObjectVal>>(next().sym->data);
-            if (!base->light_only) error(p, "expected a light_source identifier");
-            l = base->lights.front();
+            if (base->lights.empty()) error(p, "expected a light_source identifier");
+            l = base->lights.back();
+            if (!base->light_only) {  // a light with looks_like: its object comes along
+                ObjectVal shape = *base;
+                shape.lights.pop_back();
+                looks = std::make_shared<ObjectVal>(std::move(shape));
+            }
         } else {
             l.location = parse_vector3();
             optional_comma();
@@ -565,7 +601,39 @@ std::shared_ptr<const ObjectVal> Parser::parse_light(const Token& kw) {
         if (t.kind != TokKind::Keyword) error(t, "unexpected token in light_source");
         switch (t.kw) {
             case Kw::k_color: case Kw::k_colour: unget(t); l.color = parse_color().rgb; break;
-            case Kw::k_spotlight: l.spotlight = true; break;
+            case Kw::k_spotlight: l.spotlight = true; l.cylinder = false; break;
+            case Kw::k_cylinder:  // POV-Ray's cylinder light: its defaults, parallel rays
+                l.cylinder = true;
+                l.spotlight = false;
+                l.radius = 0.75;
+                l.falloff = 1.0;
+                l.tightness = 0.0;
+                l.parallel = true;
+                break;
+            case Kw::k_looks_like: {
+                // POV-Ray's looks_like: the object, moved to the light's location before its
+                // own modifiers, casts no shadow and follows the light's later transforms.
+                if (looks) error(t, "only one looks_like allowed per light_source");
+                expect('{', "after looks_like");
+                if (!tr.identity) {
+                    transform_light(l, tr);
+                    tr = Transform{};
+                }
+                Token o = next();
+                ObjectVal child;
+                if (o.kind == TokKind::Ident && o.sym && std::holds_alternative<std::shared_ptr<const ObjectVal>>(o.sym->data))
+                    child = *std::get<std::shared_ptr<const ObjectVal>>(o.sym->data);
+                else if (o.kind == TokKind::Keyword && is_object_keyword(o.kw))
+                    child = *parse_object(o);
+                else
+                    error(o, "expected an object in looks_like");
+                if (child.light_only) error(o, "looks_like needs an object, not a light_source");
+                apply_transform(child, Transform::translate(l.location));
+                parse_object_modifiers(child, Kw::k_object);
+                child.obj.flags.no_shadow = true;
+                looks = std::make_shared<ObjectVal>(std::move(child));
+                break;
+            }
             case Kw::k_parallel: l.parallel = true; break;
             case Kw::k_point_at: l.point_at = parse_vector3(); break;
             case Kw::k_radius: l.radius = parse_float(); break;
@@ -589,18 +657,54 @@ std::shared_ptr<const ObjectVal> Parser::parse_light(const Token& kw) {
             case Kw::k_jitter: l.area_light.jitter = optional_bool(); break;
             case Kw::k_circular: l.area_light.circular = optional_bool(); break;
             case Kw::k_orient: l.area_light.orient = optional_bool(); break;
-            case Kw::k_area_illumination: optional_bool(); break;
-            case Kw::k_media_interaction: case Kw::k_media_attenuation: optional_bool(); break;
+            case Kw::k_area_illumination:
+                if (optional_bool())
+                    warning_once("area_illumination", t,
+                                 "area_illumination is not supported yet; the area light is shaded from its centre");
+                break;
+            case Kw::k_media_interaction: l.media_interaction = optional_bool(); break;
+            case Kw::k_media_attenuation: l.media_attenuation = optional_bool(); break;
             case Kw::k_photons:
                 warning_once("photons", t, "photons are not supported; photons{} ignored");
                 skip_block(t);
                 break;
-            case Kw::k_looks_like: case Kw::k_projected_through: case Kw::k_cylinder:
-                unsupported(t, "light_source " + t.text);
-                if (!t.is(Kw::k_cylinder)) skip_block(t);
+            case Kw::k_projected_through: {
+                // POV-Ray's projected_through: an object outside the scene; the light reaches
+                // a point only if the shadow ray crosses it, and later transforms move it too.
+                if (projector) error(t, "only one projected_through allowed per light_source");
+                expect('{', "after projected_through");
+                if (!tr.identity) {
+                    transform_light(l, tr);
+                    tr = Transform{};
+                }
+                Token o = next();
+                ObjectVal child;
+                if (o.kind == TokKind::Ident && o.sym && std::holds_alternative<std::shared_ptr<const ObjectVal>>(o.sym->data))
+                    child = *std::get<std::shared_ptr<const ObjectVal>>(o.sym->data);
+                else if (o.kind == TokKind::Keyword && is_object_keyword(o.kw))
+                    child = *parse_object(o);
+                else
+                    error(o, "expected an object in projected_through");
+                if (child.light_only) error(o, "projected_through needs an object, not a light_source");
+                parse_object_modifiers(child, Kw::k_object);
+                for (const auto& u : child.unsupported) unsupported(u);
+                projector = std::make_shared<ObjectVal>(std::move(child));
                 break;
+            }
             default: error(t, "unexpected '" + t.text + "' in light_source");
         }
+    }
+    if (projector) {  // the light's later transforms move it in transform_light below
+        if (!projector->obj.texture) projector->obj.texture = default_texture_;
+        l.projected_through = std::make_shared<Object>(projector->obj);
+    }
+    if (looks) {
+        ObjectVal child = *looks;
+        if (!tr.identity) apply_transform(child, tr);
+        ov.obj = std::move(child.obj);
+        ov.unsupported = std::move(child.unsupported);
+        for (const Light& cl : child.lights) ov.lights.push_back(cl);
+        ov.light_only = false;
     }
     if (!tr.identity) transform_light(l, tr);
     ov.lights.push_back(l);

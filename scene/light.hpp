@@ -1,8 +1,12 @@
 #pragma once
+#include <memory>
+
 #include "scene/color.hpp"
 #include "scene/diagnostic.hpp"
 
 namespace pov {
+
+struct Object;
 
 struct AreaLight {
     Vec3 axis1{1.0, 0.0, 0.0}, axis2{0.0, 0.0, 1.0};
@@ -18,12 +22,18 @@ struct Light {
     RGB color{1.0};
     bool spotlight = false;
     bool parallel = false;
+    bool cylinder = false;  // cylinder light: radius/falloff are distances from the axis
     Vec3 point_at{0.0, 0.0, 1.0};
     double radius = 30.0, falloff = 45.0, tightness = 0.0;  // spotlight half-angles, degrees
     bool shadowless = false;
     double fade_distance = 0.0, fade_power = 0.0;
     bool area = false;
     AreaLight area_light;  // axes in world space
+    bool media_interaction = true;   // lights media (scattering) along view rays
+    bool media_attenuation = false;  // atmospheric media dim its shadow rays
+    // projected_through { object }: light only along shadow rays that cross this object
+    // (world space, not part of the scene's objects).
+    std::shared_ptr<const Object> projected_through;
     SourceLoc where;
 };
 

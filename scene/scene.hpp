@@ -27,6 +27,7 @@ struct Scene {
     RGBFT background{RGB(0.0), 0.0, 1.0};  // POV-Ray: black, fully transmitting (alpha 0)
     GlobalSettings settings;
     Atmosphere atmosphere;  // sky_sphere, fogs, rainbows
+    std::vector<Media> atmospheric_media;  // top-level media{} (docs/media.md)
     double version = 3.7;  // the #version in force at the end of parsing
 
     // The gamma of the colours written in the file: assumed_gamma if given; 1.0 for

@@ -17,6 +17,9 @@
 
 namespace pov::trace {
 
+class MediaSet;         // tracer/render/media.hpp
+struct MediaSampler;
+
 // A traced colour: linear RGB plus the transmittance seen through it (alpha = 1 - transmit).
 struct TraceColour {
     RGB rgb{0.0};
@@ -47,6 +50,8 @@ struct PreparedLight {
     // Area lights without jitter or orient: the offset of every grid sample from the centre
     // (index u * size2 + v), the same values area_shadow would compute for each point.
     std::vector<Vec3> area_offsets;
+    // projected_through: the object the light must pass (null: none).
+    const RenderScene* projector = nullptr;
 };
 
 // The offset from an area light's centre of grid sample (u, v) (POV-Ray's square grid, or
@@ -74,10 +79,28 @@ public:
     TraceColour trace(const Ray& ray, TraceContext& ctx, int level, double weight,
                       const InteriorStack& media, RayKind kind, bool continued) const;
 
+    ~Integrator();
     const CameraRays& camera() const { return camera_; }
     const std::vector<PreparedLight>& lights() const { return lights_; }
 
 private:
+    // ---- participating media (tracer/render/media.cpp, docs/media.md) ----
+    friend struct MediaSampler;
+    std::unique_ptr<const MediaSet> media_set_;  // null: the scene has no media
+    // projected_through objects of the lights, each as its own one-object scene
+    std::vector<std::unique_ptr<Scene>> projector_scenes_;
+    std::vector<std::unique_ptr<RenderScene>> projectors_;
+    void init_media();
+    // Interior media over (0, depth) of the ray (when it hit a surface there) and atmospheric
+    // media, onto the colour seen at depth; POV-Ray's hollow rule decides whether they apply.
+    void apply_media(const Ray& ray, double depth, bool hit, TraceColour& c, const InteriorStack& media,
+                     TraceContext& ctx) const;
+    // The transmittance of the media along a shadow ray's piece (t0, t1): interior media of
+    // the solids around it and, if `atmosphere`, the atmospheric media.
+    RGB media_shadow(const Ray& ray, double t0, double t1, bool interior, bool atmosphere,
+                     TraceContext& ctx) const;
+    // ---- end of media ----
+
     struct LayerReflection {
         double weight = 0.0;
         RGB reflectivity{0.0};
@@ -130,14 +153,15 @@ private:
     // POV-Ray's ComputeOneWhiteLightRay.
     void light_ray(const PreparedLight& pl, const Vec3& point, const Vec3& offset, Vec3& dir,
                    double& depth) const;
-    double light_attenuation(const PreparedLight& pl, const Vec3& dir, double depth) const;
+    double light_attenuation(const PreparedLight& pl, const Vec3& dir, double depth, const Vec3& point) const;
     // The light colour after blockers between point and light (TraceShadowRay).
     RGB shadow_colour(const PreparedLight& pl, const Vec3& point, const Vec3& dir, double depth,
                       const RGB& colour, const InteriorStack& media, TraceContext& ctx) const;
     // `blocker`: this thread's cache of the light's last opaque blocker (see
     // RenderScene::shadow_hits).
     RGB point_shadow(const Vec3& point, const Vec3& dir, double depth, const RGB& colour,
-                     const InteriorStack& media, TraceContext& ctx, int* blocker) const;
+                     const InteriorStack& media, TraceContext& ctx, int* blocker,
+                     bool atmosphere = false, const RenderScene* projector = nullptr) const;
     RGB area_shadow(const PreparedLight& pl, const Vec3& point, const Vec3& centre_dir,
                     const RGB& colour, const InteriorStack& media, TraceContext& ctx,
                     int* blocker) const;

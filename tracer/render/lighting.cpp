@@ -104,8 +104,8 @@ Vec3 area_offset(const AreaLight& al, int n1, int n2, const Vec3& axis1, const V
     return offset;
 }
 
-// Inlined into its callers (all in this file): it runs once per shadow ray.
-[[gnu::always_inline]] inline void Integrator::light_ray(const PreparedLight& pl, const Vec3& point, const Vec3& offset,
+// Inlined into its callers in this file (it runs once per shadow ray); media.cpp calls it too.
+void Integrator::light_ray(const PreparedLight& pl, const Vec3& point, const Vec3& offset,
                            Vec3& dir, double& depth) const {
     const Light& l = *pl.light;
     const Vec3 centre = l.location + offset;
@@ -127,10 +127,28 @@ Vec3 area_offset(const AreaLight& al, int n1, int n2, const Vec3& axis1, const V
 }
 
 double Integrator::light_attenuation(const PreparedLight& pl, const Vec3& dir,
-                                     double depth) const {
+                                     double depth, const Vec3& point) const {
     const Light& l = *pl.light;
     double a = 1.0;
-    if (l.spotlight) {
+    if (l.cylinder) {
+        // Cylinder light (POV-Ray's Attenuate_Light): only on the lit side, within `falloff`
+        // of the axis; (1 - r / falloff)^tightness, smoothed between radius and falloff.
+        const Vec3 v1 = point - l.location;
+        const double k = glm::dot(v1, pl.axis);
+        if (!(k > 0.0)) return 0.0;
+        const double len = glm::length(v1 - k * pl.axis);
+        if (!(len < l.falloff)) return 0.0;
+        const double dist = 1.0 - len / l.falloff;
+        a = std::pow(dist, l.tightness);
+        if (l.radius > 0.0 && len > l.radius) {
+            // POV-Ray's cubic_spline(0, 1 - radius / falloff, dist): 0 at the falloff, 1 at the radius
+            const double hi = 1.0 - l.radius / l.falloff;
+            if (dist < hi) {
+                const double s = dist / hi;
+                a *= (3.0 - 2.0 * s) * s * s;
+            }
+        }
+    } else if (l.spotlight) {
         const double cos_theta = depth > 0.0 ? -glm::dot(dir, pl.axis) : glm::dot(dir, pl.axis);
         a = spotlight_factor(cos_theta, l.tightness, pl.cos_radius, pl.cos_falloff);
     }
@@ -186,7 +204,7 @@ RGB Integrator::lights_for_layer(const Finish& fin, const Vec3& point, const Vec
         double depth;
         light_ray(pl, point, Vec3(0.0), ldir, depth);
         // An unattenuated light's factor is exactly 1 (l.color * 1.0 == l.color).
-        RGB lc = pl.unattenuated ? l.color : l.color * light_attenuation(pl, ldir, depth);
+        RGB lc = pl.unattenuated ? l.color : l.color * light_attenuation(pl, ldir, depth, point);
         if (is_black(lc)) continue;  // outside a spotlight cone: no shadow ray either
 
         const double n_dot_l = glm::dot(normal, ldir);
@@ -200,7 +218,7 @@ RGB Integrator::lights_for_layer(const Finish& fin, const Vec3& point, const Vec
         const double diffuse = backside ? fin.diffuse_back : fin.diffuse;
         // Highlights: not for shadowless (fill) lights nor for back-side illumination.
         const bool highlights = !(l.shadowless || backside);
-        if (!l.shadowless) {
+        if (!l.shadowless || pl.projector) {
             // A light that adds exactly nothing here needs no shadow ray: no diffuse term
             // (finish, opacity or pigment zero: mirrors, clear glass) and highlights that
             // miss (the c values tested are the ones the terms below compute).
@@ -273,12 +291,30 @@ RGB Integrator::shadow_colour(const PreparedLight& pl, const Vec3& point, const 
     if (last_blocker.size() < lights_.size()) last_blocker.resize(lights_.size(), -1);
     int* blocker = li < last_blocker.size() ? &last_blocker[li] : nullptr;
     if (pl.light->area) return area_shadow(pl, point, dir, colour, media, ctx, blocker);
-    return point_shadow(point, dir, depth, colour, media, ctx, blocker);
+    if (pl.projector && pl.light->shadowless) {  // a fill light projected through an object
+        SurfaceHit h;
+        if (!pl.projector->closest_hit(Ray{point, dir}, kMinIsectDepth, kMaxDistance, RayKind::Shadow, h) ||
+            !(h.t < depth))
+            return RGB(0.0);
+        return colour;
+    }
+    return point_shadow(point, dir, depth, colour, media, ctx, blocker,
+                        pl.light->media_interaction && pl.light->media_attenuation, pl.projector);
 }
 
 RGB Integrator::point_shadow(const Vec3& point, const Vec3& dir, double depth,
                              const RGB& colour, const InteriorStack& media,
-                             TraceContext& ctx, int* blocker) const {
+                             TraceContext& ctx, int* blocker, bool atmosphere,
+                             const RenderScene* projector) const {
+    if (projector) {
+        // projected_through (POV-Ray's TracePointLightShadowRay): no light unless the ray to
+        // the light crosses the object; blockers count only up to 0.001 before that crossing.
+        SurfaceHit h;
+        if (!projector->closest_hit(Ray{point, dir}, kMinIsectDepth, kMaxDistance, RayKind::Shadow, h) ||
+            !(h.t < depth))
+            return RGB(0.0);
+        depth = std::min(depth, h.t - 1e-3 + kShadowTolerance);
+    }
     ++ctx.counts->shadow;
     const double tmax = depth - kShadowTolerance;
     if (!(tmax > kShadowTolerance)) return colour;
@@ -317,12 +353,34 @@ RGB Integrator::point_shadow(const Vec3& point, const Vec3& dir, double depth,
         return true;
     }, blocker);
     if (blocked || !clear) return RGB(0.0);
-    if (count == 0) return colour;
+    if (count == 0 && !(media_set_ && atmosphere)) return colour;
     Blocker* bs = big.empty() ? small.data() : big.data();
     // Fade needs the blockers in ray order, with the medium bookkeeping of POV-Ray's
     // shadow rays (start with the lit ray's media; toggle each blocker's medium).
     std::sort(bs, bs + count, [](const Blocker& a, const Blocker& b) { return a.t < b.t; });
     RGB c = colour;
+    // ---- media along the shadow ray (media.cpp): interior media on each piece that ends
+    // at a transparent blocker, atmospheric media (light media_attenuation) on every piece ----
+    if (media_set_) {
+        InteriorStack inside = media;
+        double prev_t = 0.0;
+        for (size_t i = 0; i < count; ++i) {
+            const Blocker& b = bs[i];
+            if (!is_black(c)) c *= media_shadow(ray, prev_t, b.t, true, atmosphere, ctx);
+            c *= b.filter;
+            if (inside.contains(b.key)) {
+                const Interior& in = *b.interior;
+                if (in.fade_power > 0.0) c *= interior_fade(in, b.t - prev_t);
+                inside.remove(b.key);
+            } else {
+                inside.push(b.key, b.interior);
+            }
+            prev_t = b.t;
+        }
+        if (atmosphere && !is_black(c)) c *= media_shadow(ray, prev_t, depth, false, true, ctx);
+        return c;
+    }
+    // ---- end of media ----
     // Without a fading blocker the medium bookkeeping below only multiplies the filters
     // in ray order: do just that, without copying the media.
     bool fading = false;
@@ -385,7 +443,8 @@ RGB Integrator::area_shadow(const PreparedLight& pl, const Vec3& point, const Ve
         Vec3 dir;
         double depth;
         light_ray(pl, point, offset, dir, depth);
-        cell = point_shadow(point, dir, depth, colour, media, ctx, blocker);
+        cell = point_shadow(point, dir, depth, colour, media, ctx, blocker,
+                            l.media_interaction && l.media_attenuation, pl.projector);
         return cell;
     };
 

@@ -7,6 +7,7 @@
 
 #include "tracer/render/constants.hpp"
 #include "tracer/render/integrator.hpp"
+#include "tracer/render/media.hpp"
 #include "tracer/render/optics.hpp"
 
 namespace pov::trace {
@@ -44,7 +45,7 @@ Integrator::Integrator(const RenderScene& scene, const RenderSettings& settings)
         pl.cos_radius = std::cos(glm::radians(l.radius));
         pl.cos_falloff = std::cos(glm::radians(l.falloff));
         // light_attenuation's own tests: no cone factor, and light_fade returns 1.
-        pl.unattenuated = !l.spotlight && !(l.fade_power > 0.0 && std::abs(l.fade_distance) > kEpsilon);
+        pl.unattenuated = !l.spotlight && !l.cylinder && !(l.fade_power > 0.0 && std::abs(l.fade_distance) > kEpsilon);
         pl.shadow_uses_rng = l.area && l.area_light.jitter;
         if (l.area && !l.area_light.jitter && !l.area_light.orient) {
             const AreaLight& al = l.area_light;
@@ -53,6 +54,15 @@ Integrator::Integrator(const RenderScene& scene, const RenderSettings& settings)
                 for (int u = 0; u < n1; ++u)
                     for (int v = 0; v < n2; ++v)
                         pl.area_offsets.push_back(area_offset(al, n1, n2, al.axis1, al.axis2, u, v, nullptr));
+        }
+        if (l.projected_through) {  // projected_through: a one-object scene to intersect
+            auto sc = std::make_unique<Scene>();
+            sc->objects.push_back(*l.projected_through);
+            sc->settings = pov_.settings;
+            sc->version = pov_.version;
+            projectors_.push_back(std::make_unique<RenderScene>(*sc));
+            projector_scenes_.push_back(std::move(sc));
+            pl.projector = projectors_.back().get();
         }
         lights_.push_back(pl);
     }
@@ -70,6 +80,7 @@ Integrator::Integrator(const RenderScene& scene, const RenderSettings& settings)
             }
         }
     camera_media_ = media_at(pov_.camera.location);
+    init_media();  // participating media (media.cpp)
     if (camera_.focal_blur())
         for (int dyi = 0; dyi < kBlurSubGrid; ++dyi)
             for (int dxi = 0; dxi < kBlurSubGrid; ++dxi)
@@ -119,7 +130,9 @@ TraceColour Integrator::trace(const Ray& ray, TraceContext& ctx, int level, doub
     SurfaceHit hit;
     const bool found = scene_.closest_hit(ray, kMinIsectDepth, kMaxDistance, kind, hit);
     TraceColour c = found ? shade(ray, hit, ctx, level, weight, media) : sky(ray.dir, ctx.alpha_background);
-    // The atmosphere between the ray's origin and what it sees (POV-Ray's order).
+    // ---- media: interior and atmospheric media along (origin, hit) (media.cpp) ----
+    if (media_set_) apply_media(ray, hit.t, found, c, media, ctx);
+    // The rest of the atmosphere between the ray's origin and what it sees (rainbow, fog).
     if (atmosphere_after_) compose_atmosphere(ray, found ? hit.t : kBoundHuge, media, ctx, c);
     return c;
 }
