@@ -249,6 +249,7 @@ LeafSpec to_render(const Isosurface& s, const SourceLoc& where) {
     r.stats->max_gradient = s.max_gradient;
     r.stats->evaluate = s.evaluate;
     return {r, {}};
+}
 
 LeafSpec to_render(const HeightField& h, const SourceLoc&) {
     if (h.w < 2 || h.h < 2 || !h.heights) return {};

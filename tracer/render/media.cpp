@@ -20,7 +20,6 @@
 namespace pov::trace {
 
 namespace {
-constexpr double kBoundHuge = 2e10;      // POV-Ray's depth of a ray that hits nothing
 constexpr double kSmallTolerance = 1e-3; // SMALL_TOLERANCE (lit intervals)
 
 bool black(const RGB& c) { return std::abs(c.r) < kEpsilon && std::abs(c.g) < kEpsilon && std::abs(c.b) < kEpsilon; }
