@@ -594,6 +594,26 @@ std::shared_ptr<const ObjectVal> Parser::parse_light(const Token& kw) {
         }
     }
     Transform tr;
+    // looks_like { OBJECT ... } / projected_through { OBJECT ... }: the light's transforms so far
+    // are applied first (later ones move the object with the light); returns the object, its
+    // own modifiers still to be read.
+    auto light_object = [&](const Token& kw) {
+        expect('{', ("after " + kw.text).c_str());
+        if (!tr.identity) {
+            transform_light(l, tr);
+            tr = Transform{};
+        }
+        const Token o = next();
+        ObjectVal child;
+        if (o.kind == TokKind::Ident && o.sym && std::holds_alternative<std::shared_ptr<const ObjectVal>>(o.sym->data))
+            child = *std::get<std::shared_ptr<const ObjectVal>>(o.sym->data);
+        else if (o.kind == TokKind::Keyword && is_object_keyword(o.kw))
+            child = *parse_object(o);
+        else
+            error(o, "expected an object in " + kw.text);
+        if (child.light_only) error(o, kw.text + " needs an object, not a light_source");
+        return child;
+    };
     for (;;) {
         Token t = next();
         if (t.is('}')) break;
@@ -614,20 +634,7 @@ std::shared_ptr<const ObjectVal> Parser::parse_light(const Token& kw) {
                 // POV-Ray's looks_like: the object, moved to the light's location before its
                 // own modifiers, casts no shadow and follows the light's later transforms.
                 if (looks) error(t, "only one looks_like allowed per light_source");
-                expect('{', "after looks_like");
-                if (!tr.identity) {
-                    transform_light(l, tr);
-                    tr = Transform{};
-                }
-                Token o = next();
-                ObjectVal child;
-                if (o.kind == TokKind::Ident && o.sym && std::holds_alternative<std::shared_ptr<const ObjectVal>>(o.sym->data))
-                    child = *std::get<std::shared_ptr<const ObjectVal>>(o.sym->data);
-                else if (o.kind == TokKind::Keyword && is_object_keyword(o.kw))
-                    child = *parse_object(o);
-                else
-                    error(o, "expected an object in looks_like");
-                if (child.light_only) error(o, "looks_like needs an object, not a light_source");
+                ObjectVal child = light_object(t);
                 apply_transform(child, Transform::translate(l.location));
                 parse_object_modifiers(child, Kw::k_object);
                 child.obj.flags.no_shadow = true;
@@ -672,20 +679,7 @@ std::shared_ptr<const ObjectVal> Parser::parse_light(const Token& kw) {
                 // POV-Ray's projected_through: an object outside the scene; the light reaches
                 // a point only if the shadow ray crosses it, and later transforms move it too.
                 if (projector) error(t, "only one projected_through allowed per light_source");
-                expect('{', "after projected_through");
-                if (!tr.identity) {
-                    transform_light(l, tr);
-                    tr = Transform{};
-                }
-                Token o = next();
-                ObjectVal child;
-                if (o.kind == TokKind::Ident && o.sym && std::holds_alternative<std::shared_ptr<const ObjectVal>>(o.sym->data))
-                    child = *std::get<std::shared_ptr<const ObjectVal>>(o.sym->data);
-                else if (o.kind == TokKind::Keyword && is_object_keyword(o.kw))
-                    child = *parse_object(o);
-                else
-                    error(o, "expected an object in projected_through");
-                if (child.light_only) error(o, "projected_through needs an object, not a light_source");
+                ObjectVal child = light_object(t);
                 parse_object_modifiers(child, Kw::k_object);
                 for (const auto& u : child.unsupported) unsupported(u);
                 projector = std::make_shared<ObjectVal>(std::move(child));

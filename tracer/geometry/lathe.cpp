@@ -9,6 +9,7 @@
 #include <cmath>
 #include <vector>
 
+#include "tracer/geometry/bounding_cylinder.hpp"
 #include "tracer/geometry/shapes.hpp"
 
 namespace pov::trace {
@@ -56,30 +57,9 @@ Vec3 LatheShape::normal(const Vec3& p, int part, Vec2&) const {
 }
 
 void LatheShape::hits(const Leaf* leaf, const Vec3& o, const Vec3& d, double wlo, double whi, Hits& out) const {
-    // the bounding cylinder
-    double lo = -kInf, hi = kInf;
-    const double pad = 1e-9 * (rmax + std::abs(ymax) + std::abs(ymin) + 1.0);
-    if (d.y != 0.0) {
-        double s0 = (ymin - pad - o.y) / d.y, s1 = (ymax + pad - o.y) / d.y;
-        if (s0 > s1) std::swap(s0, s1);
-        lo = s0;
-        hi = s1;
-    } else if (o.y < ymin - pad || o.y > ymax + pad) {
-        return;
-    }
+    double lo, hi;
+    if (!upright_cylinder_chord(o, d, ymin, ymax, rmax, lo, hi)) return;
     const double a2 = d.x * d.x + d.z * d.z;
-    const double b2 = o.x * d.x + o.z * d.z, c2 = o.x * o.x + o.z * o.z;
-    const double R = rmax * (1.0 + 1e-9) + pad;
-    if (a2 > 0.0) {
-        const double disc = b2 * b2 - a2 * (c2 - R * R);
-        if (!(disc >= 0.0)) return;
-        const double h = std::sqrt(disc);
-        lo = std::max(lo, (-b2 - h) / a2);
-        hi = std::min(hi, (-b2 + h) / a2);
-    } else if (c2 > R * R) {
-        return;
-    }
-    if (!(lo < hi) || !std::isfinite(lo) || !std::isfinite(hi)) return;
     const double tc = 0.5 * (lo + hi);
     const Vec3 p = o + tc * d;
     std::vector<Crossing>& xs = tl_lathe_crossings;

@@ -359,40 +359,24 @@ RGB Integrator::point_shadow(const Vec3& point, const Vec3& dir, double depth,
     // shadow rays (start with the lit ray's media; toggle each blocker's medium).
     std::sort(bs, bs + count, [](const Blocker& a, const Blocker& b) { return a.t < b.t; });
     RGB c = colour;
-    // ---- media along the shadow ray (media.cpp): interior media on each piece that ends
-    // at a transparent blocker, atmospheric media (light media_attenuation) on every piece ----
-    if (media_set_) {
-        InteriorStack inside = media;
-        double prev_t = 0.0;
-        for (size_t i = 0; i < count; ++i) {
-            const Blocker& b = bs[i];
-            if (!is_black(c)) c *= media_shadow(ray, prev_t, b.t, true, atmosphere, ctx);
-            c *= b.filter;
-            if (inside.contains(b.key)) {
-                const Interior& in = *b.interior;
-                if (in.fade_power > 0.0) c *= interior_fade(in, b.t - prev_t);
-                inside.remove(b.key);
-            } else {
-                inside.push(b.key, b.interior);
-            }
-            prev_t = b.t;
+    // Media along the shadow ray (media.cpp): interior media on each piece that ends at a
+    // transparent blocker, atmospheric media (light media_attenuation) on every piece.
+    const bool with_media = media_set_ != nullptr;
+    if (!with_media) {
+        // Without media or a fading blocker the medium bookkeeping below only multiplies the
+        // filters in ray order: do just that, without copying the media.
+        bool fading = false;
+        for (size_t i = 0; i < count; ++i) fading = fading || bs[i].interior->fade_power > 0.0;
+        if (!fading) {
+            for (size_t i = 0; i < count; ++i) c *= bs[i].filter;
+            return c;
         }
-        if (atmosphere && !is_black(c)) c *= media_shadow(ray, prev_t, depth, false, true, ctx);
-        return c;
-    }
-    // ---- end of media ----
-    // Without a fading blocker the medium bookkeeping below only multiplies the filters
-    // in ray order: do just that, without copying the media.
-    bool fading = false;
-    for (size_t i = 0; i < count; ++i) fading = fading || bs[i].interior->fade_power > 0.0;
-    if (!fading) {
-        for (size_t i = 0; i < count; ++i) c *= bs[i].filter;
-        return c;
     }
     InteriorStack inside = media;
     double prev_t = 0.0;
     for (size_t i = 0; i < count; ++i) {
         const Blocker& b = bs[i];
+        if (with_media && !is_black(c)) c *= media_shadow(ray, prev_t, b.t, true, atmosphere, ctx);
         c *= b.filter;
         if (inside.contains(b.key)) {
             const Interior& in = *b.interior;
@@ -403,6 +387,7 @@ RGB Integrator::point_shadow(const Vec3& point, const Vec3& dir, double depth,
         }
         prev_t = b.t;
     }
+    if (with_media && atmosphere && !is_black(c)) c *= media_shadow(ray, prev_t, depth, false, true, ctx);
     return c;
 }
 
