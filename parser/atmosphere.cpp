@@ -98,9 +98,14 @@ std::shared_ptr<const AtmosphereVal> Parser::parse_fog_block() {
                 const Token at = peek();
                 const double v = parse_float();
                 const int type = whole(v, at, "fog_type", -1000000, 1000000);
-                if (type != 1 && type != 2)
-                    error(at, "unknown fog_type " + std::to_string(type) + " (1 constant, 2 ground fog)");
-                fog.type = type;
+                // POV-Ray 3.7 warns "Unknown fog type." and renders it as constant fog (checked:
+                // fog_type 3 gives the image of fog_type 1).
+                if (type != 1 && type != 2) {
+                    warning(at, "unknown fog_type " + std::to_string(type) + " (1 constant, 2 ground fog); read as 1, as POV-Ray does");
+                    fog.type = 1;
+                } else {
+                    fog.type = type;
+                }
                 break;
             }
             case Kw::k_fog_alt: fog.alt = parse_float(); break;

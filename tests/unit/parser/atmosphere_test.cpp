@@ -47,8 +47,11 @@ TEST_CASE("fog: a declared fog is copied and modified; translate warns") {
     CHECK(tp::joined(p.messages).find("cannot be translated") != std::string::npos);
 }
 
-TEST_CASE("fog: bad fog_type is an error at its value") {
-    CHECK(tp::parse_error("fog { fog_type 3 distance 2 }").find("test.pov:1:16") != std::string::npos);
+TEST_CASE("fog: an unknown fog_type warns at its value and is constant fog, as in POV-Ray") {
+    const auto p = tp::parse("fog { fog_type 3 distance 2 }");
+    REQUIRE(p.scene.atmosphere.fogs.size() == 1);
+    CHECK(p.scene.atmosphere.fogs[0].type == 1);
+    CHECK(tp::joined(p.messages).find("test.pov:1:16: warning: unknown fog_type 3") != std::string::npos);
 }
 
 TEST_CASE("rainbow: angles stored as POV-Ray keeps them, vectors made orthonormal") {
