@@ -153,6 +153,14 @@ TEST_CASE("soak: 2000 random scenes in one process leave memory and file descrip
     std::printf("soak: %d scenes; operator new bytes held %zu -> %zu, resident %zu -> %zu KiB, fds %d -> %d\n", kScenes,
                 live0, live1, rss0 >> 10, rss1 >> 10, fds0, fds1);
     CHECK(live1 <= live0 + 64 * 1024);
+#if defined(__SANITIZE_ADDRESS__)
+    // AddressSanitizer keeps freed blocks in its quarantine (256 MB by default), so resident
+    // memory grows under it without a leak (measured: 264 -> 560 MiB while the bytes held
+    // stayed flat); the bytes held through operator new are the measure there.
+    (void)rss0;
+    (void)rss1;
+#else
     CHECK(rss1 <= rss0 + (16u << 20));
+#endif
     CHECK(fds1 == fds0);
 }
