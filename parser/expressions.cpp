@@ -264,9 +264,11 @@ Val Parser::parse_relation() {
     Val a = parse_additive();
     if (!relations_) return a;
     for (;;) {
-        // Relations compare floats only; after a vector, '<' starts the next vector
-        // (`<1,2,3> <4,5,6>` with the comma left out, as POV-Ray allows).
-        if (!std::holds_alternative<double>(a)) return a;
+        // Relations compare floats, and strings with strings (byte by byte, as POV-Ray 3.7's
+        // `#if (File != "")`); after a vector, '<' starts the next vector (`<1,2,3> <4,5,6>`
+        // with the comma left out, as POV-Ray allows).
+        const bool text = std::holds_alternative<std::string>(a);
+        if (!text && !std::holds_alternative<double>(a)) return a;
         const Token& p = peek();
         if (p.kind != TokKind::Punct) return a;
         const char op = p.op;
@@ -274,6 +276,14 @@ Val Parser::parse_relation() {
         if (op == '<' && no_less_than_) return a;  // a slope_map value before its <h, s>
         const Token t = next();
         Val b = parse_additive();
+        if (text) {
+            if (!std::holds_alternative<std::string>(b)) error(t, "a string can only be compared with a string");
+            const int c = std::get<std::string>(a).compare(std::get<std::string>(b));
+            a = (op == '<' ? c < 0 : op == 'l' ? c <= 0 : op == '=' ? c == 0 : op == 'n' ? c != 0 : op == 'g' ? c >= 0 : c > 0)
+                    ? 1.0
+                    : 0.0;
+            continue;
+        }
         const double x = to_float(a, t), y = to_float(b, t);
         bool r = false;
         switch (op) {

@@ -196,3 +196,17 @@ TEST_CASE("random numbers follow POV-Ray 3.7's generator", "[expressions]") {
     CHECK(eval_float("rand(S)", "#declare S = seed(123);") == Approx(0.9047729822).epsilon(1e-9));
     CHECK(eval_float("rand(S) * 0 + rand(S)", "#declare S = seed(0);") == Approx(0.4665636845).epsilon(1e-9));
 }
+
+TEST_CASE("strings compare with strings inside parentheses, byte by byte, as POV-Ray 3.7", "[expressions][compat]") {
+    // POV-Ray 3.7 prints "empty", "d nonempty", "d is x", "d lt y" for these (checked with povray)
+    CHECK(eval_float("(\"\" != \"\")") == 0.0);
+    CHECK(eval_float("(\"x\" != \"\")") == 1.0);
+    CHECK(eval_float("(\"x\" = \"x\")") == 1.0);
+    CHECK(eval_float("(\"x\" < \"y\")") == 1.0);
+    CHECK(eval_float("(\"ab\" >= \"b\")") == 0.0);
+    CHECK(eval_float("(\"b\" > \"ab\" & \"a\" <= \"a\")") == 1.0);
+    const auto p = parse("#declare F = \"\";\n#if (F != \"\") #error \"not empty\" #end\nsphere { 0, 1 }\n");
+    CHECK(p.scene.objects.size() == 1);
+    CHECK(parse_error("#declare V = (\"a\" < 2);").find("test.pov:1:19: error: a string can only be compared with a string") !=
+          std::string::npos);
+}
