@@ -31,11 +31,7 @@ double through_glass(bool plane_first) {
     if (plane_first) s.objects.push_back(wall);
     s.objects.push_back(ball);
     if (!plane_first) s.objects.push_back(wall);
-    RenderScene rs(s);
-    RenderSettings st;
-    st.width = st.height = 1;
-    st.progress = false;
-    return render(rs, st).image.color[0].g;
+    return one_pixel_green(s);
 }
 
 }  // namespace

@@ -51,11 +51,7 @@ Object csg(CsgOp op, std::vector<Object> children, std::shared_ptr<Interior> in)
 double seen(Scene s, Vec3 camera = {0, 0, -5}) {
     s.camera = camera_z(camera);
     s.background = RGBFT(RGB(1.0));
-    RenderScene rs(s);
-    RenderSettings st;
-    st.width = st.height = 1;
-    st.progress = false;
-    return render(rs, st).image.color[0].g;
+    return one_pixel_green(s);
 }
 
 }  // namespace

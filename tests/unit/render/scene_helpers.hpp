@@ -3,6 +3,8 @@
 #include <memory>
 
 #include "scene/scene.hpp"
+#include "tracer/geometry/render_scene.hpp"
+#include "tracer/render/renderer.hpp"
 
 namespace render_test {
 
@@ -54,6 +56,15 @@ inline Camera camera_z(Vec3 loc) {
     Camera c;
     c.location = loc;
     return c;
+}
+
+// The green channel of the one pixel of a 1x1 render of `s`: what its camera ray sees.
+inline double one_pixel_green(const Scene& s) {
+    const trace::RenderScene rs(s);
+    trace::RenderSettings st;
+    st.width = st.height = 1;
+    st.progress = false;
+    return trace::render(rs, st).image.color[0].g;
 }
 
 }  // namespace render_test
