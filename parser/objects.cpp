@@ -323,13 +323,12 @@ bool Parser::parse_object_modifier_inner(const Token& t, ObjectVal& ov, Kw shape
             warning_once("photons", t, "photons are not supported; photons{} ignored");
             skip_block(t);
             return true;
-        case Kw::k_radiosity:
-            warning_once("radiosity-object", t, "radiosity is not supported; radiosity{} ignored");
-            skip_block(t);
+        case Kw::k_radiosity: {
+            const float importance = parse_radiosity_importance();
+            if (importance > 0.0f) o.flags.radiosity_importance = importance;
             return true;
-        case Kw::k_no_radiosity:
-            warning_once("no_radiosity", t, "radiosity is not supported; no_radiosity ignored");
-            return true;
+        }
+        case Kw::k_no_radiosity: o.flags.no_radiosity = optional_bool(); return true;
         case Kw::k_split_union: optional_bool(); return true;
         case Kw::k_hierarchy: optional_bool(); return true;  // blob, height_field, mesh: a bounding choice
         case Kw::k_cutaway_textures: return true;

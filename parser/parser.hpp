@@ -251,6 +251,9 @@ private:
     std::shared_ptr<const AtmosphereVal> parse_rainbow_block();
     void add_atmosphere(const Token& kw, const AtmosphereVal& item);
     void parse_global_settings();
+    // radiosity { ... } in global_settings; an object's radiosity { importance } (radiosity.cpp)
+    void parse_radiosity_settings();
+    float parse_radiosity_importance();
     void add_top_level(std::shared_ptr<const ObjectVal> ov);
     void promote_old_finish(Object& o, const std::shared_ptr<const Texture>& parent_texture,
                             const std::shared_ptr<const Interior>& parent_interior);

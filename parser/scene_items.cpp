@@ -145,10 +145,7 @@ void Parser::parse_global_settings() {
             }
             case Kw::k_adc_bailout: scene_.settings.adc_bailout = parse_float(); break;
             case Kw::k_ambient_light: scene_.settings.ambient_light = parse_color().rgb; break;
-            case Kw::k_radiosity:
-                warning_once("radiosity", t, "radiosity is not supported; radiosity{} ignored");
-                skip_block(t);
-                break;
+            case Kw::k_radiosity: parse_radiosity_settings(); break;
             case Kw::k_photons:
                 warning_once("photons", t, "photons are not supported; photons{} ignored");
                 skip_block(t);

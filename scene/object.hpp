@@ -135,6 +135,8 @@ struct ObjectFlags {
     bool no_reflection = false;
     bool hollow = false;
     bool double_illuminate = false;
+    bool no_radiosity = false;          // invisible to radiosity sample rays
+    float radiosity_importance = -1.0f;  // radiosity { importance }; < 0: not given (inherited / default)
 };
 
 struct Object {

@@ -7,6 +7,7 @@
 #include "scene/camera.hpp"
 #include "scene/light.hpp"
 #include "scene/object.hpp"
+#include "scene/radiosity.hpp"
 
 namespace pov {
 
@@ -18,6 +19,7 @@ struct GlobalSettings {
     RGB irid_wavelength{0.70, 0.52, 0.48};
     int number_of_waves = 10;  // sources of the waves and ripples patterns  // irid's wavelengths (POV-Ray 3.7's defaults)
     int noise_generator = 2;  // global_settings noise_generator (1 for #version < 3.5)
+    RadiositySettings radiosity;  // global_settings radiosity{} (docs/radiosity.md)
 };
 
 struct Scene {

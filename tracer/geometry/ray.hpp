@@ -14,8 +14,9 @@ struct Ray {
 };
 
 // Why a ray is traced: no_image objects are invisible to Camera rays,
-// no_reflection objects to Reflected rays, no_shadow objects to Shadow rays.
-enum class RayKind { Camera, Reflected, Refracted, Shadow };
+// no_reflection objects to Reflected rays, no_shadow objects to Shadow rays, no_radiosity
+// objects to radiosity sample rays.
+enum class RayKind { Camera, Reflected, Refracted, Shadow, Radiosity };
 
 // Per-solid facts the shader needs, after parent -> child push-down.
 struct SurfaceInfo {

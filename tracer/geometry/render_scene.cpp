@@ -146,6 +146,7 @@ bool visible_to(const ObjectFlags& f, RayKind kind) {
     case RayKind::Reflected: return !f.no_reflection;
     case RayKind::Refracted: return true;
     case RayKind::Shadow: return !f.no_shadow;
+    case RayKind::Radiosity: return !f.no_radiosity;
     }
     return true;
 }

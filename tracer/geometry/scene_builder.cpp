@@ -31,6 +31,9 @@ Inherit resolve(const Object& o, const Inherit& parent) {
     r.flags.no_reflection = o.flags.no_reflection || parent.flags.no_reflection;
     r.flags.hollow = o.flags.hollow || parent.flags.hollow;
     r.flags.double_illuminate = o.flags.double_illuminate || parent.flags.double_illuminate;
+    r.flags.no_radiosity = o.flags.no_radiosity || parent.flags.no_radiosity;
+    r.flags.radiosity_importance =
+        o.flags.radiosity_importance >= 0.0f ? o.flags.radiosity_importance : parent.flags.radiosity_importance;
     return r;
 }
 

@@ -21,8 +21,9 @@ Vec2 blur_cell_offset(int dxi, int dyi) {
     return {dx, dy};
 }
 
-TraceColour Integrator::sample(double x, double y, RayCounts& counts) const {
+TraceColour Integrator::sample(double x, double y, RayCounts& counts, const RadiosityRayState* rad) const {
     TraceContext ctx;
+    if (rad) ctx.rad = *rad;
     ctx.counts = &counts;
     ctx.rng = Rng(hash_position(x, y, kAreaLightSalt));
     ctx.alpha_background = settings_.alpha;

@@ -10,6 +10,7 @@
 #include "tracer/render/atmosphere.hpp"
 #include "tracer/render/camera_rays.hpp"
 #include "tracer/render/interior_stack.hpp"
+#include "tracer/render/radiosity.hpp"
 #include "tracer/render/random.hpp"
 #include "tracer/render/render_settings.hpp"
 #include "tracer/render/renderer.hpp"
@@ -34,6 +35,7 @@ struct TraceContext {
     // POV-Ray's ticket.alphaBackground: the background's filter/transmit count for the
     // colour (alpha output); cleared while tracing reflections.
     bool alpha_background = false;
+    RadiosityRayState rad;  // radiosity bounce state (tracer/render/radiosity.hpp)
 };
 
 // A light with the values shading needs precomputed once.
@@ -72,7 +74,8 @@ public:
 
     // Colour of one image-plane sample; x, y in POV-Ray pixel units (integers are pixel
     // centres, row 0 at the top). Handles focal blur. Deterministic in (x, y).
-    TraceColour sample(double x, double y, RayCounts& counts) const;
+    // `rad`: the radiosity pretrace's state for this sample (null: the final render).
+    TraceColour sample(double x, double y, RayCounts& counts, const RadiosityRayState* rad = nullptr) const;
 
     // Traces one ray (POV-Ray's TraceRay). `level` is the trace level of the ray's parent
     // (0 for camera rays); `continued` rays pass same-ior surfaces without a new level.
@@ -82,6 +85,9 @@ public:
     ~Integrator();
     const CameraRays& camera() const { return camera_; }
     const std::vector<PreparedLight>& lights() const { return lights_; }
+    int max_trace_level() const { return max_trace_level_; }
+    // Null unless the scene turns radiosity on; the pretrace fills its cache before the render.
+    Radiosity* radiosity() const { return radiosity_.get(); }
 
 private:
     // ---- participating media (tracer/render/media.cpp, docs/media.md) ----
@@ -100,6 +106,16 @@ private:
     RGB media_shadow(const Ray& ray, double t0, double t1, bool interior, bool atmosphere,
                      TraceContext& ctx) const;
     // ---- end of media ----
+
+    // ---- radiosity (tracer/render/radiosity.cpp, docs/radiosity.md) ----
+    std::unique_ptr<Radiosity> radiosity_;  // null: radiosity off
+    // Inside radiosity sample rays the radiosity adc_bailout applies.
+    double bailout(const TraceContext& ctx) const {
+        return ctx.rad.depth > 0 ? radiosity_->settings().adc_bailout : adc_bailout_;
+    }
+    // Media, fog and rainbow: not seen by radiosity sample rays unless `media on`.
+    bool volume(const TraceContext& ctx) const { return ctx.rad.depth == 0 || radiosity_->volume(); }
+    // ---- end of radiosity ----
 
     struct LayerReflection {
         double weight = 0.0;

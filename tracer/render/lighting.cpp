@@ -217,7 +217,8 @@ RGB Integrator::lights_for_layer(const Finish& fin, const Vec3& point, const Vec
         }
         const double diffuse = backside ? fin.diffuse_back : fin.diffuse;
         // Highlights: not for shadowless (fill) lights nor for back-side illumination.
-        const bool highlights = !(l.shadowless || backside);
+        // Nor for radiosity sample rays (POV-Ray: they would make the result splotchy).
+        const bool highlights = !(l.shadowless || backside || ctx.rad.depth > 0);
         if (!l.shadowless || pl.projector) {
             // A light that adds exactly nothing here needs no shadow ray: no diffuse term
             // (finish, opacity or pigment zero: mirrors, clear glass) and highlights that
@@ -290,7 +291,8 @@ RGB Integrator::shadow_colour(const PreparedLight& pl, const Vec3& point, const 
     const size_t li = size_t(&pl - lights_.data());
     if (last_blocker.size() < lights_.size()) last_blocker.resize(lights_.size(), -1);
     int* blocker = li < last_blocker.size() ? &last_blocker[li] : nullptr;
-    if (pl.light->area) return area_shadow(pl, point, dir, colour, media, ctx, blocker);
+    // Radiosity sample rays see area lights as point lights at their centre (POV-Ray).
+    if (pl.light->area && ctx.rad.depth == 0) return area_shadow(pl, point, dir, colour, media, ctx, blocker);
     if (pl.projector && pl.light->shadowless) {  // a fill light projected through an object
         SurfaceHit h;
         if (!pl.projector->closest_hit(Ray{point, dir}, kMinIsectDepth, kMaxDistance, RayKind::Shadow, h) ||

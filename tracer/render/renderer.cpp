@@ -476,8 +476,14 @@ RenderResult render(const RenderScene& scene, const RenderSettings& settings) {
 
     ImageRenderer r(integ, settings, metric);
     tbb::task_arena arena(result.threads);
+    RayCounts pretrace_rays;  // radiosity's pretrace passes fill its cache first (radiosity.cpp)
+    if (Radiosity* rad = integ.radiosity()) arena.execute([&] { rad->pretrace(integ, settings, pretrace_rays); });
     arena.execute([&] { r.run(img); });
     result.rays = r.counts();
+    result.rays.camera += pretrace_rays.camera;
+    result.rays.reflected += pretrace_rays.reflected;
+    result.rays.refracted += pretrace_rays.refracted;
+    result.rays.shadow += pretrace_rays.shadow;
     result.seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return result;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <new>
 
 #include "tracer/render/constants.hpp"
@@ -81,6 +82,9 @@ Integrator::Integrator(const RenderScene& scene, const RenderSettings& settings)
         }
     camera_media_ = media_at(pov_.camera.location);
     init_media();  // participating media (media.cpp)
+    if (pov_.settings.radiosity.enabled)  // radiosity (radiosity.cpp)
+        radiosity_ = std::make_unique<Radiosity>(pov_.settings.radiosity, pov_.camera.location,
+                                                 pov_.settings.radiosity.default_importance);
     if (camera_.focal_blur())
         for (int dyi = 0; dyi < kBlurSubGrid; ++dyi)
             for (int dxi = 0; dxi < kBlurSubGrid; ++dxi)
@@ -125,15 +129,23 @@ TraceColour Integrator::sky(const Vec3& dir, bool alpha_background) const {
 TraceColour Integrator::trace(const Ray& ray, TraceContext& ctx, int level, double weight,
                               const InteriorStack& media, RayKind kind, bool continued) const {
     // A ray that runs out of trace levels or weight is black, not background.
-    if (level >= max_trace_level_ || weight < adc_bailout_) return {};
+    if (level >= max_trace_level_ || weight < bailout(ctx)) return {};
     if (!continued) ++level;
     SurfaceHit hit;
     const bool found = scene_.closest_hit(ray, kMinIsectDepth, kMaxDistance, kind, hit);
+    if (ctx.rad.gather) {  // a radiosity sample ray: its distance and the importance of its hit
+        ctx.rad.gather = false;
+        ctx.rad.hit_depth = found ? hit.t : std::numeric_limits<double>::infinity();
+        ctx.rad.importance_found =
+            found ? radiosity_->importance(hit.info->flags.radiosity_importance) : ctx.rad.importance_found;
+        if (ctx.rad.importance_found < ctx.rad.importance_queried) return {};
+    }
     TraceColour c = found ? shade(ray, hit, ctx, level, weight, media) : sky(ray.dir, ctx.alpha_background);
+    const bool vol = volume(ctx);
     // ---- media: interior and atmospheric media along (origin, hit) (media.cpp) ----
-    if (media_set_) apply_media(ray, hit.t, found, c, media, ctx);
+    if (media_set_ && vol) apply_media(ray, hit.t, found, c, media, ctx);
     // The rest of the atmosphere between the ray's origin and what it sees (rainbow, fog).
-    if (atmosphere_after_) compose_atmosphere(ray, found ? hit.t : kBoundHuge, media, ctx, c);
+    if (atmosphere_after_ && vol) compose_atmosphere(ray, found ? hit.t : kBoundHuge, media, ctx, c);
     return c;
 }
 
@@ -244,10 +256,17 @@ TraceColour Integrator::shade_texture(const Ray& ray, const SurfaceHit& hit, con
     for (size_t i = 0; i < lights_.size(); ++i) shadow_cache[i] = RGB(-1.0);
 
     const uint64_t key = medium_key(hit.solid_id, info.interior);
+    // Radiosity replaces `ambient` (#version >= 3.7) by the gathered light times diffuse,
+    // computed once per side for the first layer worth it (POV-Ray's ComputeLightedTexture).
+    const bool rad_on = radiosity_ != nullptr;
+    const bool rad_needed = rad_on && ctx.rad.depth < radiosity_->settings().recursion_limit;
+    bool rad_done = false, rad_back_done = false;
+    RGB rad_front(0.0), rad_back(0.0);
+    const double bail = bailout(ctx);
     size_t layer_count = 0;
     Vec3 top_normal = normal;
     for (const tex::LayerEval& layer : texture.layers) {
-        if (!(trans > adc_bailout_)) break;
+        if (!(trans > bail)) break;
         const Finish& fin = *layer.finish;
         // This layer's normal: perturbed in the pattern spaces of the textures above it.
         Vec3 lay_normal = normal;
@@ -284,10 +303,27 @@ TraceColour Integrator::shade_texture(const Ray& ray, const SurfaceHit& hit, con
         // A transparent layer shows less of itself.
         const double att = legacy_opacity_ ? 1.0 - (c.filter * max3(c.rgb) + c.transmit)
                                            : c.opacity();
-        RGB local = c.rgb * fin.ambient * pov_.settings.ambient_light * att +
-                    c.rgb * fin.emission * att;
-        if (fin.diffuse != 0.0 || fin.diffuse_back != 0.0 || fin.specular != 0.0 ||
-            fin.phong != 0.0)
+        RGB local = c.rgb * fin.emission * att;
+        if (!rad_on || legacy_opacity_) local += c.rgb * fin.ambient * pov_.settings.ambient_light * att;
+        if (rad_needed) {
+            const double share = grey(filter * c.rgb) * att;
+            if (!rad_done && share * fin.diffuse > bail) {
+                rad_front = radiosity_->ambient(*this, p, normal, lay_normal, weight * share * fin.diffuse, ctx);
+                rad_done = true;
+            }
+            local += c.rgb * rad_front * (att * fin.diffuse);
+            if (fin.diffuse_back != 0.0) {
+                if (!rad_back_done && share * fin.diffuse_back > bail) {
+                    rad_back = radiosity_->ambient(*this, p, -normal, -lay_normal, weight * share * fin.diffuse_back, ctx);
+                    rad_back_done = true;
+                }
+                local += c.rgb * rad_back * (att * fin.diffuse_back);
+            }
+        }
+        // A pretrace camera ray only places radiosity samples: no direct light needed.
+        const bool direct = !(ctx.rad.pretrace && ctx.rad.depth == 0);
+        if (direct && (fin.diffuse != 0.0 || fin.diffuse_back != 0.0 || fin.specular != 0.0 ||
+                       fin.phong != 0.0))
             local += lights_for_layer(fin, p, d, lay_normal, c.rgb, att, info, media, ctx,
                                       shadow_cache);
         result.rgb += local * filter;
@@ -300,7 +336,7 @@ TraceColour Integrator::shade_texture(const Ray& ray, const SurfaceHit& hit, con
 
     // Light through the surface, filtered by all layers.
     bool tir = false;
-    if (trans > adc_bailout_) {
+    if (trans > bail) {
         const double w1 = max3(glm::abs(filter));
         const TraceColour t =
             refract(ray, hit, top_normal, ctx, level, weight * w1, media, tir);
