@@ -52,8 +52,19 @@ difference { object { DATACube } object { DATACube scale 0.5 translate x } insid
     CHECK(m.faces.size() == 2);
     CHECK(m.textures[0]->layers[0].finish->reflection.fresnel);
     CHECK(p.scene.objects[0].interior->caustics == Approx(0.15));
-    // radiosity and photons were ignored with a warning
-    CHECK(joined(p.messages).find("radiosity is not supported") != std::string::npos);
+    // radiosity is read as written (photons are still ignored with a warning)
+    const pov::RadiositySettings& r = p.scene.settings.radiosity;
+    CHECK(r.enabled);
+    CHECK(r.pretrace_start == 0.08);
+    CHECK(r.pretrace_end == 0.04);
+    CHECK(r.count == 35);
+    CHECK(r.nearest_count == 5);
+    CHECK(r.error_bound == 1.8);
+    CHECK(r.recursion_limit == 1);
+    CHECK(r.adc_bailout == Approx(0.005));
+    CHECK(!r.normal);
+    CHECK(!r.media);
+    CHECK(joined(p.messages).find("radiosity is not supported") == std::string::npos);
 }
 
 TEST_CASE("Blender's orthographic camera form", "[blender][camera]") {

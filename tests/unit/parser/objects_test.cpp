@@ -258,9 +258,12 @@ TEST_CASE("unsupported patterns are errors only when used", "[objects][textures]
     CHECK_NOTHROW(parse("#declare Q = julia_fractal { <0.4, 0.2, 0, 0> }\nsphere { 0, 1 }"));
     CHECK(parse_error("#declare Q = julia_fractal { <0.4, 0.2, 0, 0> }\nunion { object { Q } sphere { 0, 1 } }").find("test.pov:1:14: error: julia_fractal is not supported yet") != std::string::npos);
     CHECK_NOTHROW(parse("sky_sphere { pigment { rgb 1 } }"));  // supported now (parser/atmosphere.cpp)
-    // photons and radiosity are ignored with one warning
+    // photons are ignored with one warning; radiosity is read (parser/radiosity.cpp)
     auto p = parse("global_settings { radiosity { brightness 1 } photons { count 100 } } sphere { 0, 1 photons { target } no_radiosity radiosity { importance 1 } }");
-    CHECK(joined(p.messages).find("radiosity") != std::string::npos);
+    CHECK(joined(p.messages).find("photons") != std::string::npos);
+    CHECK(joined(p.messages).find("radiosity is not supported") == std::string::npos);
+    CHECK(p.scene.settings.radiosity.enabled);
+    CHECK(p.scene.objects[0].flags.no_radiosity);
 }
 
 TEST_CASE("lights store world-space values", "[objects][lights]") {
