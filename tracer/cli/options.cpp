@@ -101,6 +101,11 @@ bool apply_switch(Options& o, bool plus, const std::string& body, const std::str
     if (starts("sp") || starts("ep")) return true;                       // mosaic preview
     if (starts("mv")) return true;                                       // language version default (scene #version wins)
     if (starts("hi") || starts("ht")) return true;                       // histogram
+    if (starts("hr")) return true;   // high reproducibility: povtrace's radiosity always is (docs/radiosity.md)
+    if (starts("rvp") || starts("rfi") || starts("rfo") || starts("rf")) {
+        o.ignored.push_back(arg);    // radiosity vain pretrace, cache file: accepted without effect
+        return true;
+    }
     switch (std::tolower(static_cast<unsigned char>(body[0]))) {
         case 'i':
             o.input = unquote(value_after(1));
@@ -136,8 +141,14 @@ bool apply_switch(Options& o, bool plus, const std::string& body, const std::str
             if (body.size() > 1 && std::isalpha(static_cast<unsigned char>(body[1]))) return false;
             o.clock = parse_number(value_after(1), arg);
             return true;
-        case 'd': case 'p': case 'v': case 'x': case 'c': case 'q':
-            // display, pause, verbose, abort-on-keypress, continue, quality: nothing to do here
+        case 'q':  // quality: radiosity needs 9 or more (the rest of +Q has no effect)
+            if (plus && body.size() > 1 && std::isdigit(static_cast<unsigned char>(body[1])))
+                r.quality = parse_int(value_after(1), arg, 0, 11);
+            else
+                o.ignored.push_back(arg);
+            return true;
+        case 'd': case 'p': case 'v': case 'x': case 'c':
+            // display, pause, verbose, abort-on-keypress, continue: nothing to do here
             o.ignored.push_back(arg);
             return true;
         default: return false;
@@ -172,11 +183,14 @@ void apply_ini_setting(Options& o, const std::string& raw_key, const std::string
     else if (key == "output_alpha") o.output_alpha = o.render.alpha = parse_bool(value, what);
     else if (key == "clock") o.clock = parse_number(value, what);
     else if (key == "work_threads") r.threads = parse_int(value, what, 1, 512);
+    else if (key == "quality") r.quality = parse_int(value, what, 0, 11);
     else if (key == "declare") {
         const auto eq = value.find('=');
         if (eq == std::string::npos || eq == 0) throw OptionError("Declare needs Name=Value: '" + value + "'");
         o.declares.emplace_back(trim(value.substr(0, eq)), unquote(trim(value.substr(eq + 1))));
-    } else if (key == "display" || key == "verbose" || key == "pause_when_done" || key == "quality" ||
+    } else if (key == "display" || key == "verbose" || key == "pause_when_done" ||
+               key == "high_reproducibility" || key == "radiosity_vain_pretrace" ||
+               key == "radiosity_file_name" || key == "radiosity_from_file" || key == "radiosity_to_file" ||
                key == "bounding" || key == "bounding_threshold" || key == "render_block_size" ||
                key == "test_abort" || key == "test_abort_count" || key == "continue_trace" ||
                key == "create_histogram" || key == "display_gamma" || key == "file_gamma" ||

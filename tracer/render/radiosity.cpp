@@ -331,10 +331,16 @@ void Radiosity::pretrace(const Integrator& integ, const RenderSettings& rs, RayC
         for (int x = 0; x < rs.width; x += kPretraceTile)
             tiles.push_back({x, y, std::min(rs.width, x + kPretraceTile), std::min(rs.height, y + kPretraceTile)});
     const int coverage = s_.nearest_count_adaptive;
-    for (int pass = 0; pass < steps; ++pass) {
-        const double size = std::max(start * std::pow(0.5, pass), end);
-        const double jitter = std::min(1.0, size / 2.0);
+    // After the pretrace steps, one more pass over every pixel centre with the final pass's
+    // rules: the samples POV-Ray's final render takes itself (and shares within its tile) are
+    // taken here, tile by tile, so the render proper only reads the cache.
+    for (int pass = 0; pass <= steps; ++pass) {
+        const bool final_rules = pass == steps;
+        const double size = final_rules ? 1.0 : std::max(start * std::pow(0.5, pass), end);
+        const double jitter = final_rules ? 0.0 : std::min(1.0, size / 2.0);
         const double offset = (size - 1.0) / 2.0;
+        if (final_rules)
+            for (TileState& t : tiles) t.active = true;
         std::vector<RadiositySampleIndex> found(tiles.size());
         std::vector<RadiosityTileStats> stats(tiles.size());
         std::vector<RayCounts> rays(tiles.size());
@@ -344,7 +350,7 @@ void Radiosity::pretrace(const Integrator& integ, const RenderSettings& rs, RayC
             if (!t.active) return;
             RadiosityRayState state;
             state.pretrace = true;
-            state.final_pass = false;
+            state.final_pass = final_rules;
             state.local = &found[ti];
             state.stats = &stats[ti];
             // The mosaic: a global grid of `size` pixels, so the positions do not depend on tiles.
@@ -353,8 +359,8 @@ void Radiosity::pretrace(const Integrator& integ, const RenderSettings& rs, RayC
             for (double y = sy; y < t.y1; y += size)
                 for (double x = sx; x < t.x1; x += size) {
                     Rng rng(hash_position(x, y, kJitterSalt ^ uint64_t(pass)));
-                    const double jx = jitter * (2.0 * rng.next() - 1.0);
-                    const double jy = jitter * (2.0 * rng.next() - 1.0);
+                    const double jx = jitter > 0.0 ? jitter * (2.0 * rng.next() - 1.0) : 0.0;
+                    const double jy = jitter > 0.0 ? jitter * (2.0 * rng.next() - 1.0) : 0.0;
                     integ.sample(x + offset + jx, y + offset + jy, rays[ti], &state);
                     ++pixels[ti];
                 }

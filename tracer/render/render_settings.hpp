@@ -29,6 +29,8 @@ struct RenderSettings {
     // such blocks exactly as POV-Ray does; it is fixed by this value, never by tile_size or
     // the thread count, so the image stays identical for any tiling.
     int aa_block_size = 32;
+    // +Q / Quality: only its radiosity rule is implemented (radiosity needs quality >= 9).
+    int quality = 9;
 };
 
 }  // namespace pov::trace

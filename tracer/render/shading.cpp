@@ -82,7 +82,7 @@ Integrator::Integrator(const RenderScene& scene, const RenderSettings& settings)
         }
     camera_media_ = media_at(pov_.camera.location);
     init_media();  // participating media (media.cpp)
-    if (pov_.settings.radiosity.enabled)  // radiosity (radiosity.cpp)
+    if (pov_.settings.radiosity.enabled && settings_.quality >= 9)  // radiosity (radiosity.cpp)
         radiosity_ = std::make_unique<Radiosity>(pov_.settings.radiosity, pov_.camera.location,
                                                  pov_.settings.radiosity.default_importance);
     if (camera_.focal_blur())

@@ -111,3 +111,14 @@ TEST_CASE("display, pause and verbose switches are accepted and ignored", "[cli]
     CHECK(o.render.width == 800);
     CHECK(o.input.empty());
 }
+
+TEST_CASE("quality below 9 turns radiosity off; the radiosity switches are accepted", "[cli][radiosity]") {
+    CHECK(parse_command_line({"+Iscene.pov"}).render.quality == 9);
+    CHECK(parse_command_line({"+Iscene.pov", "+Q8"}).render.quality == 8);
+    CHECK(parse_command_line({"+Iscene.pov", "Quality=4"}).render.quality == 4);
+    const Options o = parse_command_line({"+Iscene.pov", "+HR", "+RVP", "+RFIcache.rca", "Radiosity_Vain_Pretrace=on",
+                                          "High_Reproducibility=on", "Radiosity_File_Name=x.rca"});
+    CHECK(o.render.width == 800);
+    CHECK(o.render.height == 600);
+    CHECK(o.render.aa_depth == 3);  // +RVP is not +R
+}

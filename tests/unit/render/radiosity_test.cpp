@@ -104,6 +104,9 @@ TEST_CASE("radiosity: a glowing ball overhead gives the cosine-weighted solid an
     st.width = st.height = 4;
     const trace::Integrator integ(rs, st);
     REQUIRE(integ.radiosity() != nullptr);
+    trace::RenderSettings low = st;
+    low.quality = 8;  // +Q8: POV-Ray turns radiosity off below quality 9
+    CHECK(trace::Integrator(rs, low).radiosity() == nullptr);
     trace::RayCounts counts;
     for (const Vec3& p : {Vec3(0.0), Vec3(0.3, 0.0, -0.2), Vec3(-0.1, 0.0, 0.4)}) {
         const Vec3 up(0.0, 1.0, 0.0);
