@@ -143,6 +143,12 @@ povtrace_image_test(light_projected_through 40 0.005)
 # of the default +BS32 gives 36.8 dB with 32.1% of pixels off by > 2/255 (all on the two
 # random balls); povtrace against POV-Ray gives 36.8 dB and 32.0%. Threshold: 35 dB, 36%.
 povtrace_image_test(media_methods       35  0.36)
+# Radiosity (docs/radiosity.md) samples directions and places its cache samples in an order that
+# POV-Ray ties to its threads, so it is not reproducible against itself: this scene with 1
+# against 2 threads gives 49.1 dB with 2.1% of pixels off by > 2/255 (0.23% by > 5/255);
+# povtrace against POV-Ray gives 45.1 dB, 4.0% (0.74% by > 5/255, within issue 16's target of
+# 35 dB and 3% off by > 0.02). Threshold: 35 dB, 6% off by > 2/255.
+povtrace_image_test(radiosity_room      35  0.06)
 
 # Atmosphere and cameras (docs/povray-3.7.md, "Atmosphere and cameras"); no randomness
 # (no rainbow jitter), so the standard thresholds.
