@@ -85,7 +85,8 @@ void RadiositySampleIndex::add(int depth, const RadiositySample& s, double reach
     const Cell lo = key(level, s.point - Vec3(reach)), hi = key(level, s.point + Vec3(reach));
     for (int64_t x = lo.x; x <= hi.x; ++x)
         for (int64_t y = lo.y; y <= hi.y; ++y)
-            for (int64_t z = lo.z; z <= hi.z; ++z) d.cells[Cell{level, x, y, z}].push_back(index);
+            for (int64_t z = lo.z; z <= hi.z; ++z)
+                d.cells[Cell{level, x, y, z}].push_back(Entry{s.point, s.harmonic_mean, index});
 }
 
 void RadiositySampleIndex::merge(const RadiositySampleIndex& other) {
@@ -135,12 +136,9 @@ Radiosity::Radiosity(const RadiositySettings& s, const Vec3& camera_location, do
 double Radiosity::reuse(const RadiositySampleIndex& idx, int depth, const Vec3& p, const Vec3& n, double bound,
                         bool final_pass, RGB& sum) const {
     double weights = 0.0;
-    idx.visit(depth, p, [&](const RadiositySample& s) {
+    idx.visit(depth, p, bound, [&](const RadiositySample& s) {
         const Vec3 delta = p - s.point;
-        const double dist2 = glm::dot(delta, delta);
-        const double quick = s.harmonic_mean * bound;
-        if (!(dist2 < quick * quick)) return;
-        const double dist = std::sqrt(dist2);
+        const double dist = std::sqrt(glm::dot(delta, delta));
         double ri = s.harmonic_mean;
         const bool apart = dist > kNearEpsilon;
         Vec3 unit(0.0);

@@ -8,6 +8,7 @@
 // sample it has to take lives in a list private to that one image sample. Nothing depends on
 // the thread count or on which thread traced what.
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <unordered_map>
 #include <vector>
@@ -40,16 +41,26 @@ struct RadiositySample {
 class RadiositySampleIndex {
 public:
     void add(int depth, const RadiositySample& s, double reach);
-    // Calls f(sample) for every sample of `depth` whose reach may cover p.
+    // Calls f(sample) for every sample of `depth` whose reach may cover p and that lies
+    // closer to p than its harmonic mean distance times `bound`.
     template <class F>
-    void visit(int depth, const Vec3& p, F&& f) const {
+    void visit(int depth, const Vec3& p, double bound, F&& f) const {
         if (depth < 0 || size_t(depth) >= depths_.size()) return;
         const Depth& d = depths_[size_t(depth)];
         for (int level : d.levels) {
             const auto it = d.cells.find(key(level, p));
             if (it == d.cells.end()) continue;
-            for (uint32_t i : it->second) f(d.samples[i]);
+            for (const Entry& e : it->second) {
+                const Vec3 delta = p - e.point;
+                const double quick = e.harmonic_mean * bound;
+                if (glm::dot(delta, delta) < quick * quick) f(d.samples[e.index]);
+            }
         }
+    }
+    // Every sample whose reach covers p (for tests).
+    template <class F>
+    void visit(int depth, const Vec3& p, F&& f) const {
+        visit(depth, p, std::numeric_limits<double>::infinity(), f);
     }
     // Appends all of `other`'s samples, depth by depth, in their order.
     void merge(const RadiositySampleIndex& other);
@@ -65,6 +76,12 @@ private:
         int64_t x, y, z;
         bool operator==(const Cell&) const = default;
     };
+    // What a look-up's first test needs, stored in the cell itself (scanned in order).
+    struct Entry {
+        Vec3 point;
+        double harmonic_mean;
+        uint32_t index;
+    };
     struct CellHash {
         size_t operator()(const Cell& c) const;
     };
@@ -72,7 +89,7 @@ private:
         std::vector<RadiositySample> samples;
         std::vector<double> reach;
         std::vector<int> levels;  // sorted size classes in use
-        std::unordered_map<Cell, std::vector<uint32_t>, CellHash> cells;
+        std::unordered_map<Cell, std::vector<Entry>, CellHash> cells;
     };
     static Cell key(int level, const Vec3& p);
     std::vector<Depth> depths_;

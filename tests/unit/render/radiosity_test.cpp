@@ -137,6 +137,7 @@ TEST_CASE("radiosity: the sample index finds every sample whose reach covers the
         trace::RadiositySample s;
         s.point = Vec3(pos(gen), pos(gen), pos(gen));
         s.irradiance = RGB(double(i));
+        s.harmonic_mean = 1.0;
         const double reach = size(gen);
         idx.add(0, s, reach);
         all.emplace_back(s, reach);
