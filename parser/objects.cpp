@@ -319,10 +319,7 @@ bool Parser::parse_object_modifier_inner(const Token& t, ObjectVal& ov, Kw shape
             }
             return true;
         }
-        case Kw::k_photons:
-            warning_once("photons", t, "photons are not supported; photons{} ignored");
-            skip_block(t);
-            return true;
+        case Kw::k_photons: parse_object_photons(o.flags.photons); return true;
         case Kw::k_radiosity:
             warning_once("radiosity-object", t, "radiosity is not supported; radiosity{} ignored");
             skip_block(t);
@@ -671,10 +668,7 @@ std::shared_ptr<const ObjectVal> Parser::parse_light(const Token& kw) {
                 break;
             case Kw::k_media_interaction: l.media_interaction = optional_bool(); break;
             case Kw::k_media_attenuation: l.media_attenuation = optional_bool(); break;
-            case Kw::k_photons:
-                warning_once("photons", t, "photons are not supported; photons{} ignored");
-                skip_block(t);
-                break;
+            case Kw::k_photons: parse_light_photons(l.photons); break;
             case Kw::k_projected_through: {
                 // POV-Ray's projected_through: an object outside the scene; the light reaches
                 // a point only if the shadow ray crosses it, and later transforms move it too.

@@ -184,6 +184,10 @@ public:
     // media.cpp: media{ ... } and density{ ... } (a density is a pigment whose colour
     // scales the media coefficients); density_map is allowed while density_mode_ is set.
     Media parse_media_block();
+    // photons.cpp: the photons{} blocks of global_settings, objects and lights
+    void parse_global_photons(const Token& kw);
+    void parse_object_photons(ObjectPhotons& op);
+    void parse_light_photons(LightPhotons& lp);
     std::shared_ptr<const Pigment> parse_density_block();
     bool density_mode_ = false;
     std::shared_ptr<const MaterialVal> parse_material_block();

@@ -149,10 +149,7 @@ void Parser::parse_global_settings() {
                 warning_once("radiosity", t, "radiosity is not supported; radiosity{} ignored");
                 skip_block(t);
                 break;
-            case Kw::k_photons:
-                warning_once("photons", t, "photons are not supported; photons{} ignored");
-                skip_block(t);
-                break;
+            case Kw::k_photons: parse_global_photons(t); break;
             case Kw::k_subsurface:
                 warning_once("gs-subsurface", t, "subsurface is not supported; ignored");
                 skip_block(t);

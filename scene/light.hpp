@@ -3,6 +3,7 @@
 
 #include "scene/color.hpp"
 #include "scene/diagnostic.hpp"
+#include "scene/photons.hpp"
 
 namespace pov {
 
@@ -34,6 +35,7 @@ struct Light {
     // projected_through { object }: light only along shadow rays that cross this object
     // (world space, not part of the scene's objects).
     std::shared_ptr<const Object> projected_through;
+    LightPhotons photons;  // scene/photons.hpp
     SourceLoc where;
 };
 

@@ -8,6 +8,7 @@
 #include "scene/diagnostic.hpp"
 #include "scene/font.hpp"
 #include "scene/math.hpp"
+#include "scene/photons.hpp"
 #include "scene/texture.hpp"
 
 namespace pov {
@@ -135,6 +136,7 @@ struct ObjectFlags {
     bool no_reflection = false;
     bool hollow = false;
     bool double_illuminate = false;
+    ObjectPhotons photons;  // scene/photons.hpp
 };
 
 struct Object {

@@ -17,6 +17,7 @@ struct GlobalSettings {
     RGB ambient_light{1.0};
     RGB irid_wavelength{0.70, 0.52, 0.48};
     int number_of_waves = 10;  // sources of the waves and ripples patterns  // irid's wavelengths (POV-Ray 3.7's defaults)
+    PhotonSettings photons;  // scene/photons.hpp
     int noise_generator = 2;  // global_settings noise_generator (1 for #version < 3.5)
 };
 

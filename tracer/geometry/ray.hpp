@@ -27,6 +27,7 @@ struct SurfaceInfo {
     const tex::TextureEval* interior_tex = nullptr;  // null when interior_texture is
     bool uses_uv = false;  // a texture needs the surface's uv coordinates (uv_mapping)
     ObjectFlags flags;
+    const Object* photon_target = nullptr;  // photons: the target object this surface belongs to
 };
 
 // The nearest (or any) surface crossing along a ray, in world space.

@@ -17,6 +17,7 @@ struct Inherit {
     std::shared_ptr<const Texture> texture, interior_texture;
     std::shared_ptr<const Interior> interior;
     ObjectFlags flags;
+    const Object* photon_target = nullptr;  // the outermost photon target around (docs/photons.md)
 };
 
 // Facts §1: a child keeps what it has and takes the parent's texture/interior otherwise;
@@ -31,6 +32,19 @@ Inherit resolve(const Object& o, const Inherit& parent) {
     r.flags.no_reflection = o.flags.no_reflection || parent.flags.no_reflection;
     r.flags.hollow = o.flags.hollow || parent.flags.hollow;
     r.flags.double_illuminate = o.flags.double_illuminate || parent.flags.double_illuminate;
+    // Photon flags: POV-Ray promotes a parent's target, pass_through, collect off and any
+    // refraction/reflection it wrote to every child.
+    r.flags.photons = o.flags.photons;
+    const ObjectPhotons& pp = parent.flags.photons;
+    if (pp.target) {
+        r.flags.photons.target = true;
+        r.flags.photons.spacing_mult = pp.spacing_mult;
+    }
+    if (pp.pass_through) r.flags.photons.pass_through = true;
+    if (pp.refraction != PhotonSwitch::Unset) r.flags.photons.refraction = pp.refraction;
+    if (pp.reflection != PhotonSwitch::Unset) r.flags.photons.reflection = pp.reflection;
+    if (!pp.collect) r.flags.photons.collect = false;
+    r.photon_target = parent.photon_target ? parent.photon_target : (o.flags.photons.target ? &o : nullptr);
     return r;
 }
 
@@ -491,6 +505,7 @@ private:
         si.interior_texture = r.interior_texture.get();
         si.interior = r.interior ? r.interior.get() : &out_.default_interior;
         si.flags = r.flags;
+        si.photon_target = r.photon_target;
         si.tex = out_.textures->texture(*si.texture);
         if (si.interior_texture) si.interior_tex = out_.textures->texture(*si.interior_texture);
         si.uses_uv = si.tex->uses_uv || (si.interior_tex && si.interior_tex->uses_uv);

@@ -4,11 +4,13 @@
 // a TraceContext owned by the caller.
 #include <array>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "tracer/geometry/render_scene.hpp"
 #include "tracer/render/atmosphere.hpp"
 #include "tracer/render/camera_rays.hpp"
+#include "tracer/render/dispersion.hpp"
 #include "tracer/render/interior_stack.hpp"
 #include "tracer/render/random.hpp"
 #include "tracer/render/render_settings.hpp"
@@ -18,6 +20,7 @@
 namespace pov::trace {
 
 class MediaSet;         // tracer/render/media.hpp
+class ScenePhotons;     // tracer/render/photons.hpp
 struct MediaSampler;
 
 // A traced colour: linear RGB plus the transmittance seen through it (alpha = 1 - transmit).
@@ -34,6 +37,12 @@ struct TraceContext {
     // POV-Ray's ticket.alphaBackground: the background's filter/transmit count for the
     // colour (alpha output); cleared while tracing reflections.
     bool alpha_background = false;
+    // The wavelength band of a monochromatic ray (after a dispersive refraction; none: white).
+    std::optional<SpectralBand> band;
+    // Photons (photons.hpp): the light of the shadow rays being traced, and whether the lit
+    // object ignores photons (`collect off`), for POV-Ray's photon shadow rule.
+    const Light* photon_light = nullptr;
+    bool lit_ignores_photons = false;
 };
 
 // A light with the values shading needs precomputed once.
@@ -101,6 +110,13 @@ private:
                      TraceContext& ctx) const;
     // ---- end of media ----
 
+    // ---- photons (tracer/render/photons.cpp, docs/photons.md) ----
+    std::shared_ptr<const ScenePhotons> photons_;  // null: no photon map (shared_ptr: deleter kept where it is made)
+    void init_photons();
+public:
+    const ScenePhotons* photons() const { return photons_.get(); }
+private:
+
     struct LayerReflection {
         double weight = 0.0;
         RGB reflectivity{0.0};
@@ -137,6 +153,9 @@ private:
     TraceColour refract(const Ray& ray, const SurfaceHit& hit, const Vec3& normal,
                         TraceContext& ctx, int level, double weight, const InteriorStack& media,
                         bool& total_internal_reflection) const;
+    TraceColour refract_eta(const Ray& ray, const SurfaceHit& hit, const Vec3& normal, TraceContext& ctx,
+                            int level, double weight, const InteriorStack& media,
+                            const InteriorStack& beyond, double eta, bool& total_internal_reflection) const;
     // `raw_normal`: the unperturbed normal facing the ray (keeps the ray above the surface).
     TraceColour reflect(const Ray& ray, const Vec3& point, const Vec3& normal, const Vec3& raw_normal,
                         TraceContext& ctx, int level, double weight, const InteriorStack& media) const;

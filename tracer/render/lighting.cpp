@@ -9,8 +9,10 @@
 #include <vector>
 
 #include "tracer/render/constants.hpp"
+#include "tracer/render/fake_caustics.hpp"
 #include "tracer/render/integrator.hpp"
 #include "tracer/render/optics.hpp"
+#include "tracer/render/photons.hpp"
 #include "tracer/texture/noise.hpp"
 
 namespace pov::trace {
@@ -52,31 +54,54 @@ double crand_number(const Vec3& p, size_t light) {
     return double(h >> 11) * (1.0 / 9007199254740992.0);
 }
 
-// Product over layers of (f C + t) (POV-Ray's ComputeShadowTexture); caustics fakes
-// focusing by the view angle. A patterned texture blends its two neighbours' filters.
-RGB shadow_filter(const tex::TextureEval& t, const Vec3& p_in, double caustics, double dv) {
+// Product over layers of (f C + t) (POV-Ray's ComputeShadowTexture); `caustics` fakes
+// focusing with each layer's (perturbed) normal against the shadow ray (fake_caustics.hpp).
+// A patterned texture blends its two neighbours' filters; the layers below it see their
+// normals through its pattern warps, as in shading.
+struct ShadowWarps {
+    std::array<const tex::PatternEval*, 8> pattern{};
+    size_t count = 0;
+};
+
+RGB shadow_filter(const tex::TextureEval& t, const Vec3& p_in, double caustics, const Vec3& raw_normal,
+                  const Vec3& dir, ShadowWarps& warps) {
     const Vec3 p = t.uv ? tex::uv_point() : p_in;
     if (t.patterned()) {
         const Vec3 tp = t.pattern->warp(p);
+        const bool pushed = warps.count < warps.pattern.size();
+        if (pushed) warps.pattern[warps.count++] = t.pattern;
+        RGB f(0.0);
         if (t.average) {
             RGB sum(0.0);
             float total = 0.0f;
             for (size_t i = 0; i < t.children.size(); ++i) {
-                sum += shadow_filter(*t.children[i], tp, caustics, dv) * t.values[i];
+                sum += shadow_filter(*t.children[i], tp, caustics, raw_normal, dir, warps) * t.values[i];
                 total += float(t.values[i]);
             }
-            return sum / double(total);
+            f = sum / double(total);
+        } else {
+            const tex::MapPick m = tex::search_map(t.values, t.pattern->value(tp));
+            f = shadow_filter(*t.children[size_t(m.cur)], tp, caustics, raw_normal, dir, warps);
+            if (m.prev != m.cur)
+                f = m.f * f + (1.0 - m.f) * shadow_filter(*t.children[size_t(m.prev)], tp, caustics, raw_normal, dir, warps);
         }
-        const tex::MapPick m = tex::search_map(t.values, t.pattern->value(tp));
-        RGB f = shadow_filter(*t.children[size_t(m.cur)], tp, caustics, dv);
-        if (m.prev != m.cur) f = m.f * f + (1.0 - m.f) * shadow_filter(*t.children[size_t(m.prev)], tp, caustics, dv);
+        if (pushed) --warps.count;
         return f;
     }
     RGB f(1.0);
     for (const tex::LayerEval& layer : t.layers) {
         const RGBFT c = layer.pigment->eval(p);
         f *= c.filter * c.rgb + RGB(c.transmit);
-        if (caustics != 0.0) f *= 1.0 + std::pow(dv, caustics);
+        if (caustics != 0.0) {
+            Vec3 n = raw_normal;
+            if (layer.normal) {
+                for (size_t w = 0; w < warps.count; ++w) n = warps.pattern[w]->warp_normal(n, false);
+                layer.normal->perturb(n, p);
+                if (layer.normal->no_bump_scale) n = glm::normalize(n);
+                for (size_t w = warps.count; w-- > 0;) n = warps.pattern[w]->unwarp_normal(n, false);
+            }
+            f *= fake_caustic_factor(glm::dot(n, dir), caustics);
+        }
     }
     return f;
 }
@@ -286,6 +311,7 @@ RGB Integrator::shadow_colour(const PreparedLight& pl, const Vec3& point, const 
     // points next to each other are mostly shadowed by the same object). A stale entry
     // (another scene on this thread) costs one test, never a wrong answer: any opaque
     // solid crossing the segment blocks the light.
+    ctx.photon_light = pl.light;  // photons: the shadow rule needs the light (point_shadow)
     thread_local std::vector<int> last_blocker;
     const size_t li = size_t(&pl - lights_.data());
     if (last_blocker.size() < lights_.size()) last_blocker.resize(lights_.size(), -1);
@@ -332,13 +358,19 @@ RGB Integrator::point_shadow(const Vec3& point, const Vec3& dir, double depth,
     // Opaque solids end the query themselves (no hit is filled); the others come here.
     const bool clear = scene_.shadow_hits(ray, kShadowTolerance, tmax, [&](const SurfaceHit& h) {
         const SurfaceInfo& info = *h.info;
+        if (photons_ && !ctx.lit_ignores_photons && ctx.photon_light &&
+            ScenePhotons::blocks_shadow(info, *ctx.photon_light)) {
+            blocked = true;  // photons carry the light through this target (photons.hpp)
+            return false;
+        }
         const bool leaving = glm::dot(h.normal, dir) > 0.0;
         const tex::TextureEval* tex = (leaving && info.interior_tex) ? info.interior_tex : info.tex;
         const double caustics = info.interior->caustics;
-        const double dv = caustics != 0.0 ? std::abs(glm::dot(leaving ? -h.normal : h.normal, dir)) : 0.0;
-        const tex::ShadingContext sc{h.point, leaving ? -h.normal : h.normal, dir, h.uv};
+        const Vec3 raw_normal = leaving ? -h.normal : h.normal;
+        const tex::ShadingContext sc{h.point, raw_normal, dir, h.uv};
         const tex::ShadingScope scope(&sc);
-        const RGB f = shadow_filter(*tex, h.point, caustics, dv);
+        ShadowWarps warps;
+        const RGB f = shadow_filter(*tex, h.point, caustics, raw_normal, dir, warps);
         if (is_black(f)) {
             blocked = true;  // opaque blocker: the light is gone whatever else is in the way
             return false;

@@ -9,6 +9,7 @@
 #include "tracer/render/integrator.hpp"
 #include "tracer/render/media.hpp"
 #include "tracer/render/optics.hpp"
+#include "tracer/render/photons.hpp"
 
 namespace pov::trace {
 
@@ -81,6 +82,7 @@ Integrator::Integrator(const RenderScene& scene, const RenderSettings& settings)
         }
     camera_media_ = media_at(pov_.camera.location);
     init_media();  // participating media (media.cpp)
+    init_photons();  // the photon map (photons.cpp)
     if (camera_.focal_blur())
         for (int dyi = 0; dyi < kBlurSubGrid; ++dyi)
             for (int dxi = 0; dxi < kBlurSubGrid; ++dxi)
@@ -244,6 +246,10 @@ TraceColour Integrator::shade_texture(const Ray& ray, const SurfaceHit& hit, con
     for (size_t i = 0; i < lights_.size(); ++i) shadow_cache[i] = RGB(-1.0);
 
     const uint64_t key = medium_key(hit.solid_id, info.interior);
+    // Photons: gathered once for the point, for every layer (photons.cpp).
+    const bool use_photons = photons_ && info.flags.photons.collect;
+    PhotonGather photon_gather;
+    ctx.lit_ignores_photons = !info.flags.photons.collect;
     size_t layer_count = 0;
     Vec3 top_normal = normal;
     for (const tex::LayerEval& layer : texture.layers) {
@@ -290,6 +296,9 @@ TraceColour Integrator::shade_texture(const Ray& ray, const SurfaceHit& hit, con
             fin.phong != 0.0)
             local += lights_for_layer(fin, p, d, lay_normal, c.rgb, att, info, media, ctx,
                                       shadow_cache);
+        if (use_photons)
+            local += photons_->layer_light(fin, p, d, lay_normal, normal, c.rgb, att, info.flags.double_illuminate,
+                                           photon_gather);
         result.rgb += local * filter;
 
         filter *= c.filter * c.rgb + RGB(c.transmit);
@@ -354,16 +363,43 @@ TraceColour Integrator::refract(const Ray& ray, const SurfaceHit& hit, const Vec
                                 TraceContext& ctx, int level, double weight,
                                 const InteriorStack& media, bool& tir) const {
     InteriorStack beyond = media;
-    const double eta =
-        beyond.cross(medium_key(hit.solid_id, hit.info->interior), hit.info->interior, hit.info->flags.hollow);
+    const uint64_t key = medium_key(hit.solid_id, hit.info->interior);
+    unsigned bands = 0;
+    const double disp = dispersion_ratio(media, key, hit.info->interior, bands);  // dispersion.hpp
+    const double eta = beyond.cross(key, hit.info->interior, hit.info->flags.hollow);
+    const bool dispersive = std::abs(disp - 1.0) >= kEpsilon;
     Ray r;
     r.origin = hit.point;
-    if (std::abs(eta - 1.0) < kEpsilon) {
+    if (std::abs(eta - 1.0) < kEpsilon && !dispersive) {
         // Same ior on both sides: straight through, without a new trace level.
         r.dir = ray.dir;
         ++ctx.counts->refracted;
         return trace(r, ctx, level, weight, beyond, RayKind::Refracted, true);
     }
+    if (dispersive && !ctx.band) {
+        // White light splits into monochromatic rays (POV-Ray ignores their total internal
+        // reflection flag, and the average has no transmittance).
+        TraceColour sum;
+        for (unsigned i = 0; i < bands; ++i) {
+            ctx.band = SpectralBand::of(i, bands);
+            bool band_tir = false;
+            const TraceColour c = refract_eta(ray, hit, normal, ctx, level, weight, media, beyond,
+                                              ctx.band->ior(eta, disp), band_tir);
+            sum.rgb += c.rgb * ctx.band->hue();
+        }
+        ctx.band.reset();
+        sum.rgb /= double(bands);
+        return sum;
+    }
+    return refract_eta(ray, hit, normal, ctx, level, weight, media, beyond,
+                       dispersive ? ctx.band->ior(eta, disp) : eta, tir);
+}
+
+TraceColour Integrator::refract_eta(const Ray& ray, const SurfaceHit& hit, const Vec3& normal,
+                                    TraceContext& ctx, int level, double weight, const InteriorStack& media,
+                                    const InteriorStack& beyond, double eta, bool& tir) const {
+    Ray r;
+    r.origin = hit.point;
     if (!refract_direction(ray.dir, normal, eta, r.dir)) {
         // Total internal reflection: traced with the media of the incoming ray.
         tir = true;
