@@ -160,6 +160,17 @@ povtrace_image_test(camera_cylinder3    40  0.005)
 povtrace_image_test(camera_cylinder4    40  0.005)
 povtrace_image_test(camera_spherical    40  0.005)
 povtrace_image_test(camera_normal       40  0.005)   # normal { bumps } on the camera rays
+
+# Photons, fake caustics, dispersion (docs/photons.md). Fake caustics and dispersion are
+# deterministic: the standard thresholds. Photon maps are random and no renderer reproduces
+# POV-Ray's photon positions: POV-Ray against itself on photon_caustic, with spacing 0.0201
+# instead of 0.02 (other photon directions), gives 41.4 dB with 9.9% of pixels off by > 2/255
+# (jitter 1.0 instead of 0.4: 39.6 dB, 10.2%; 1 thread instead of 2: 51.8 dB, 1.5%); povtrace
+# against POV-Ray gives 46.1 dB and 6.3%, with the same mean brightness in the caustic
+# (167.3 against 167.0 of 255). Threshold: 42 dB, 9%.
+povtrace_image_test(photon_caustic      42  0.09)    # glass sphere caustic and a mirror's caustic
+povtrace_image_test(fake_caustics       40  0.005)   # interior caustics through bumps, no photons
+povtrace_image_test(dispersion_prism    40  0.005)   # dispersion, dispersion_samples
 # Any example without a line above still gets a test, at the standard thresholds.
 file(GLOB _all_examples CONFIGURE_DEPENDS ${POVTRACE_EXAMPLES_DIR}/*.pov)
 foreach(f IN LISTS _all_examples)
