@@ -45,6 +45,8 @@ void print_summary(const std::string& input, const std::string& output, const tr
                  result.seconds, result.threads, static_cast<unsigned long long>(r.camera),
                  static_cast<unsigned long long>(r.reflected), static_cast<unsigned long long>(r.refracted),
                  static_cast<unsigned long long>(r.shadow));
+    if (result.photons_stored > 0)
+        std::fprintf(stderr, "  photons      %zu shot, %zu stored\n", result.photons_shot, result.photons_stored);
 }
 
 parse::ParseOptions parse_options(const Options& options, const std::string& output) {

@@ -150,10 +150,11 @@ private:
                               const tex::TextureEval& texture, const Vec3& epoint, const Vec3& normal,
                               TextureWarps& warps, TraceContext& ctx, int level, double weight,
                               const InteriorStack& media) const;
-    TraceColour refract(const Ray& ray, const SurfaceHit& hit, const Vec3& normal,
+    TraceColour refract(const Ray& ray, const SurfaceHit& hit, const Vec3& normal, const Vec3& raw_normal,
                         TraceContext& ctx, int level, double weight, const InteriorStack& media,
                         bool& total_internal_reflection) const;
-    TraceColour refract_eta(const Ray& ray, const SurfaceHit& hit, const Vec3& normal, TraceContext& ctx,
+    TraceColour refract_eta(const Ray& ray, const SurfaceHit& hit, const Vec3& normal, const Vec3& raw_normal,
+                            TraceContext& ctx,
                             int level, double weight, const InteriorStack& media,
                             const InteriorStack& beyond, double eta, bool& total_internal_reflection) const;
     // `raw_normal`: the unperturbed normal facing the ray (keeps the ray above the surface).

@@ -192,11 +192,25 @@ struct Shooter {
         out.push_back(p);
     }
 
-    void trace(const Ray& ray, RGB colour, double weight, const InteriorStack& media, int level) {
+    // POV-Ray's photon rays skip no_shadow objects, no_image ones until the path has been
+    // reflected (they count as image rays), no_reflection ones after.
+    bool find(const Ray& ray, bool reflected, SurfaceHit& hit) const {
+        double t0 = kMinIsectDepth;
+        for (int guard = 0; guard < 64; ++guard) {
+            if (!scene.closest_hit(ray, t0, kMaxDistance, RayKind::Refracted, hit)) return false;
+            const ObjectFlags& f = hit.info->flags;
+            if (!f.no_shadow && !(reflected ? f.no_reflection : f.no_image)) return true;
+            t0 = hit.t;
+        }
+        return false;
+    }
+
+    void trace(const Ray& ray, RGB colour, double weight, const InteriorStack& media, int level,
+               bool reflected = false) {
         if (level >= max_level || weight < adc) return;
         ++level;
         SurfaceHit hit;
-        if (!scene.closest_hit(ray, kMinIsectDepth, kMaxDistance, RayKind::Refracted, hit)) return;
+        if (!find(ray, reflected, hit)) return;
         const bool old = pass_prev;
         pass_prev = pass_this;
         pass_this = false;
@@ -212,13 +226,13 @@ struct Shooter {
                 return;
             }
         }
-        surface(ray, hit, colour, weight, media, level);
+        surface(ray, hit, colour, weight, media, level, reflected);
         pass_this = pass_prev;
         pass_prev = old;
     }
 
     void surface(const Ray& ray, const SurfaceHit& hit, RGB colour, double weight, const InteriorStack& media,
-                 int level) {
+                 int level, bool reflected) {
         const SurfaceInfo& info = *hit.info;
         const Interior& in = *info.interior;
         const uint64_t key = medium_key(hit.solid_id, info.interior);
@@ -258,7 +272,6 @@ struct Shooter {
         RGB filcol(1.0);
         double trans = 1.0;
         Vec3 top = raw, lay = raw;
-        const Finish* top_finish = nullptr;
         for (const tex::LayerEval& layer : t->layers) {
             if (!(trans > adc)) break;
             lay = raw;
@@ -266,10 +279,7 @@ struct Shooter {
                 layer.normal->perturb(lay, p);
                 if (layer.normal->no_bump_scale) lay = glm::normalize(lay);
             }
-            if (refl.empty()) {
-                top = lay;
-                top_finish = layer.finish;
-            }
+            if (refl.empty()) top = lay;
             const RGBFT c = layer.pigment->eval(p);
             const Finish& fin = *layer.finish;
             LayerRefl lr{weight * trans, RGB(0.0), 1.0, lay};
@@ -290,7 +300,7 @@ struct Shooter {
             const double w1 = std::max(max3v(filcol), 0.0);
             InteriorStack next = media;
             if (!next.remove(key)) next.push(key, info.interior, info.flags.hollow);
-            trace(Ray{hit.point, ray.dir}, colour * filcol, weight * w1, next, level);
+            trace(Ray{hit.point, ray.dir}, colour * filcol, weight * w1, next, level, reflected);
             return;  // (POV-Ray leaves the depth travelled here counted)
         }
 
@@ -299,7 +309,7 @@ struct Shooter {
         bool tir = false;
         if (surface_on(f.refraction, l.photons.refraction) && trans > adc) {
             gfilcol = filcol;
-            tir = refract(ray, hit, top, raw, colour, weight * std::max(max3v(filcol), 0.0), media, top_finish, level);
+            tir = refract(ray, hit, top, raw, colour, weight * std::max(max3v(filcol), 0.0), media, level, reflected);
         }
         if (surface_on(f.reflection, l.photons.reflection)) {
             for (const LayerRefl& lr : refl) {
@@ -310,25 +320,27 @@ struct Shooter {
                 const RGB c = lr.exponent_inv != 1.0 ? lr.reflec * glm::pow(colour, RGB(lr.exponent_inv))
                                                      : lr.reflec * colour;
                 // POV-Ray reflects every layer about the last layer's normal.
-                trace(Ray{hit.point, reflect_dir(ray.dir, lay, raw)}, c, lr.weight * max3v(lr.reflec), media, level);
+                trace(Ray{hit.point, reflect_dir(ray.dir, lay, raw)}, c, lr.weight * max3v(lr.reflec), media, level,
+                      true);
             }
         }
         depth -= hit.t;
     }
 
     bool refract_eta(const Ray& ray, const SurfaceHit& hit, const Vec3& normal, const Vec3& raw, const RGB& colour,
-                     double weight, const InteriorStack& media, const InteriorStack& beyond, double eta, int level) {
+                     double weight, const InteriorStack& media, const InteriorStack& beyond, double eta, int level,
+                     bool reflected) {
         Vec3 dir;
         if (!refract_direction(ray.dir, glm::dot(ray.dir, normal) <= 0.0 ? normal : -normal, eta, dir)) {
-            trace(Ray{hit.point, reflect_dir(ray.dir, normal, raw)}, colour, weight, media, level);
+            trace(Ray{hit.point, reflect_dir(ray.dir, normal, raw)}, colour, weight, media, level, true);
             return true;
         }
-        trace(Ray{hit.point, dir}, colour * gfilcol, weight, beyond, level);
+        trace(Ray{hit.point, dir}, colour * gfilcol, weight, beyond, level, reflected);
         return false;
     }
 
     bool refract(const Ray& ray, const SurfaceHit& hit, const Vec3& normal, const Vec3& raw, const RGB& colour,
-                 double weight, const InteriorStack& media, const Finish*, int level) {
+                 double weight, const InteriorStack& media, int level, bool reflected) {
         const uint64_t key = medium_key(hit.solid_id, hit.info->interior);
         unsigned bands = 0;
         const double disp = dispersion_ratio(media, key, hit.info->interior, bands);
@@ -336,15 +348,17 @@ struct Shooter {
         const double eta = beyond.cross(key, hit.info->interior, hit.info->flags.hollow);
         const bool dispersive = std::abs(disp - 1.0) >= kEpsilon;
         if (std::abs(eta - 1.0) < kEpsilon && !dispersive) {
-            trace(Ray{hit.point, ray.dir}, colour * gfilcol, weight, beyond, level);
+            trace(Ray{hit.point, ray.dir}, colour * gfilcol, weight, beyond, level, reflected);
             return false;
         }
-        if (!dispersive) return refract_eta(ray, hit, normal, raw, colour, weight, media, beyond, eta, level);
-        if (band) return refract_eta(ray, hit, normal, raw, colour, weight, media, beyond, band->ior(eta, disp), level);
+        if (!dispersive) return refract_eta(ray, hit, normal, raw, colour, weight, media, beyond, eta, level, reflected);
+        if (band)
+            return refract_eta(ray, hit, normal, raw, colour, weight, media, beyond, band->ior(eta, disp), level,
+                               reflected);
         for (unsigned i = 0; i < bands; ++i) {
             band = SpectralBand::of(i, bands);
             const RGB c = colour * band->hue() / double(bands);
-            refract_eta(ray, hit, normal, raw, c, weight, media, beyond, band->ior(eta, disp), level);
+            refract_eta(ray, hit, normal, raw, c, weight, media, beyond, band->ior(eta, disp), level, reflected);
         }
         band.reset();
         return false;

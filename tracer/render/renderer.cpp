@@ -23,6 +23,7 @@
 #include "tracer/render/aa_metric.hpp"
 #include "tracer/render/constants.hpp"
 #include "tracer/render/integrator.hpp"
+#include "tracer/render/photons.hpp"
 #include "tracer/render/pov_random.hpp"
 
 namespace pov::trace {
@@ -478,6 +479,10 @@ RenderResult render(const RenderScene& scene, const RenderSettings& settings) {
     tbb::task_arena arena(result.threads);
     arena.execute([&] { r.run(img); });
     result.rays = r.counts();
+    if (const ScenePhotons* p = integ.photons()) {
+        result.photons_shot = p->shot();
+        result.photons_stored = p->map().size();
+    }
     result.seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return result;

@@ -27,6 +27,7 @@ struct RenderResult {
     RayCounts rays;
     double seconds = 0.0;
     int threads = 0;
+    size_t photons_shot = 0, photons_stored = 0;  // the photon map (docs/photons.md)
 };
 
 RenderResult render(const RenderScene& scene, const RenderSettings& settings);

@@ -312,7 +312,7 @@ TraceColour Integrator::shade_texture(const Ray& ray, const SurfaceHit& hit, con
     if (trans > adc_bailout_) {
         const double w1 = max3(glm::abs(filter));
         const TraceColour t =
-            refract(ray, hit, top_normal, ctx, level, weight * w1, media, tir);
+            refract(ray, hit, top_normal, normal, ctx, level, weight * w1, media, tir);
         // POV-Ray's Old_Refract (`refraction` of old finish syntax) scales it at every surface.
         RGB att(info.interior ? info.interior->refraction : 1.0);
         // Fade only on exit surfaces: the incoming ray travelled inside this interior.
@@ -360,7 +360,7 @@ TraceColour Integrator::reflect(const Ray& ray, const Vec3& point, const Vec3& n
 }
 
 TraceColour Integrator::refract(const Ray& ray, const SurfaceHit& hit, const Vec3& normal,
-                                TraceContext& ctx, int level, double weight,
+                                const Vec3& raw_normal, TraceContext& ctx, int level, double weight,
                                 const InteriorStack& media, bool& tir) const {
     InteriorStack beyond = media;
     const uint64_t key = medium_key(hit.solid_id, hit.info->interior);
@@ -383,7 +383,7 @@ TraceColour Integrator::refract(const Ray& ray, const SurfaceHit& hit, const Vec
         for (unsigned i = 0; i < bands; ++i) {
             ctx.band = SpectralBand::of(i, bands);
             bool band_tir = false;
-            const TraceColour c = refract_eta(ray, hit, normal, ctx, level, weight, media, beyond,
+            const TraceColour c = refract_eta(ray, hit, normal, raw_normal, ctx, level, weight, media, beyond,
                                               ctx.band->ior(eta, disp), band_tir);
             sum.rgb += c.rgb * ctx.band->hue();
         }
@@ -391,19 +391,20 @@ TraceColour Integrator::refract(const Ray& ray, const SurfaceHit& hit, const Vec
         sum.rgb /= double(bands);
         return sum;
     }
-    return refract_eta(ray, hit, normal, ctx, level, weight, media, beyond,
+    return refract_eta(ray, hit, normal, raw_normal, ctx, level, weight, media, beyond,
                        dispersive ? ctx.band->ior(eta, disp) : eta, tir);
 }
 
 TraceColour Integrator::refract_eta(const Ray& ray, const SurfaceHit& hit, const Vec3& normal,
-                                    TraceContext& ctx, int level, double weight, const InteriorStack& media,
+                                    const Vec3& raw_normal, TraceContext& ctx, int level, double weight, const InteriorStack& media,
                                     const InteriorStack& beyond, double eta, bool& tir) const {
     Ray r;
     r.origin = hit.point;
     if (!refract_direction(ray.dir, normal, eta, r.dir)) {
-        // Total internal reflection: traced with the media of the incoming ray.
+        // Total internal reflection: traced with the media of the incoming ray, kept above
+        // the surface with the unperturbed normal as POV-Ray does.
         tir = true;
-        return reflect(ray, hit.point, normal, normal, ctx, level, weight, media);
+        return reflect(ray, hit.point, normal, raw_normal, ctx, level, weight, media);
     }
     ++ctx.counts->refracted;
     return trace(r, ctx, level, weight, beyond, RayKind::Refracted, false);
