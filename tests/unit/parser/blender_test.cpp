@@ -51,8 +51,11 @@ difference { object { DATACube } object { DATACube scale 0.5 translate x } insid
     const auto& m = *std::get<pov::Mesh>(p.scene.objects[0].geometry).data;
     CHECK(m.faces.size() == 2);
     CHECK(m.textures[0]->layers[0].finish->reflection.fresnel);
-    CHECK(p.scene.objects[0].interior->caustics == Approx(0.15));
-    // radiosity and photons were ignored with a warning
+    // interior { caustics 0.15 }: POV-Ray keeps 45 N as the fake-caustics exponent (docs/photons.md)
+    CHECK(p.scene.objects[0].interior->caustics == Approx(0.15 * 45.0));
+    // the photons block is read (spacing 0.003); radiosity is ignored with a warning
+    CHECK(p.scene.settings.photons.enabled);
+    CHECK(p.scene.settings.photons.spacing == 0.003);
     CHECK(joined(p.messages).find("radiosity is not supported") != std::string::npos);
 }
 
