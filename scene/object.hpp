@@ -8,6 +8,7 @@
 #include "scene/diagnostic.hpp"
 #include "scene/font.hpp"
 #include "scene/math.hpp"
+#include "scene/photons.hpp"
 #include "scene/texture.hpp"
 
 namespace pov {
@@ -137,6 +138,7 @@ struct ObjectFlags {
     bool double_illuminate = false;
     bool no_radiosity = false;          // invisible to radiosity sample rays
     float radiosity_importance = -1.0f;  // radiosity { importance }; < 0: not given (inherited / default)
+    ObjectPhotons photons;  // scene/photons.hpp
 };
 
 struct Object {

@@ -23,6 +23,7 @@
 #include "tracer/render/aa_metric.hpp"
 #include "tracer/render/constants.hpp"
 #include "tracer/render/integrator.hpp"
+#include "tracer/render/photons.hpp"
 #include "tracer/render/pov_random.hpp"
 
 namespace pov::trace {
@@ -484,6 +485,10 @@ RenderResult render(const RenderScene& scene, const RenderSettings& settings) {
     result.rays.reflected += pretrace_rays.reflected;
     result.rays.refracted += pretrace_rays.refracted;
     result.rays.shadow += pretrace_rays.shadow;
+    if (const ScenePhotons* p = integ.photons()) {
+        result.photons_shot = p->shot();
+        result.photons_stored = p->map().size();
+    }
     result.seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return result;
