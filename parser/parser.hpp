@@ -190,7 +190,8 @@ public:
     std::shared_ptr<const ColorMap> parse_color_map_block();
     std::shared_ptr<const Texture> parse_layered_texture();  // texture{..} [texture{..}]...
     Transform parse_transform_block();
-    // patterns (patterns.cpp)
+    // patterns (patterns.cpp; the bodies: pigments.cpp, normals.cpp, texture_bodies.cpp;
+    // the maps: blend_maps.cpp; shared templates: pattern_bodies.hpp)
     bool parse_pattern_keyword(const Token& t, Pattern& pat);
     bool parse_pattern_modifier(const Token& t, Pattern& pat);
     Warp parse_warp_block(const Token& kw);
@@ -211,6 +212,15 @@ public:
     // #declare M = pigment_map/normal_map/texture_map/slope_map { ... }
     std::shared_ptr<const BlendMapVal> parse_blend_map_value(const Token& kw);
     void skip_to_entry_end();
+    bool next_body_token(Token& t, bool entry);
+    void skip_body(bool entry);
+    template <class T> bool take_declared(const Token& t, T& value);
+    template <class E, class F>
+    void parse_map_block(const char* name, BlendMapVal::Kind kind, std::vector<E> BlendMapVal::*member,
+                         std::vector<E>& out, F&& entry, bool weights = false);
+    std::shared_ptr<const Pigment> parse_pigment_entry();
+    std::shared_ptr<const NormalPerturbation> parse_normal_entry();
+    std::shared_ptr<const Texture> parse_texture_entry();
     bool parse_transform_item(const Token& t, Transform& out);  // translate/rotate/scale/matrix/transform
     void skip_block(const Token& keyword);                     // `{ ... }`, directives still run
     void skip_rest_of_block(int depth = 1);

@@ -1,5 +1,5 @@
 // finish, interior, material, layered texture and transform blocks (pigments, normals,
-// patterned textures and maps: patterns.cpp).
+// patterned textures and maps: pigments.cpp, normals.cpp, texture_bodies.cpp, blend_maps.cpp).
 #include <cmath>
 
 #include "parser/parser.hpp"
