@@ -10,6 +10,8 @@ std::shared_ptr<const NormalPerturbation> Parser::parse_normal_block(const Norma
     DepthGuard guard(*this, open);
     NormalPerturbation n = base ? *base : NormalPerturbation{};
     parse_normal_body(n, false);
+    if ((pattern_info(n.pattern.type).flags & kAverage) && n.normals.empty())
+        error(open, "average needs a normal_map");
     // A normal with no pattern matters only as a base (`#default { normal { bump_size 1.5 } }`).
     if (n.pattern.is_plain() && n.unsupported.empty() && n.amount == 0.5 && n.accuracy == 0.02 &&
         !n.no_bump_scale && n.normals.empty())
@@ -47,7 +49,7 @@ void Parser::parse_normal_body(NormalPerturbation& n, bool entry) {
             n.slope_map.clear();
             if (n.pattern.type == PatternType::image_map) error(t, "image_map can only be used in a pigment (bump_map in a normal)");
             if (n.pattern.type == PatternType::bump_map && image_bump_size_) n.amount = *image_bump_size_;
-            if (pattern_info(n.pattern.type).flags & (kTodo | kAverage)) unsupported(t);
+            if (pattern_info(n.pattern.type).flags & kTodo) unsupported(t);
             if (const int count = pattern_info(n.pattern.type).list_items()) {
                 int i = 0;
                 while (i < count && peek().is(Kw::k_normal)) {
@@ -58,6 +60,7 @@ void Parser::parse_normal_body(NormalPerturbation& n, bool entry) {
                 }
                 if (i > 0)
                     for (; i < count; ++i) n.normals.push_back({double(i), nullptr});
+                close_object_pattern(n.pattern);
             }
             optional_comma();
             if (starts_expression(peek()) && !peek().is('<')) n.amount = parse_float();

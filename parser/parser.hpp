@@ -198,6 +198,8 @@ public:
     void parse_slope(SlopeParams& s);
     void parse_density_file(Pattern& pat);
     void parse_tiles(Texture& tex);
+    void parse_object_pattern(const Token& kw, Pattern& pat);  // object_pattern.cpp
+    void close_object_pattern(const Pattern& pat);
     // image_map/bump_map/image_pattern { ... } (images.cpp); a bump_map's bump_size goes to
     // image_bump_size_
     void parse_image_block(const Token& kw, Pattern& pat);

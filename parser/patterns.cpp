@@ -14,7 +14,7 @@ namespace pov::parse {
 
 bool is_unsupported_pattern_keyword(Kw k) {
     switch (k) {
-        case Kw::k_pavement: case Kw::k_tiling: case Kw::k_object: case Kw::k_material_map:
+        case Kw::k_pavement: case Kw::k_tiling: case Kw::k_material_map:
             return true;
         default: return false;
     }
@@ -140,6 +140,7 @@ bool Parser::parse_pattern_keyword(const Token& t, Pattern& pat) {
             break;
         }
         case PatternType::slope: parse_slope(pat.slope); break;
+        case PatternType::object: parse_object_pattern(t, pat); break;
         case PatternType::density_file: parse_density_file(pat); break;
         default: break;
     }

@@ -79,7 +79,10 @@ void Parser::parse_pigment_body(Pigment& p, bool entry) {
             p.pattern.warps = keep.warps;
             if (pattern_info(p.pattern.type).flags & kNormalOnly) error(t, t.text + " can only be used in a normal");
             if (pattern_info(p.pattern.type).flags & kTodo) mark_unsupported(p, t, t.text);
-            if (const int n = pattern_info(p.pattern.type).list_items()) parse_pigment_list(p, n);
+            if (const int n = pattern_info(p.pattern.type).list_items()) {
+                parse_pigment_list(p, n);
+                close_object_pattern(p.pattern);
+            }
             else if (p.map_kind == Pigment::MapKind::Color && p.map.entries.empty()) p.map_kind = Pigment::MapKind::Default;
             continue;
         }

@@ -86,6 +86,7 @@ void Parser::parse_texture_body(Texture& tex, bool entry) {
                 auto dflt = std::make_shared<Texture>();
                 dflt->layers.push_back(default_layer());
                 for (; i < count; ++i) tex.map.push_back({double(i), dflt});
+                close_object_pattern(*pat);
             }
             tex.pattern = pat;
             continue;

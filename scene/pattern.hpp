@@ -19,6 +19,13 @@ namespace fn { struct Function; }  // scene/function.hpp
 namespace tex { struct DensityFile; }  // tracer/texture/density_file.hpp: a df3 file read once per scene
 struct Pigment;  // scene/texture.hpp: pigment_pattern's pigment
 
+// The object pattern's question about its object: is a world point inside it? (The parser
+// answers it with the object's render form, tracer/geometry, built once per pattern.)
+struct InsideTest {
+    virtual ~InsideTest() = default;
+    virtual bool inside(const Vec3& p) const = 0;
+};
+
 // mandel, julia and magnet (POV-Ray 3.7 pattern.cpp, the fractal patterns): iterations, the
 // exponent (mandel/julia 2..33), magnet's formula (1 or 2), the Julia constant, and the
 // value given to points that escape (exterior type 0..8 and factor) or stay (interior 0..6).
@@ -71,13 +78,14 @@ enum PatternFlag : unsigned {
     X(cylindrical, Ramp, 0)                           \
     X(dents, Ramp, kNoise)                            \
     X(density_file, Ramp, 0)                          \
-    X(facets, Ramp, kNoise | kNormalOnly | kTodo)             \
+    X(facets, Ramp, kNoise | kNormalOnly)             \
     X(function, Ramp, 0)                              \
     X(gradient, Ramp, 0)                              \
     X(granite, Ramp, kNoise)                          \
     X(hexagon, Ramp, kNoFreq | kList3)                \
     X(julia, Ramp, 0)                                 \
     X(magnet, Ramp, 0)                                \
+    X(object, Ramp, kNoFreq | kList2)                 \
     X(mandel, Ramp, 0)                                \
     X(pigment_pattern, Ramp, 0)                       \
     X(slope, Ramp, 0)                                 \
@@ -174,6 +182,7 @@ struct Pattern {
     int interpolate = 0;                     // density_file: 0 none, 1 trilinear, else tricubic
     std::shared_ptr<const tex::ImageMap> image;  // image_map, image_pattern, bump_map (parser/images.cpp)
     std::shared_ptr<const fn::Function> function;  // function { ... } (a float function of x, y, z)
+    std::shared_ptr<const InsideTest> object;      // object { OBJ item item }
     // The value pipeline (POV-Ray's Evaluate_TPat).
     double frequency = 1.0;
     double phase = 0.0;

@@ -57,7 +57,7 @@ ColorMap default_color_map(PatternType t) {
             return make({{0.001, RGB(0.0)}, {0.001, RGB(0, 1, 1)}, {0.012, RGB(1, 1, 0)}, {0.015, RGB(1, 0, 1)},
                          {0.1, RGB(0, 1, 1)}});
         case PatternType::hexagon: return hex;
-        case PatternType::checker: return make({{0.0, blue}, {1.0, green}});
+        case PatternType::checker: case PatternType::object: return make({{0.0, blue}, {1.0, green}});
         case PatternType::square: case PatternType::triangular: case PatternType::cubic: return cubic;
         default: return make({{0.0, RGB(0.0)}, {1.0, white}});
     }

@@ -90,6 +90,20 @@ RGBFT PigmentEval::eval_patterned(const Vec3& world) const {
 void NormalEval::perturb(Vec3& n, const Vec3& world_point) const {
     const Vec3 world = uv ? uv_point() : world_point;
     const bool nbs = no_bump_scale;
+    if (average) {  // POV-Ray's Do_Average_Normals (weights summed in float)
+        n = pat.warp_normal(n, nbs);
+        const Vec3 tp = pat.warp(world);
+        Vec3 sum(0.0);
+        float total = 0.0f;
+        for (std::size_t i = 0; i < normals.size(); ++i) {
+            Vec3 v = n;
+            if (normals[i]) normals[i]->perturb(v, tp);
+            sum += values[i] * v;
+            total += float(values[i]);
+        }
+        n = pat.unwarp_normal(sum / double(total), nbs);
+        return;
+    }
     if (!values.empty()) {  // normal_map or list of normals
         const Vec3 tp = pat.warp(world);
         const MapPick m = search_map(values, pat.value(tp));
@@ -184,6 +198,7 @@ const NormalEval* TexturePool::normal(const NormalPerturbation& n) {
     e.amount = double(float(n.amount));
     e.accuracy = double(float(n.accuracy));
     e.no_bump_scale = n.no_bump_scale;
+    e.average = (pattern_info(n.pattern.type).flags & kAverage) != 0;
     for (const auto& s : n.slope_map) {
         e.slope_values.push_back(double(float(s.value)));
         e.slopes.push_back(s.slope);

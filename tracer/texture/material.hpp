@@ -53,6 +53,7 @@ struct NormalEval {
     std::vector<Vec2> slopes;
     std::vector<double> values;               // normal_map / list
     std::vector<const NormalEval*> normals;   // null entry: no perturbation
+    bool average = false;   // average: the weighted mean of every entry's perturbed normal
 
     // POV-Ray's Perturb_Normal: `n` (unit, facing the ray) perturbed at world point p.
     void perturb(Vec3& n, const Vec3& world) const;

@@ -67,11 +67,38 @@ double raw_cells(const Vec3& p, const PatternEval&) {
                     1.0);
 }
 
+namespace {
+// The 81 cube points around a unit cube, cached per thread (POV-Ray keeps a per-thread
+// cache of them too, Crackle_Cache): neighbouring shading points mostly fall in the same few
+// cubes. Direct-mapped by a hash of the cube; a slot holds one cube's points.
+struct CrackleCache {
+    static constexpr int kSlots = 32;
+    struct Slot {
+        int x = 0, y = 0, z = 0;
+        bool valid = false;
+        Vec3 pts[81];
+    };
+    Slot slots[kSlots];
+    const Vec3* points(int fx, int fy, int fz) {
+        const unsigned h = (unsigned(fx) * 73856093u) ^ (unsigned(fy) * 19349663u) ^ (unsigned(fz) * 83492791u);
+        Slot& s = slots[h % kSlots];
+        if (!s.valid || s.x != fx || s.y != fy || s.z != fz) {
+            for (int i = 0; i < 81; ++i) s.pts[i] = cube_point(fx + kCubes.o[i][0], fy + kCubes.o[i][1], fz + kCubes.o[i][2]);
+            s.x = fx;
+            s.y = fy;
+            s.z = fz;
+            s.valid = true;
+        }
+        return s.pts;
+    }
+};
+thread_local CrackleCache tl_crackle;
+}  // namespace
+
 double raw_crackle(const Vec3& p, const PatternEval& pat) {
     const double metric = pat.metric;
     const int fx = int(std::floor(p.x - kEps)), fy = int(std::floor(p.y - kEps)), fz = int(std::floor(p.z - kEps));
-    Vec3 pts[81];
-    for (int i = 0; i < 81; ++i) pts[i] = cube_point(fx + kCubes.o[i][0], fy + kCubes.o[i][1], fz + kCubes.o[i][2]);
+    const Vec3* pts = tl_crackle.points(fx, fy, fz);
     double m1 = crackle_distance(pts[0] - p, metric);
     double m2 = crackle_distance(pts[1] - p, metric);
     double m3 = crackle_distance(pts[2] - p, metric);
@@ -242,6 +269,39 @@ void normal_quilted_fn(const Vec3& p, const PatternEval& pat, double amount, Vec
     n += amount * v;
 }
 
-void normal_facets_fn(const Vec3&, const PatternEval&, double, Vec3&) {}  // not drawn yet (reported)
+// facets (normal.cpp, facets): the nearest random cube point (crackle's cubes) to the unit
+// normal / size replaces the normal; with `coords c`, the search starts from the point / size
+// and the normal is tilted by c times the part of DNoise(nearest point) across it. The bump
+// size is not used. Metric 1 sums the signed differences, as POV-Ray does.
+void normal_facets_fn(const Vec3& p, const PatternEval& pat, double, Vec3& n) {
+    n = glm::normalize(n);
+    const double scale = pat.facets_size < 1e-6 ? 1e6 : 1.0 / pat.facets_size;
+    const Vec3 tv = (pat.facets_coords != 0.0 ? p : n) * scale;
+    const double metric = pat.facets_metric;
+    auto dist = [&](const Vec3& d) {
+        if (metric == 2.0) return d.x * d.x + d.y * d.y + d.z * d.z;
+        if (metric == 1.0) return d.x + d.y + d.z;
+        return std::pow(std::abs(d.x), metric) + std::pow(std::abs(d.y), metric) + std::pow(std::abs(d.z), metric);
+    };
+    Vec3 best(0.0);
+    double best_d = 0.0;
+    for (int i = 0; i < 81; ++i) {
+        // POV-Ray's PickInCube on tv + offset: the cube of floor(tv + offset - 1e-10)
+        const Vec3 s(tv.x + kCubes.o[i][0], tv.y + kCubes.o[i][1], tv.z + kCubes.o[i][2]);
+        const Vec3 c = cube_point(int(std::floor(s.x - kEps)), int(std::floor(s.y - kEps)), int(std::floor(s.z - kEps)));
+        const double d = dist(c - tv);
+        if (i == 0 || d < best_d) {
+            best_d = d;
+            best = c;
+        }
+    }
+    if (pat.facets_coords != 0.0) {
+        Vec3 pert = dnoise(best);
+        pert -= n * glm::dot(pert, n);
+        n += pat.facets_coords * pert;
+    } else {
+        n = best;
+    }
+}
 
 }  // namespace pov::tex

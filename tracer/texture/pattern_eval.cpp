@@ -97,6 +97,7 @@ PatternEval::PatternEval(const Pattern& p, int scene_noise_generator) {
     }
     fractal = p.fractal;
     density = p.density.get();
+    object = p.object;
     interpolate = p.interpolate;
     slope = p.slope;
     for (int i = 0; i < 3; ++i) {  // POV-Ray's shortcut for an axis-aligned slope or altitude

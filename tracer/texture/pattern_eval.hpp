@@ -81,6 +81,7 @@ struct PatternEval {
     int interpolate = 0;
     const ImageMap* image = nullptr;  // image_map, image_pattern, bump_map (owned by the scene)
     std::shared_ptr<const fn::Program> function;  // function pattern, compiled for this scene
+    std::shared_ptr<const InsideTest> object;     // object pattern
     // value pipeline
     double frequency = 1.0, phase = 0.0;  // float precision, as POV-Ray keeps them
     WaveType wave = WaveType::Ramp;

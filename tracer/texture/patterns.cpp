@@ -114,6 +114,9 @@ double raw_leopard(const Vec3& p, const PatternEval&) {
     return t * t;
 }
 
+// object (pattern.cpp, object_pattern): 1 inside the object, else 0.
+double raw_object(const Vec3& p, const PatternEval& pat) { return pat.object && pat.object->inside(p) ? 1.0 : 0.0; }
+
 double raw_onion(const Vec3& p, const PatternEval&) { return std::fmod(glm::length(p), 1.0); }
 
 double raw_planar(const Vec3& p, const PatternEval&) { return falloff(std::abs(p.y)); }

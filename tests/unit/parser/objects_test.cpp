@@ -248,7 +248,7 @@ TEST_CASE("unsupported patterns are errors only when used", "[objects][textures]
     CHECK_NOTHROW(parse("#declare P = pigment { tiling 20 color_map { [0 rgb 0] [1 rgb 1] } }\nsphere { 0, 1 }"));
     const std::string e = parse_error("#declare P = pigment { tiling 20 }\n#declare Q = P;\nsphere { 0, 1 pigment { Q } }");
     CHECK(e.find("test.pov:1:24: error: pigment pattern 'tiling' is not supported yet") != std::string::npos);
-    CHECK(parse_error("sphere { 0, 1 normal { facets 0.5 } }").find("normal pattern 'facets' is not supported yet") != std::string::npos);
+    CHECK(parse_error("sphere { 0, 1 normal { pavement 0.5 } }").find("normal pattern 'pavement' is not supported yet") != std::string::npos);
     // inside a pigment_map entry and a texture_map entry
     CHECK(parse_error("sphere { 0, 1 pigment { bozo pigment_map { [0 rgb 1] [1 tiling 20 scale 2] } } }").find("test.pov:1:57: error: pigment pattern 'tiling' is not supported yet") != std::string::npos);
     CHECK(parse_error("sphere { 0, 1 texture { bozo texture_map { [0 pigment { rgb 1 }] [1 pigment { tiling 1 }] } } }").find("pigment pattern 'tiling' is not supported yet") != std::string::npos);
