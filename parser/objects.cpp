@@ -230,8 +230,9 @@ bool Parser::parse_object_modifier_inner(const Token& t, ObjectVal& ov, Kw shape
     }
     switch (t.kw) {
         case Kw::k_texture: {
-            auto layered = layer_on_top(o.texture, parse_layered_texture());
-            if (!layered) error(t, "layering a patterned texture is not supported yet");
+            auto above = parse_layered_texture();
+            auto layered = layer_on_top(o.texture, above);
+            if (!layered) error(t, layering_error(*o.texture, *above));
             o.texture = layered;
             return true;
         }
@@ -244,7 +245,7 @@ bool Parser::parse_object_modifier_inner(const Token& t, ObjectVal& ov, Kw shape
             const auto m = parse_material_block();
             if (m->texture) {
                 auto layered = layer_on_top(o.texture, m->texture);
-                if (!layered) error(t, "layering a patterned texture is not supported yet");
+                if (!layered) error(t, layering_error(*o.texture, *m->texture));
                 o.texture = layered;
             }
             if (m->interior_texture) o.interior_texture = m->interior_texture;

@@ -26,6 +26,9 @@ std::string with_article(const char* noun);  // "a float", "an object"
 // Moves the patterned pigments and normals of every layer of `tex` by `t` (textures are kept in
 // world space and follow the object they are on). Solid colours are left shared.
 void transform_layers(Texture& tex, const Transform& t);
+// POV-Ray's error for layering `above` over `below` when either is patterned (Link_Textures:
+// only plain textures layer), or null when they may be layered (texture_bodies.cpp).
+const char* layering_error(const Texture& below, const Texture& above);
 // Moves the densities of media with the object they are in (parser/media.cpp).
 void transform_media(std::vector<Media>& media, const Transform& t);
 

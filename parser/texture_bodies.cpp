@@ -132,7 +132,7 @@ void Parser::parse_tiles(Texture& tex) {
                 layered = t;
                 continue;
             }
-            if (layered->patterned() || t->patterned()) error(kw, "layering a patterned texture is not supported yet");
+            if (const char* e = layering_error(*layered, *t)) error(kw, e);
             auto both = std::make_shared<Texture>(*t);
             both->layers.insert(both->layers.end(), layered->layers.begin(), layered->layers.end());
             layered = both;
@@ -156,6 +156,12 @@ void Parser::parse_tiles(Texture& tex) {
     tex = Texture{};
     tex.pattern = pat;
     tex.map = {{0.0, second}, {1.0, first}};
+}
+
+const char* layering_error(const Texture& below, const Texture& above) {
+    if (below.patterned()) return "cannot layer over a patterned texture";
+    if (above.patterned()) return "cannot layer a patterned texture over another";
+    return nullptr;
 }
 
 // Transforms a texture written in world space along with the object it is on (POV-Ray's

@@ -233,7 +233,7 @@ std::shared_ptr<const Texture> Parser::parse_layered_texture() {
     while (peek().is(Kw::k_texture)) {
         const Token kw = next();
         auto more = parse_texture_block();
-        if (tex->patterned() || more->patterned()) error(kw, "layering a patterned texture is not supported yet");
+        if (const char* e = layering_error(*tex, *more)) error(kw, e);
         // layers are stored top first: the texture written last is on top
         std::vector<TextureLayer> layers = more->layers;
         layers.insert(layers.end(), tex->layers.begin(), tex->layers.end());
