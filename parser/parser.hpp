@@ -26,6 +26,9 @@ std::string with_article(const char* noun);  // "a float", "an object"
 // Moves the patterned pigments and normals of every layer of `tex` by `t` (textures are kept in
 // world space and follow the object they are on). Solid colours are left shared.
 void transform_layers(Texture& tex, const Transform& t);
+// POV-Ray's error for layering `above` over `below` when either is patterned (Link_Textures:
+// only plain textures layer), or null when they may be layered (texture_bodies.cpp).
+const char* layering_error(const Texture& below, const Texture& above);
 // Moves the densities of media with the object they are in (parser/media.cpp).
 void transform_media(std::vector<Media>& media, const Transform& t);
 
@@ -194,13 +197,16 @@ public:
     std::shared_ptr<const ColorMap> parse_color_map_block();
     std::shared_ptr<const Texture> parse_layered_texture();  // texture{..} [texture{..}]...
     Transform parse_transform_block();
-    // patterns (patterns.cpp)
+    // patterns (patterns.cpp; the bodies: pigments.cpp, normals.cpp, texture_bodies.cpp;
+    // the maps: blend_maps.cpp; shared templates: pattern_bodies.hpp)
     bool parse_pattern_keyword(const Token& t, Pattern& pat);
     bool parse_pattern_modifier(const Token& t, Pattern& pat);
     Warp parse_warp_block(const Token& kw);
     void parse_slope(SlopeParams& s);
     void parse_density_file(Pattern& pat);
     void parse_tiles(Texture& tex);
+    void parse_object_pattern(const Token& kw, Pattern& pat);  // object_pattern.cpp
+    void close_object_pattern(const Pattern& pat);
     // image_map/bump_map/image_pattern { ... } (images.cpp); a bump_map's bump_size goes to
     // image_bump_size_
     void parse_image_block(const Token& kw, Pattern& pat);
@@ -215,6 +221,15 @@ public:
     // #declare M = pigment_map/normal_map/texture_map/slope_map { ... }
     std::shared_ptr<const BlendMapVal> parse_blend_map_value(const Token& kw);
     void skip_to_entry_end();
+    bool next_body_token(Token& t, bool entry);
+    void skip_body(bool entry);
+    template <class T> bool take_declared(const Token& t, T& value);
+    template <class E, class F>
+    void parse_map_block(const char* name, BlendMapVal::Kind kind, std::vector<E> BlendMapVal::*member,
+                         std::vector<E>& out, F&& entry, bool weights = false);
+    std::shared_ptr<const Pigment> parse_pigment_entry();
+    std::shared_ptr<const NormalPerturbation> parse_normal_entry();
+    std::shared_ptr<const Texture> parse_texture_entry();
     bool parse_transform_item(const Token& t, Transform& out);  // translate/rotate/scale/matrix/transform
     void skip_block(const Token& keyword);                     // `{ ... }`, directives still run
     void skip_rest_of_block(int depth = 1);
