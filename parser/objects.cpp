@@ -103,6 +103,7 @@ bool Parser::is_object_keyword(Kw k) const {
     switch (k) {
         case Kw::k_mesh: case Kw::k_mesh2: case Kw::k_union: case Kw::k_merge: case Kw::k_intersection:
         case Kw::k_difference: case Kw::k_object: case Kw::k_light_source: case Kw::k_composite:
+        case Kw::k_light_group:
             return true;
         // unsupported shapes are recognised so that they are reported by name, at their location
         default: return shape_parser(k) != nullptr || unsupported_shape_keyword(k);
@@ -133,6 +134,7 @@ void Parser::set_object_normal(Object& o, const Token& t) {
 std::shared_ptr<const ObjectVal> Parser::parse_object(const Token& kw) {
     DepthGuard guard(*this, kw);
     if (kw.is(Kw::k_light_source)) return parse_light(kw);
+    if (kw.is(Kw::k_light_group)) return parse_light_group(kw);
     ObjectVal ov;
     ov.obj.where = loc_of(kw);
     const ShapeParser shape = shape_parser(kw.kw);
@@ -391,7 +393,24 @@ void Parser::parse_csg(ObjectVal& ov, const Token& kw, CsgOp op) {
     std::get<Csg>(ov.obj.geometry).op = op;
 }
 
+// `mesh { Ident ... }` / `mesh2 { Ident ... }`: a copy of a declared mesh, then the
+// modifiers that follow (POV-Ray's Parse_Object_Id; the mesh_camera demos write it).
+bool Parser::mesh_from_identifier(ObjectVal& ov, const Token& kw) {
+    const Token& p = peek();
+    if (p.kind != TokKind::Ident || !p.sym) return false;
+    const auto* o = std::get_if<std::shared_ptr<const ObjectVal>>(&p.sym->data);
+    if (!o) return false;
+    const Token t = next();
+    if (!std::holds_alternative<Mesh>((*o)->obj.geometry))
+        error(t, "'" + t.text + "' is not a mesh (in " + kw.text + ")");
+    const SourceLoc where = ov.obj.where;
+    ov = **o;
+    ov.obj.where = where;
+    return true;
+}
+
 void Parser::parse_mesh(ObjectVal& ov, const Token& kw) {
+    if (mesh_from_identifier(ov, kw)) return;
     auto data = std::make_shared<MeshData>();
     std::unordered_map<const Texture*, int> tex_index;
     for (;;) {
@@ -451,6 +470,7 @@ void Parser::parse_mesh(ObjectVal& ov, const Token& kw) {
 }
 
 void Parser::parse_mesh2(ObjectVal& ov, const Token& kw) {
+    if (mesh_from_identifier(ov, kw)) return;
     auto data = std::make_shared<MeshData>();
     auto count_of = [&](const Token& t) {
         expect('{', ("after " + t.text).c_str());
@@ -665,9 +685,8 @@ std::shared_ptr<const ObjectVal> Parser::parse_light(const Token& kw) {
             case Kw::k_circular: l.area_light.circular = optional_bool(); break;
             case Kw::k_orient: l.area_light.orient = optional_bool(); break;
             case Kw::k_area_illumination:
-                if (optional_bool())
-                    warning_once("area_illumination", t,
-                                 "area_illumination is not supported yet; the area light is shaded from its centre");
+                l.area_illumination = optional_bool();
+                if (!l.area) warning(t, "area_illumination only affects area lights (write it after area_light)");
                 break;
             case Kw::k_media_interaction: l.media_interaction = optional_bool(); break;
             case Kw::k_media_attenuation: l.media_attenuation = optional_bool(); break;

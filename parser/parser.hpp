@@ -229,9 +229,14 @@ private:
     bool parse_object_modifier(const Token& t, ObjectVal& ov, Kw shape);
     bool parse_object_modifier_inner(const Token& t, ObjectVal& ov, Kw shape);
     void parse_mesh(ObjectVal& ov, const Token& kw);
+    bool mesh_from_identifier(ObjectVal& ov, const Token& kw);
+    // mesh_camera { ... } in a camera block (parser/mesh_camera.cpp)
+    std::shared_ptr<const MeshCamera> parse_mesh_camera(const Token& kw);
     void parse_mesh2(ObjectVal& ov, const Token& kw);
     void parse_csg(ObjectVal& ov, const Token& kw, CsgOp op);
     std::shared_ptr<const ObjectVal> parse_light(const Token& kw);
+    std::shared_ptr<const ObjectVal> parse_light_group(const Token& kw);  // parser/light_group.cpp
+    int next_light_group_ = 0;
     void set_object_pigment(Object& o, const Token& t);
     void set_object_finish(Object& o, const Token& t);
     void set_object_normal(Object& o, const Token& t);

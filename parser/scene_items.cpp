@@ -44,9 +44,9 @@ std::shared_ptr<const CameraSpec> Parser::parse_camera_block() {
                 break;
             }
             case Kw::k_mesh_camera:
-                unsupported(t, t.text + " camera");
+                spec.kind = Camera::Kind::Mesh;
+                spec.mesh = parse_mesh_camera(t);
                 other_projection = true;
-                skip_block(t);
                 break;
             case Kw::k_location: spec.location = parse_vector3(); break;
             case Kw::k_look_at: spec.look_at = parse_vector3(); spec.has_look_at = true; break;

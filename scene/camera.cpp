@@ -12,6 +12,7 @@ Camera camera_from_spec(const CameraSpec& s) {
     constexpr double kPi = 3.14159265358979323846;
     Camera c;
     c.kind = s.kind;
+    c.mesh = s.mesh;
     if (s.has_angle) c.angle = s.angle;
     c.h_angle = s.h_angle;
     c.v_angle = s.v_angle;

@@ -1,13 +1,31 @@
 #pragma once
 #include <memory>
 
+#include <vector>
+
 #include "scene/math.hpp"
 
 namespace pov {
 struct NormalPerturbation;
+struct MeshData;
 }
 
 namespace pov {
+
+// mesh_camera { rays_per_pixel, distribution_type [, max_distance] mesh {...} ... [smooth] }
+// (POV-Ray 3.7; docs/atmosphere.md, "mesh_camera"): every camera ray starts on a face of
+// one of the meshes and leaves along its normal.
+struct MeshCamera {
+    struct Part {
+        std::shared_ptr<const MeshData> data;
+        Transform transform;  // the mesh's own modifiers (the camera's transforms do not apply)
+    };
+    int rays_per_pixel = 1;
+    int distribution = 0;       // 0 to 3
+    double max_distance = 0.0;  // 0: unlimited
+    bool smooth = false;        // distribution 3: interpolate the vertex normals
+    std::vector<Part> meshes;
+};
 
 // The final camera frame after POV-Ray's modifier order has been applied
 // (see scene/camera.cpp, Camera::from_spec). Vectors are in world space and keep
@@ -16,9 +34,10 @@ struct Camera {
     // POV-Ray 3.7's projections (docs/atmosphere.md).
     enum class Kind {
         Perspective, Orthographic, Fisheye, UltraWideAngle, Omnimax, Panoramic,
-        Cylinder1, Cylinder2, Cylinder3, Cylinder4, Spherical
+        Cylinder1, Cylinder2, Cylinder3, Cylinder4, Spherical, Mesh
     };
     Kind kind = Kind::Perspective;
+    std::shared_ptr<const MeshCamera> mesh;  // Kind::Mesh
     double angle = 90.0;    // degrees, as written (fisheye, ultra_wide_angle, cylinder use it)
     double h_angle = 360.0, v_angle = 180.0;  // spherical
     // camera normal{}: perturbs each ray direction at the image-plane point (null: none)
@@ -42,6 +61,7 @@ struct Camera {
 // What the scene file said, in the order-independent form POV-Ray evaluates.
 struct CameraSpec {
     Camera::Kind kind = Camera::Kind::Perspective;
+    std::shared_ptr<const MeshCamera> mesh;
     Vec3 location{0.0};
     Vec3 direction{0.0, 0.0, 1.0};
     Vec3 up{0.0, 1.0, 0.0};

@@ -29,11 +29,16 @@ struct Light {
     double fade_distance = 0.0, fade_power = 0.0;
     bool area = false;
     AreaLight area_light;  // axes in world space
+    // area_illumination: shade with every lightlet's own direction and attenuation (POV-Ray
+    // 3.7's full area lighting) instead of from the centre.
+    bool area_illumination = false;
     bool media_interaction = true;   // lights media (scattering) along view rays
     bool media_attenuation = false;  // atmospheric media dim its shadow rays
     // projected_through { object }: light only along shadow rays that cross this object
     // (world space, not part of the scene's objects).
     std::shared_ptr<const Object> projected_through;
+    // The light_group it belongs to (ObjectFlags::light_group), or -1: a global light.
+    int group = -1;
     SourceLoc where;
 };
 

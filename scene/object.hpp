@@ -135,6 +135,12 @@ struct ObjectFlags {
     bool no_reflection = false;
     bool hollow = false;
     bool double_illuminate = false;
+    // light_group: the group whose lights light this object (-1: none), and whether the
+    // global lights do (-1: not said here; 0 no, 1 yes). Pushed down to the children: the
+    // innermost group's lights, the outermost group's global_lights (docs/media.md).
+    int light_group = -1;
+    signed char global_lights = -1;
+    bool lit_by_global() const { return global_lights != 0; }
 };
 
 struct Object {

@@ -160,6 +160,12 @@ povtrace_image_test(camera_cylinder3    40  0.005)
 povtrace_image_test(camera_cylinder4    40  0.005)
 povtrace_image_test(camera_spherical    40  0.005)
 povtrace_image_test(camera_normal       40  0.005)   # normal { bumps } on the camera rays
+povtrace_image_test(mesh_camera         40  0.005)   # mesh_camera distribution 0: two meshes, two rays per pixel
+povtrace_image_test(mesh_camera_d1      40  0.005)   # distribution 1, direction -z
+povtrace_image_test(mesh_camera_d2      40  0.005)   # distribution 2 (side by side)
+povtrace_image_test(mesh_camera_d3      40  0.005)   # distribution 3, smooth, location z offset
+povtrace_image_test(light_group         40  0.005)   # light_group: own lights, global_lights, nested, no objects
+povtrace_image_test(area_illumination   40  0.005)   # area_illumination on an area spotlight and an area light (without it: 29.7 dB, 42% off)
 # Any example without a line above still gets a test, at the standard thresholds.
 file(GLOB _all_examples CONFIGURE_DEPENDS ${POVTRACE_EXAMPLES_DIR}/*.pov)
 foreach(f IN LISTS _all_examples)

@@ -1,4 +1,5 @@
 #include "tracer/cli/app.hpp"
+#include "tracer/render/camera_warnings.hpp"
 
 #include <chrono>
 #include <cstdio>
@@ -108,6 +109,7 @@ int run(const std::vector<std::string>& args) {
         const trace::RenderScene prepared(scene);
         const double prepare_s = seconds_since(t1);
 
+        for (const std::string& w : trace::camera_warnings(prepared)) std::cerr << "povtrace: warning: " << w << "\n";
         const trace::RenderResult result = trace::render(prepared, options.render);
 
         for (const std::string& w : prepared.end_of_render_warnings()) std::cerr << "povtrace: warning: " << w << "\n";

@@ -31,6 +31,8 @@ Inherit resolve(const Object& o, const Inherit& parent) {
     r.flags.no_reflection = o.flags.no_reflection || parent.flags.no_reflection;
     r.flags.hollow = o.flags.hollow || parent.flags.hollow;
     r.flags.double_illuminate = o.flags.double_illuminate || parent.flags.double_illuminate;
+    r.flags.light_group = o.flags.light_group >= 0 ? o.flags.light_group : parent.flags.light_group;
+    r.flags.global_lights = parent.flags.global_lights >= 0 ? parent.flags.global_lights : o.flags.global_lights;
     return r;
 }
 

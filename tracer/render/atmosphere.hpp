@@ -39,9 +39,9 @@ public:
     // ComputeRainbow: every rainbow the direction sees, averaged; `depth` is the distance to
     // the hit (BOUND_HUGE for a miss). `rng` draws the jitter (may be null without jitter).
     void rainbow(const Vec3& dir, double depth, Rng* rng, RGB& rgb, double& transmit) const;
-    // ComputeFog: all fogs over the segment [0, depth] of the ray. A shadow ray (for lights
-    // with media_attenuation: not wired yet, see docs/atmosphere.md) is only attenuated: the
-    // fogs add no colour to it.
+    // ComputeFog: all fogs over the segment [0, depth] of the ray. A shadow ray (of a light
+    // with media_attenuation, Integrator::shadow_fog) is only attenuated: the fogs add no
+    // colour to it.
     void fog(const Ray& ray, double depth, RGB& rgb, double& transmit, bool shadow_ray = false) const;
 
 private:

@@ -4,6 +4,7 @@
 #include <numbers>
 
 #include "tracer/render/constants.hpp"
+#include "tracer/render/mesh_camera.hpp"
 #include "tracer/texture/material.hpp"
 
 namespace pov::trace {
@@ -129,6 +130,13 @@ CameraRays::CameraRays(const Camera& camera, int width, int height, int noise_ge
         up_ = glm::normalize(up_);
         dir_ = glm::normalize(dir_);
     }
+    if (cam_.kind == K::Mesh && cam_.mesh) {
+        // POV-Ray reads the camera location's z as the origin's offset along the normal and
+        // a direction z below -1e-10 as "shoot backwards"; focal blur does not apply.
+        mesh_ = std::make_unique<MeshCameraRays>(*cam_.mesh, width, height, cam_.location.z,
+                                                 cam_.direction.z < -kEpsilon);
+        cam_.aperture = 0.0;
+    }
     if (cam_.normal) {
         normal_pool_ = std::make_unique<tex::TexturePool>(noise_generator);
         normal_ = normal_pool_->normal(*cam_.normal);
@@ -162,10 +170,15 @@ Vec3 axis_rotate(const Vec3& v, const Vec3& axis, double angle) {
 bool CameraRays::base_ray(double x, double y, Ray& r, Vec2& pert) const {
     using K = Camera::Kind;
     constexpr double kPi = std::numbers::pi;
+    if (mesh_) {  // the camera normal sees the image-plane point (0, 0) there
+        pert = {0.0, 0.0};
+        return mesh_->ray(x, y, 0, r);
+    }
     const Vec2 o = plane_offset(x, y);  // each in [-0.5, 0.5]
     double x0 = o.x, y0 = o.y;
     r.origin = cam_.location;
     switch (cam_.kind) {
+        case K::Mesh:  // (no meshes: the perspective frame)
         case K::Perspective: r.dir = dir_ + x0 * right_ + y0 * up_; break;
         case K::Orthographic:
             r.dir = dir_;
@@ -267,6 +280,16 @@ bool CameraRays::try_ray(double x, double y, Ray& out) const {
     Vec2 pert;
     if (!base_ray(x, y, out, pert)) return false;
     finish_direction(out.dir, pert);
+    return true;
+}
+
+int CameraRays::rays_per_pixel() const { return mesh_ ? mesh_->rays_per_pixel() : 1; }
+double CameraRays::max_distance() const { return mesh_ ? mesh_->max_distance() : 0.0; }
+
+bool CameraRays::mesh_ray(double x, double y, int n, Ray& out) const {
+    if (!mesh_) return n == 0 && try_ray(x, y, out);
+    if (!mesh_->ray(x, y, n, out)) return false;
+    finish_direction(out.dir, Vec2(0.0));
     return true;
 }
 

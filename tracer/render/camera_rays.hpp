@@ -15,6 +15,8 @@ class TexturePool;
 
 namespace pov::trace {
 
+class MeshCameraRays;  // tracer/render/mesh_camera.hpp
+
 class CameraRays {
 public:
     // `noise_generator`: the scene's, for a camera normal{} pattern.
@@ -36,8 +38,16 @@ public:
     // each origin must be found per ray.
     bool moving_origin() const {
         return cam_.kind == Camera::Kind::Orthographic || cam_.kind == Camera::Kind::Cylinder3 ||
-               cam_.kind == Camera::Kind::Cylinder4;
+               cam_.kind == Camera::Kind::Cylinder4 || cam_.kind == Camera::Kind::Mesh;
     }
+
+    // mesh_camera: several rays per position (each from its own mesh or face), and a
+    // longest distance for the hits (0: none).
+    bool mesh() const { return mesh_ != nullptr; }
+    int rays_per_pixel() const;
+    double max_distance() const;
+    // Ray `n` of position (x, y) (try_ray is ray 0); false where POV-Ray traces none.
+    bool mesh_ray(double x, double y, int n, Ray& out) const;
 
     // Focal blur ------------------------------------------------------------------
     bool focal_blur() const { return blur_; }
@@ -66,6 +76,7 @@ private:
     // omnimax and cylinder cameras, as given otherwise; their lengths; the aspect ratio.
     Vec3 right_{1.0, 0.0, 0.0}, up_{0.0, 1.0, 0.0}, dir_{0.0, 0.0, 1.0};
     double len_right_ = 1.0, len_up_ = 1.0, aspect_ = 1.0;
+    std::unique_ptr<MeshCameraRays> mesh_;
     std::unique_ptr<tex::TexturePool> normal_pool_;
     const tex::NormalEval* normal_ = nullptr;
     int width_, height_;

@@ -26,7 +26,28 @@ TraceColour Integrator::sample(double x, double y, RayCounts& counts) const {
     ctx.counts = &counts;
     ctx.rng = Rng(hash_position(x, y, kAreaLightSalt));
     ctx.alpha_background = settings_.alpha;
+    if (camera_.mesh()) return sample_mesh_camera(x, y, ctx);
     return camera_.focal_blur() ? sample_focal_blur(x, y, ctx) : sample_pinhole(x, y, ctx);
+}
+
+// POV-Ray's TracePixel for a mesh_camera: each of the rays per pixel that finds a face is
+// traced (no farther than the camera's maximum distance) and the traced ones are averaged;
+// none traced: black and fully transparent.
+TraceColour Integrator::sample_mesh_camera(double x, double y, TraceContext& ctx) const {
+    TraceColour sum{RGB(0.0), 0.0};
+    int traced = 0;
+    for (int n = 0; n < camera_.rays_per_pixel(); ++n) {
+        Ray ray;
+        if (!camera_.mesh_ray(x, y, n, ray)) continue;
+        ++ctx.counts->camera;
+        const TraceColour c = trace(ray, ctx, 0, 1.0, media_at(ray.origin), RayKind::Camera, false,
+                                    camera_.max_distance());
+        sum.rgb += c.rgb;
+        sum.transmit += c.transmit;
+        ++traced;
+    }
+    if (traced == 0) return TraceColour{RGB(0.0), 1.0};
+    return {sum.rgb / double(traced), sum.transmit / double(traced)};
 }
 
 TraceColour Integrator::sample_pinhole(double x, double y, TraceContext& ctx) const {

@@ -54,6 +54,15 @@ struct PreparedLight {
     const RenderScene* projector = nullptr;
 };
 
+// Whether light `l` shines on an object with flags `f` (light_group: a group's lights light
+// only its objects; the global lights light the rest and, with global_lights on, the
+// group's objects too). `f` null: the ray met no object (media along it see the global
+// lights only), as POV-Ray decides.
+inline bool lights_object(const Light& l, const ObjectFlags* f) {
+    if (!f) return l.group < 0;
+    return l.group < 0 ? f->lit_by_global() : f->light_group == l.group;
+}
+
 // The offset from an area light's centre of grid sample (u, v) (POV-Ray's square grid, or
 // its disc mapping for circular lights); ctx's random stream jitters it (ctx may be null
 // without jitter).
@@ -76,8 +85,10 @@ public:
 
     // Traces one ray (POV-Ray's TraceRay). `level` is the trace level of the ray's parent
     // (0 for camera rays); `continued` rays pass same-ior surfaces without a new level.
+    // `max_depth` > 0 (a mesh_camera's maximum distance): nothing farther is hit.
     TraceColour trace(const Ray& ray, TraceContext& ctx, int level, double weight,
-                      const InteriorStack& media, RayKind kind, bool continued) const;
+                      const InteriorStack& media, RayKind kind, bool continued,
+                      double max_depth = 0.0) const;
 
     ~Integrator();
     const CameraRays& camera() const { return camera_; }
@@ -93,8 +104,10 @@ private:
     void init_media();
     // Interior media over (0, depth) of the ray (when it hit a surface there) and atmospheric
     // media, onto the colour seen at depth; POV-Ray's hollow rule decides whether they apply.
+    // `hit_flags`: the flags of the surface the ray ends on (null: none), which decide the
+    // lights that scatter in the media (light_group).
     void apply_media(const Ray& ray, double depth, bool hit, TraceColour& c, const InteriorStack& media,
-                     TraceContext& ctx) const;
+                     TraceContext& ctx, const ObjectFlags* hit_flags = nullptr) const;
     // The transmittance of the media along a shadow ray's piece (t0, t1): interior media of
     // the solids around it and, if `atmosphere`, the atmospheric media.
     RGB media_shadow(const Ray& ray, double t0, double t1, bool interior, bool atmosphere,
@@ -117,6 +130,7 @@ private:
 
     TraceColour sample_pinhole(double x, double y, TraceContext& ctx) const;
     TraceColour sample_focal_blur(double x, double y, TraceContext& ctx) const;
+    TraceColour sample_mesh_camera(double x, double y, TraceContext& ctx) const;
     InteriorStack media_at(const Vec3& p) const;
 
     TraceColour sky(const Vec3& dir, bool alpha_background) const;
@@ -149,6 +163,11 @@ private:
                          const Vec3& normal, const RGB& pigment, double attenuation,
                          const SurfaceInfo& info, const InteriorStack& media, TraceContext& ctx,
                          RGB* shadow_cache) const;
+    // area_illumination: diffuse and highlights summed over the area light's lightlets.
+    RGB full_area_light(const PreparedLight& pl, const Finish& fin, const Vec3& point, const Vec3& d,
+                        const Vec3& normal, const RGB& pigment, double attenuation, const Vec3& centre_dir,
+                        const RGB& lc, const Vec3& mirror, const Vec3& minus_d, bool double_illuminate,
+                        size_t light_index, TraceContext& ctx) const;
     // Direction and distance to a light (optionally to an offset point of an area light);
     // POV-Ray's ComputeOneWhiteLightRay.
     void light_ray(const PreparedLight& pl, const Vec3& point, const Vec3& offset, Vec3& dir,
@@ -162,6 +181,8 @@ private:
     RGB point_shadow(const Vec3& point, const Vec3& dir, double depth, const RGB& colour,
                      const InteriorStack& media, TraceContext& ctx, int* blocker,
                      bool atmosphere = false, const RenderScene* projector = nullptr) const;
+    // The fogs' attenuation of a shadow ray's piece (t0, t1) (media_attenuation lights).
+    RGB shadow_fog(const Ray& ray, double t0, double t1) const;
     RGB area_shadow(const PreparedLight& pl, const Vec3& point, const Vec3& centre_dir,
                     const RGB& colour, const InteriorStack& media, TraceContext& ctx,
                     int* blocker) const;

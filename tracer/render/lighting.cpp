@@ -200,16 +200,19 @@ RGB Integrator::lights_for_layer(const Finish& fin, const Vec3& point, const Vec
     for (size_t i = 0; i < lights_.size(); ++i) {
         const PreparedLight& pl = lights_[i];
         const Light& l = *pl.light;
+        if (!lights_object(l, &info.flags)) continue;  // light_group
         Vec3 ldir;
         double depth;
         light_ray(pl, point, Vec3(0.0), ldir, depth);
+        // area_illumination: the cone, fade and side tests are made per lightlet below.
+        const bool full_area = l.area && l.area_illumination;
         // An unattenuated light's factor is exactly 1 (l.color * 1.0 == l.color).
-        RGB lc = pl.unattenuated ? l.color : l.color * light_attenuation(pl, ldir, depth, point);
+        RGB lc = (pl.unattenuated || full_area) ? l.color : l.color * light_attenuation(pl, ldir, depth, point);
         if (is_black(lc)) continue;  // outside a spotlight cone: no shadow ray either
 
         const double n_dot_l = glm::dot(normal, ldir);
         bool backside = false;
-        if (!double_illuminate) {
+        if (!double_illuminate && !full_area) {
             if (n_dot_l < kEpsilon) {
                 if (fin.diffuse_back == 0.0) continue;
                 backside = true;
@@ -222,7 +225,7 @@ RGB Integrator::lights_for_layer(const Finish& fin, const Vec3& point, const Vec
             // A light that adds exactly nothing here needs no shadow ray: no diffuse term
             // (finish, opacity or pigment zero: mirrors, clear glass) and highlights that
             // miss (the c values tested are the ones the terms below compute).
-            if (!(backside ? back_diffuse_adds : front_diffuse_adds) && !pl.shadow_uses_rng &&
+            if (!full_area && !(backside ? back_diffuse_adds : front_diffuse_adds) && !pl.shadow_uses_rng &&
                 !highlight_may_add(fin, mirror, minus_d, normal, ldir, highlights))
                 continue;
             // One shadow test per light and shading point, shared by all layers.
@@ -231,6 +234,11 @@ RGB Integrator::lights_for_layer(const Finish& fin, const Vec3& point, const Vec
             lc = shadow_cache[i];
         }
         if (is_black(lc)) continue;
+        if (full_area) {
+            out += full_area_light(pl, fin, point, d, normal, pigment, attenuation, ldir, lc, mirror, minus_d,
+                                   double_illuminate, i, ctx);
+            continue;
+        }
 
         // irid tints this light's whole contribution: summed apart first (else summed in
         // place, in the order of the terms)
@@ -276,6 +284,66 @@ RGB Integrator::lights_for_layer(const Finish& fin, const Vec3& point, const Vec
         }
         if (fin.irid > 0.0) out += lo * irid_factor(fin, ldir, d, normal, point);
     }
+    return out;
+}
+
+// POV-Ray's ComputeFullAreaDiffuseLight (area_illumination): the shadowed light colour is
+// split over the n1 x n2 lightlets; each has its own direction, cone and fade attenuation,
+// side test, diffuse and highlights (irid uses the centre's direction).
+RGB Integrator::full_area_light(const PreparedLight& pl, const Finish& fin, const Vec3& point, const Vec3& d,
+                                const Vec3& normal, const RGB& pigment, double attenuation, const Vec3& centre_dir,
+                                const RGB& lc, const Vec3& mirror, const Vec3& minus_d, bool double_illuminate,
+                                size_t light_index, TraceContext& ctx) const {
+    const Light& l = *pl.light;
+    const AreaLight& al = l.area_light;
+    const int n1 = std::max(1, al.size1), n2 = std::max(1, al.size2);
+    Vec3 axis1 = al.axis1, axis2 = al.axis2;
+    if (al.orient) {
+        const double len = glm::length(axis1);
+        const Vec3 up = std::abs(std::abs(centre_dir.z) - 1.0) < 0.01 ? Vec3(0.0, 1.0, 0.0) : Vec3(0.0, 0.0, 1.0);
+        axis1 = glm::normalize(glm::cross(centre_dir, up)) * len;
+        axis2 = glm::normalize(glm::cross(centre_dir, glm::normalize(axis1))) * len;
+    }
+    const RGB part = lc / double(n1 * n2);
+    RGB out(0.0);
+    for (int v = 0; v < n2; ++v)
+        for (int u = 0; u < n1; ++u) {
+            const Vec3 offset = area_offset(al, n1, n2, axis1, axis2, u, v, al.jitter ? &ctx : nullptr);
+            Vec3 dir;
+            double depth;
+            light_ray(pl, point, offset, dir, depth);
+            const RGB c = part * light_attenuation(pl, dir, depth, point);
+            const double cos_in = glm::dot(normal, dir);
+            bool backside = false;
+            if (!double_illuminate && cos_in < kEpsilon) {
+                if (fin.diffuse_back == 0.0) continue;
+                backside = true;
+            }
+            RGB acc(0.0);
+            const double diffuse = backside ? fin.diffuse_back : fin.diffuse;
+            if (diffuse > 0.0) {
+                const double ci = std::abs(cos_in);
+                double intensity = fin.brilliance != 1.0 ? std::pow(ci, fin.brilliance) : ci;
+                intensity *= diffuse * attenuation;
+                if (fin.crand > 0.0) intensity -= crand_number(point, light_index) * fin.crand;
+                acc += intensity * pigment * c;
+            }
+            if (!l.shadowless && !backside) {
+                const RGB cs = fin.metallic > 0.0 ? c * metallic_tint(fin.metallic, cos_in, pigment) : c;
+                if (fin.phong > 0.0) {
+                    const double k = glm::dot(mirror, dir);
+                    if (k > 0.0 && (fin.phong_size < 60.0 || k > 0.0008)) acc += fin.phong * std::pow(k, fin.phong_size) * cs;
+                }
+                if (fin.specular > 0.0) {
+                    const Vec3 h = 0.5 * (minus_d + dir);
+                    const double hl = glm::length(h);
+                    const double k = hl > 0.0 ? glm::dot(h, normal) / hl : 0.0;
+                    if (k > 0.0) acc += fin.specular * std::pow(k, 1.0 / fin.roughness) * cs;
+                }
+            }
+            if (fin.irid > 0.0) acc *= irid_factor(fin, centre_dir, d, normal, point);
+            out += acc;
+        }
     return out;
 }
 
@@ -353,7 +421,9 @@ RGB Integrator::point_shadow(const Vec3& point, const Vec3& dir, double depth,
         return true;
     }, blocker);
     if (blocked || !clear) return RGB(0.0);
-    if (count == 0 && !(media_set_ && atmosphere)) return colour;
+    // Fog dims the shadow rays of media_attenuation lights too (POV-Ray's ComputeShadowMedia).
+    const bool fogged = atmosphere && atmosphere_->has_fog();
+    if (count == 0 && !(atmosphere && (media_set_ || fogged))) return colour;
     Blocker* bs = big.empty() ? small.data() : big.data();
     // Fade needs the blockers in ray order, with the medium bookkeeping of POV-Ray's
     // shadow rays (start with the lit ray's media; toggle each blocker's medium).
@@ -362,7 +432,7 @@ RGB Integrator::point_shadow(const Vec3& point, const Vec3& dir, double depth,
     // Media along the shadow ray (media.cpp): interior media on each piece that ends at a
     // transparent blocker, atmospheric media (light media_attenuation) on every piece.
     const bool with_media = media_set_ != nullptr;
-    if (!with_media) {
+    if (!with_media && !fogged) {
         // Without media or a fading blocker the medium bookkeeping below only multiplies the
         // filters in ray order: do just that, without copying the media.
         bool fading = false;
@@ -377,6 +447,7 @@ RGB Integrator::point_shadow(const Vec3& point, const Vec3& dir, double depth,
     for (size_t i = 0; i < count; ++i) {
         const Blocker& b = bs[i];
         if (with_media && !is_black(c)) c *= media_shadow(ray, prev_t, b.t, true, atmosphere, ctx);
+        if (fogged && !is_black(c)) c *= shadow_fog(ray, prev_t, b.t);
         c *= b.filter;
         if (inside.contains(b.key)) {
             const Interior& in = *b.interior;
@@ -388,7 +459,20 @@ RGB Integrator::point_shadow(const Vec3& point, const Vec3& dir, double depth,
         prev_t = b.t;
     }
     if (with_media && atmosphere && !is_black(c)) c *= media_shadow(ray, prev_t, depth, false, true, ctx);
+    if (fogged && !is_black(c)) c *= shadow_fog(ray, prev_t, depth);
     return c;
+}
+
+RGB Integrator::shadow_fog(const Ray& ray, double t0, double t1) const {
+    if (!(t1 - t0 > kShadowTolerance)) return RGB(1.0);
+    // Only where the piece is outside every non-hollow solid (POV-Ray's hollow ray test).
+    const Vec3 mid = ray.origin + (0.5 * (t0 + t1)) * ray.dir;
+    for (const auto& c : scene_.containing(mid))
+        if (!c.info->flags.hollow) return RGB(1.0);
+    RGB f(1.0);
+    double transmit = 1.0;
+    atmosphere_->fog(Ray{ray.origin + t0 * ray.dir, ray.dir}, t1 - t0, f, transmit, true);
+    return f;
 }
 
 RGB Integrator::area_shadow(const PreparedLight& pl, const Vec3& point, const Vec3& centre_dir,

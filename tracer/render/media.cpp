@@ -172,6 +172,7 @@ struct MediaSampler {
     bool use_scattering = false;
     double jitter = 0.0;
     double aa_threshold = 0.0;
+    const ObjectFlags* hit_flags = nullptr;  // the surface ending the ray (light_group)
 
     double rnd() { return ctx.rng.next(); }
 
@@ -265,6 +266,7 @@ struct MediaSampler {
         for (const PreparedLight& pl : in.lights()) {
             const Light& l = *pl.light;
             if (!l.media_interaction || l.shadowless) continue;  // fill lights do not scatter
+            if (!lights_object(l, hit_flags)) continue;
             double t1 = 0.0, t2 = depth;
             bool insert = true;
             if (l.cylinder) {
@@ -552,7 +554,7 @@ void Integrator::init_media() {
 }
 
 void Integrator::apply_media(const Ray& ray, double depth, bool hit, TraceColour& c, const InteriorStack& stack,
-                             TraceContext& ctx) const {
+                             TraceContext& ctx, const ObjectFlags* hit_flags) const {
     if (!media_set_) return;
     if (!hit) depth = kBoundHuge;
     const Vec3 mid = ray.origin + (0.5 * std::min(depth, kMaxDistance)) * ray.dir;
@@ -560,6 +562,7 @@ void Integrator::apply_media(const Ray& ray, double depth, bool hit, TraceColour
     if (!media_around(scene_, *media_set_, mid, list)) return;
     if (hit && !list.empty()) {
         MediaSampler s{*this, list.data(), list.size(), ray, false, stack, ctx, {}};
+        s.hit_flags = hit_flags;
         s.run(depth, c.rgb, &c.transmit);
     }
     const auto& atm = media_set_->atmosphere();
@@ -567,6 +570,7 @@ void Integrator::apply_media(const Ray& ray, double depth, bool hit, TraceColour
         std::vector<const MediaEval*> a;
         for (const MediaEval& m : atm) a.push_back(&m);
         MediaSampler s{*this, a.data(), a.size(), ray, false, stack, ctx, {}};
+        s.hit_flags = hit ? hit_flags : nullptr;
         s.run(depth, c.rgb, &c.transmit);
     }
 }

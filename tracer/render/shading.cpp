@@ -123,15 +123,17 @@ TraceColour Integrator::sky(const Vec3& dir, bool alpha_background) const {
 }
 
 TraceColour Integrator::trace(const Ray& ray, TraceContext& ctx, int level, double weight,
-                              const InteriorStack& media, RayKind kind, bool continued) const {
+                              const InteriorStack& media, RayKind kind, bool continued,
+                              double max_depth) const {
     // A ray that runs out of trace levels or weight is black, not background.
     if (level >= max_trace_level_ || weight < adc_bailout_) return {};
     if (!continued) ++level;
     SurfaceHit hit;
-    const bool found = scene_.closest_hit(ray, kMinIsectDepth, kMaxDistance, kind, hit);
+    const double far = max_depth >= kEpsilon ? max_depth : kMaxDistance;
+    const bool found = scene_.closest_hit(ray, kMinIsectDepth, far, kind, hit);
     TraceColour c = found ? shade(ray, hit, ctx, level, weight, media) : sky(ray.dir, ctx.alpha_background);
     // ---- media: interior and atmospheric media along (origin, hit) (media.cpp) ----
-    if (media_set_) apply_media(ray, hit.t, found, c, media, ctx);
+    if (media_set_) apply_media(ray, hit.t, found, c, media, ctx, found && hit.info ? &hit.info->flags : nullptr);
     // The rest of the atmosphere between the ray's origin and what it sees (rainbow, fog).
     if (atmosphere_after_) compose_atmosphere(ray, found ? hit.t : kBoundHuge, media, ctx, c);
     return c;

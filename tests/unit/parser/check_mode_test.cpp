@@ -60,8 +60,8 @@ TEST_CASE("check mode goes on past unsupported blocks, modifiers, functions and 
     for (const auto& u : c.found) got.push_back(u.feature + " @ " + where(u));
     CHECK(got == std::vector<std::string>{
                      "julia_fractal @ test.pov:3:25",
-                     "spline function @ test.pov:5:13", "finish 'subsurface' @ test.pov:5:33", "normal pattern 'facets' @ test.pov:6:24",
-                     "light_group @ test.pov:7:1"});
+                     "spline function @ test.pov:5:13", "finish 'subsurface' @ test.pov:5:33", "normal pattern 'facets' @ test.pov:6:24"});
+    // light_group (line 7) is supported now
     // the fisheye camera and the fog are supported now; a fisheye's angle may be 180 or more
     CHECK(c.scene.camera.location.z == -5.0);
     CHECK(c.scene.camera.kind == pov::Camera::Kind::Fisheye);

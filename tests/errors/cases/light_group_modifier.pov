@@ -1,0 +1,3 @@
+light_group {
+  sphere { 0, 1 } pigment { rgb 1 }
+}

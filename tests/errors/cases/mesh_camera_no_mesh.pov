@@ -1,0 +1,3 @@
+camera {
+  mesh_camera { 1 0 }
+}

@@ -1,0 +1,3 @@
+camera {
+  mesh_camera { 2 3 mesh { triangle { <0,0,0>, <1,0,0>, <0,1,0> } } mesh { triangle { <0,0,0>, <1,0,0>, <0,1,0> } } }
+}
