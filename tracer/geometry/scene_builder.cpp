@@ -48,6 +48,8 @@ Inherit resolve(const Object& o, const Inherit& parent) {
     if (pp.reflection != PhotonSwitch::Unset) r.flags.photons.reflection = pp.reflection;
     if (!pp.collect) r.flags.photons.collect = false;
     r.photon_target = parent.photon_target ? parent.photon_target : (o.flags.photons.target ? &o : nullptr);
+    r.flags.light_group = o.flags.light_group >= 0 ? o.flags.light_group : parent.flags.light_group;
+    r.flags.global_lights = parent.flags.global_lights >= 0 ? parent.flags.global_lights : o.flags.global_lights;
     return r;
 }
 
