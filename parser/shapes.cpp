@@ -123,16 +123,21 @@ Poly standard_poly(Parser& p, const Token& kw, int order) {
     Poly poly;
     poly.order = order;
     p.expect('<', ("before the coefficients of " + kw.text).c_str());
-    std::vector<double> c;
-    for (;;) {
-        c.push_back(p.parse_vector_component());
-        if (!p.accept(',')) break;
-    }
-    p.expect('>', ("after the coefficients of " + kw.text).c_str());
+    // POV-Ray reads exactly the number of coefficients the order needs, each after an
+    // optional comma (Parse_Coeffs), so `1, 0 2` is three coefficients
     const std::size_t want = std::size_t(order + 1) * std::size_t(order + 2) * std::size_t(order + 3) / 6;
-    if (c.size() != want)
-        p.error(kw, kw.text + " of order " + std::to_string(order) + " needs " + std::to_string(want) +
-                        " coefficients, not " + std::to_string(c.size()));
+    std::vector<double> c;
+    while (c.size() < want) {
+        if (!c.empty()) p.optional_comma();
+        if (p.peek().is('>'))
+            p.error(p.peek(), kw.text + " of order " + std::to_string(order) + " needs " + std::to_string(want) +
+                                  " coefficients, not " + std::to_string(c.size()));
+        c.push_back(p.parse_vector_component());
+    }
+    if (p.peek().is(','))
+        p.error(p.peek(), kw.text + " of order " + std::to_string(order) + " takes " + std::to_string(want) +
+                              " coefficients, more are given");
+    p.expect('>', ("after the coefficients of " + kw.text).c_str());
     std::size_t n = 0;
     for (int i = order; i >= 0; --i)
         for (int j = order - i; j >= 0; --j)
@@ -518,14 +523,15 @@ ShapeParser shape_parser(Kw k) {
         case Kw::k_lathe: return parse_lathe;
         case Kw::k_height_field: return parse_height_field;
         case Kw::k_blob: return parse_blob;
+        case Kw::k_julia_fractal: return parse_julia_fractal;
+        case Kw::k_bicubic_patch: return parse_bicubic_patch;
         default: return nullptr;
     }
 }
 
 bool unsupported_shape_keyword(Kw k) {
     switch (k) {
-        case Kw::k_julia_fractal:
-        case Kw::k_parametric: case Kw::k_bicubic_patch: case Kw::k_sphere_sweep: case Kw::k_light_group:
+        case Kw::k_parametric: case Kw::k_sphere_sweep: case Kw::k_light_group:
             return true;
         default: return false;
     }

@@ -18,4 +18,8 @@ ShapeParser shape_parser(Kw k);
 // location if they reach the scene.
 bool unsupported_shape_keyword(Kw k);
 
+// Shapes with a parser of their own file.
+Geometry parse_julia_fractal(Parser& p, const Token& kw);  // shapes_julia.cpp
+Geometry parse_bicubic_patch(Parser& p, const Token& kw);  // shapes_bicubic.cpp
+
 }  // namespace pov::parse

@@ -119,6 +119,33 @@ struct Isosurface {
     bool all_intersections = false;
 };
 
+// julia_fractal { <c> [quaternion|hypercomplex] [function] max_iteration n precision p
+// slice <s>, d } (POV-Ray 3.7 shape/fractal.cpp, math/quatern.cpp, math/hcmplx.cpp;
+// docs/shapes.md). The functions in POV-Ray's order; sqr is the default.
+enum class JuliaFunc { Exp, Ln, Sin, ASin, Cos, ACos, Tan, ATan, Sinh, ASinh, Cosh, ACosh, Tanh, ATanh, Pwr,
+                       Sqr, Cube, Reciprocal };
+struct JuliaFractal {
+    Vec4 c{1.0, 0.0, 0.0, 0.0};
+    bool hypercomplex = false;
+    JuliaFunc func = JuliaFunc::Sqr;
+    Vec2 exponent{0.0};            // pwr(x, y)
+    int max_iteration = 20;
+    double step = 1.0 / 20.0;      // 1 / precision
+    Vec4 slice{0.0, 0.0, 0.0, 1.0};  // normalised
+    double slice_dist = 0.0;
+};
+
+// bicubic_patch { type t flatness f u_steps m v_steps n [uv_vectors ...] 16 points }
+// (POV-Ray 3.7 shape/bezier.cpp): rendered as POV-Ray renders it, the sub-patches of its
+// subdivision as two smooth triangles each (tracer/geometry/bicubic_patch.cpp).
+struct BicubicPatch {
+    int type = 1;
+    double flatness = 0.0;
+    int u_steps = 0, v_steps = 0;
+    Vec2 st[4] = {Vec2(0, 0), Vec2(1, 0), Vec2(1, 1), Vec2(0, 1)};  // uv_vectors
+    Vec3 p[4][4];  // p[i][j]: i along u, j along v
+};
+
 enum class CsgOp { Union, Merge, Intersection, Difference };
 struct Csg {
     CsgOp op = CsgOp::Union;
@@ -127,7 +154,8 @@ struct Csg {
 
 using Geometry = std::variant<Sphere, Box, Cylinder, Cone, Plane, Torus, Disc, Triangle,
                               SmoothTriangle, Mesh, Polygon, Csg, Quadric, Poly,
-                              Superellipsoid, Sor, Glyph, Isosurface, HeightField, Blob, Prism, Lathe>;
+                              Superellipsoid, Sor, Glyph, Isosurface, HeightField, Blob, Prism, Lathe,
+                              JuliaFractal, BicubicPatch>;
 
 struct ObjectFlags {
     bool no_shadow = false;

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "tracer/function/program.hpp"
+#include "tracer/geometry/bicubic_patch.hpp"
 #include "tracer/geometry/isosurface.hpp"
 #include "tracer/geometry/mesh.hpp"
 #include "tracer/geometry/polynomial.hpp"
@@ -318,6 +319,28 @@ LeafSpec to_render(const Blob& b, const SourceLoc& where) {
     return {shape, {}};
 }
 
+LeafSpec to_render(const JuliaFractal& f, const SourceLoc&) {
+    JuliaShape j;
+    j.c = f.c;
+    j.hypercomplex = f.hypercomplex;
+    j.func = int(f.func);
+    j.exponent = f.exponent;
+    j.max_iteration = f.max_iteration;
+    j.step = f.step;
+    j.slice = f.slice;
+    j.slice_dist = f.slice_dist;
+    // POV-Ray's bound and escape radius (fractal.cpp, Compute_BBox; docs/shapes.md)
+    double r = 4.0;
+    j.exit_value = 16.0;
+    if (!f.hypercomplex) {
+        r = std::min(2.0, 1.0 + std::sqrt(glm::dot(f.c, f.c)) + 1e-8);
+        j.exit_value = r * r + 1e-8;
+    }
+    j.radius2 = r * r;
+    j.lone = true;  // until build_node finds it in a CSG
+    return {j, {}};
+}
+
 namespace {
 // One segment of a prism or lathe outline starting at point i (POV-Ray's splines: quadratic and
 // cubic interpolate P[i+1]..P[i+2], the others shaping the tangents; Bezier through P[i]..P[i+3]).
@@ -530,6 +553,9 @@ private:
     int build_geometry(const Object& o, const Transform& world, const Inherit& r) {
         return std::visit(Overload{
                               [&](const Mesh& m) { return mesh_leaf(m, o, world, r); },
+                              [&](const BicubicPatch& b) {  // POV-Ray's sub-patch triangles, a surface mesh
+                                  return mesh_leaf(Mesh{tessellate_bicubic_patch(b)}, o, world, r);
+                              },
                               [&](const Csg&) -> int { throw std::logic_error("CSG is built by build_node"); },
                               [&](const auto& g) {
                                   LeafSpec spec = to_render(g, o.where);
@@ -564,6 +590,7 @@ private:
         const Inherit r = resolve(o, parent);
         const Transform world = o.transform.then(parent_world);
         int idx;
+        const std::size_t first_leaf = out_.tree.leaves.size();
         if (const auto* csg = std::get_if<Csg>(&o.geometry)) {
             Node n;
             switch (csg->op) {
@@ -577,8 +604,15 @@ private:
         } else {
             idx = build_geometry(o, world, r);
         }
+        // a julia_fractal alone (not in a CSG, not clipped) answers POV-Ray's first-hit query
+        const bool in_csg = std::holds_alternative<Csg>(o.geometry) || !o.clipped_by.empty() || o.inverse;
+        for (std::size_t k = first_leaf; k < out_.tree.leaves.size(); ++k)
+            if (auto* j = std::get_if<JuliaShape>(&out_.tree.leaves[k].shape)) j->lone = j->lone && !in_csg;
         std::vector<int> clips;
+        const std::size_t first_clip_leaf = out_.tree.leaves.size();
         for (const Object& c : o.clipped_by) clips.push_back(build_node(c, world, Inherit{}));
+        for (std::size_t k = first_clip_leaf; k < out_.tree.leaves.size(); ++k)
+            if (auto* j = std::get_if<JuliaShape>(&out_.tree.leaves[k].shape)) j->lone = false;
         Node& n = out_.tree.nodes[std::size_t(idx)];
         n.inverse = o.inverse;
         n.clips.insert(n.clips.end(), clips.begin(), clips.end());

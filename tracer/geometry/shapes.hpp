@@ -179,6 +179,29 @@ struct LatheShape {
     POV_RENDER_SHAPE_MEMBERS
 };
 
+// julia_fractal (julia.cpp): the points whose orbit under z -> f(z) + c (quaternion or
+// hypercomplex algebra, w from the slice) stays within the escape radius for max_iteration
+// steps. Crossings are found by POV-Ray's march (distance estimate, at least `step`, then
+// bisection to 1e-8) over the whole chord of the bounding sphere; inside is the orbit test.
+struct JuliaShape {
+    Vec4 c{1.0, 0.0, 0.0, 0.0};
+    bool hypercomplex = false;
+    int func = 15;                 // JuliaFunc (scene/object.hpp)
+    Vec2 exponent{0.0};
+    int max_iteration = 20;
+    double step = 0.05;
+    Vec4 slice{0.0, 0.0, 0.0, 1.0};
+    double slice_dist = 0.0;
+    double exit_value = 4.0, radius2 = 4.0;
+    // Not part of a CSG or clipped: POV-Ray's query, the first crossing from the ray's origin
+    // only (so a ray leaving the surface never meets it again: no self-shadowing, as POV-Ray).
+    bool lone = false;
+    POV_RENDER_SHAPE_MEMBERS
+    // The orbit of p: true when it stays bounded; `stack` gets the iterates (4 per step) and
+    // `steps` the number of complete steps.
+    bool iterate(const Vec3& p, double* stack, int& steps) const;
+};
+
 class MeshAccel;  // mesh.hpp
 struct MeshShape {
     std::shared_ptr<const MeshAccel> mesh;
@@ -189,7 +212,7 @@ struct MeshShape {
 using Shape = std::variant<SphereShape, BoxShape, PlaneShape, ConeShape, TorusShape, DiscShape,
                            TriangleShape, PolygonShape, MeshShape, QuadricShape, PolyShape,
                            SuperellipsoidShape, SorShape, GlyphShape, IsosurfaceShape, HeightFieldShape, BlobShape,
-                           PrismShape, LatheShape>;
+                           PrismShape, LatheShape, JuliaShape>;
 
 template <class S>
 concept RenderShape = requires(const S& s, const Leaf* leaf, const Vec3& v, double t, Hits& out, Vec2& uv, int part) {
