@@ -118,6 +118,11 @@ povtrace_image_test(macro_reference     40  0.005)   # macros by reference, `0.7
 povtrace_image_test(flat_box_room       40  0.005)   # walls of zero thickness
 povtrace_image_test(old_finish_glass    40  0.005)   # ior/refraction written in finish{}
 povtrace_image_test(blob                40  0.005)
+povtrace_image_test(bicubic_patch       40  0.005)
+# julia_fractal: the glass one is in a difference, where POV-Ray's search places every crossing
+# after the first up to a step short (docs/shapes.md) and povtrace's search does not; the
+# differing pixels (0.91%) are that object's refracted edges and the march's finest detail.
+povtrace_image_test(julia_fractal       40  0.012)
 povtrace_image_test(prism               40  0.005)
 povtrace_image_test(lathe               40  0.005)
 povtrace_image_test(height_field        40  0.005)
