@@ -341,7 +341,19 @@ void JuliaShape::hits(const Leaf* leaf, const Vec3& o, const Vec3& d, double wlo
         bool crossed = false;
         for (;;) {
             if (dist < step) dist = step;
-            if (np_depth + dist > s_max) break;
+            if (np_depth + dist > s_max) {
+                // POV-Ray stops here; in a CSG the last stretch up to the bound is sampled too,
+                // so a set that fills its bound still has its far surface
+                if (lone || !(np_depth < s_max)) break;
+                dist = s_max - np_depth;
+                ip = np;
+                depth = np_depth;
+                np_depth = s_max;
+                np = o + np_depth * u;
+                next = d_iterate(*this, np, u, dist_next, s);
+                crossed = next != cur;
+                break;
+            }
             ip = np;
             depth = np_depth;
             np_depth += dist;

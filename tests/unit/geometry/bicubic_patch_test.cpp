@@ -45,7 +45,7 @@ TEST_CASE("bicubic_patch: POV-Ray's subdivision depth gives its leaf count", "[g
     CHECK(tessellate_bicubic_patch(height_patch(bump, 0, 0))->faces.size() == 2);
     CHECK(tessellate_bicubic_patch(height_patch(bump, 2, 2))->faces.size() == 2 * 16);
     CHECK(tessellate_bicubic_patch(height_patch(bump, 2, 3))->faces.size() == 2 * 32);
-    CHECK(tessellate_bicubic_patch(height_patch(bump, 4, 1))->faces.size() == 2 * 128);
+    CHECK(tessellate_bicubic_patch(height_patch(bump, 4, 1))->faces.size() == 2 * 4 * 8);  // 4-way once, then u
     // a flat patch is flat enough at once for any positive flatness
     CHECK(tessellate_bicubic_patch(height_patch(flat, 5, 5, 0.01))->faces.size() == 2);
     // the bump: fewer leaves with a coarser flatness, never more than the step limit allows

@@ -96,10 +96,10 @@ TEST_CASE("julia_fractal: c = 0 squares to the unit ball", "[geometry][julia]") 
 }
 
 TEST_CASE("julia_fractal: hypercomplex sqr and exp agree with their duplex orbits", "[geometry][julia]") {
-    const Vec4 c(0.2, -0.3, 0.1, 0.0);
+    const Vec4 c(0.2, -0.3, 0.1, 0.0), ce(-1.0, 0.0, 0.0, 0.0);  // exp(z) - 1 keeps Re z < 0 near 0
     Scene sq, ex;
     sq.objects.push_back(julia(c, true, JuliaFunc::Sqr, 10));
-    ex.objects.push_back(julia(c, true, JuliaFunc::Exp, 10));
+    ex.objects.push_back(julia(ce, true, JuliaFunc::Exp, 10));
     RenderScene rsq(sq), rex(ex);
     std::mt19937_64 rng(11);
     std::uniform_real_distribution<double> u(-1.5, 1.5);
@@ -108,7 +108,7 @@ TEST_CASE("julia_fractal: hypercomplex sqr and exp agree with their duplex orbit
         const Vec3 p(u(rng), u(rng), u(rng));
         const bool t_sq = duplex_orbit_bounded(Vec4(p, 0.0), c, 10, [](std::complex<double> a) { return a * a; });
         // POV-Ray 3.7 starts its function iterations from z = y (docs/shapes.md)
-        const bool t_ex = duplex_orbit_bounded(Vec4(p.x, p.y, p.y, 0.0), c, 10,
+        const bool t_ex = duplex_orbit_bounded(Vec4(p.x, p.y, p.y, 0.0), ce, 10,
                                                [](std::complex<double> a) { return std::exp(a); });
         in_sq += t_sq;
         in_ex += t_ex;
