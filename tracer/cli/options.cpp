@@ -144,6 +144,18 @@ bool apply_switch(Options& o, bool plus, const std::string& body, const std::str
     }
 }
 
+// INI keys of POV-Ray 3.7 that choose where messages go or how the scene is bounded: they do
+// not change the image (Blender's exporter writes All_File and Bounding_Method in every .ini).
+bool no_effect_on_image(const std::string& key) {
+    static const char* const keys[] = {
+        "all_file", "debug_file", "fatal_file", "render_file", "statistic_file", "warning_file",
+        "append_file", "warning_level", "bounding_method", "bsp_baseaccesscost",
+        "bsp_childaccesscost", "bsp_isectcost", "bsp_maxdepth", "bsp_misschance",
+        "high_reproducibility", "max_image_buffer_memory", "render_block_step",
+        "histogram_name", "histogram_grid_size", "histogram_type"};
+    return std::find(std::begin(keys), std::end(keys), key) != std::end(keys);
+}
+
 }  // namespace
 
 void apply_ini_setting(Options& o, const std::string& raw_key, const std::string& raw_value,
@@ -185,7 +197,8 @@ void apply_ini_setting(Options& o, const std::string& raw_key, const std::string
                key == "preview_end_size" || key == "all_console" || key == "debug_console" ||
                key == "fatal_console" || key == "render_console" || key == "statistic_console" ||
                key == "warning_console" || key == "version" || key == "output_file_buffer" ||
-               key == "buffer_output" || key == "buffer_size" || key == "render_pattern")
+               key == "buffer_output" || key == "buffer_size" || key == "render_pattern" ||
+               no_effect_on_image(key))
         o.ignored.push_back(raw_key);
     else
         throw OptionError("unknown INI option '" + raw_key + "' in " + origin);
