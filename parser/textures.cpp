@@ -262,7 +262,9 @@ std::shared_ptr<const Interior> Parser::parse_interior_block() {
             case Kw::k_fade_distance: in.fade_distance = parse_float(); break;
             case Kw::k_fade_power: in.fade_power = parse_float(); break;
             case Kw::k_fade_color: case Kw::k_fade_colour: in.fade_color = parse_color().rgb; break;
-            case Kw::k_caustics: in.caustics = parse_float(); break;
+            // POV-Ray 3.7 keeps 45 times the written value (parstxtr.cpp); the old finish form
+            // (finish { caustics c }) is kept as written (docs/blender.md)
+            case Kw::k_caustics: in.caustics = parse_float() * 45.0; break;
             case Kw::k_refraction:  // replaced by the finish's value when the scene is complete, as in POV-Ray
                 in.refraction = parse_float();
                 warning_once("interior-refraction", t, "'refraction' is old syntax (refraction is on without it)");

@@ -128,7 +128,7 @@ struct Interior {
     double fade_distance = 0.0;
     double fade_power = 0.0;
     RGB fade_color{0.0};
-    double caustics = 0.0;  // accepted, not used by a Whitted tracer
+    double caustics = 0.0;  // fake caustics power in shadow rays: 45 x interior{caustics c}, or finish{caustics c}
     double dispersion = 1.0;
     int dispersion_samples = 7;
     // POV-Ray's Old_Refract: scales the light through the surface (`refraction` of finish{}).
