@@ -324,11 +324,12 @@ bool Parser::parse_object_modifier_inner(const Token& t, ObjectVal& ov, Kw shape
             skip_block(t);
             return true;
         case Kw::k_radiosity:
-            warning_once("radiosity-object", t, "radiosity is not supported; radiosity{} ignored");
+            // An object's radiosity{importance ..} and no_radiosity do nothing without the
+            // global radiosity{} block (which warns): POV-Ray reads them silently, and Blender's
+            // exporter writes one in every object (docs/blender.md).
             skip_block(t);
             return true;
         case Kw::k_no_radiosity:
-            warning_once("no_radiosity", t, "radiosity is not supported; no_radiosity ignored");
             return true;
         case Kw::k_split_union: optional_bool(); return true;
         case Kw::k_hierarchy: optional_bool(); return true;  // blob, height_field, mesh: a bounding choice
@@ -664,11 +665,7 @@ std::shared_ptr<const ObjectVal> Parser::parse_light(const Token& kw) {
             case Kw::k_jitter: l.area_light.jitter = optional_bool(); break;
             case Kw::k_circular: l.area_light.circular = optional_bool(); break;
             case Kw::k_orient: l.area_light.orient = optional_bool(); break;
-            case Kw::k_area_illumination:
-                if (optional_bool())
-                    warning_once("area_illumination", t,
-                                 "area_illumination is not supported yet; the area light is shaded from its centre");
-                break;
+            case Kw::k_area_illumination: l.area_light.illumination = optional_bool(); break;
             case Kw::k_media_interaction: l.media_interaction = optional_bool(); break;
             case Kw::k_media_attenuation: l.media_attenuation = optional_bool(); break;
             case Kw::k_photons:
