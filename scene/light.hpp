@@ -11,10 +11,13 @@ struct Object;
 struct AreaLight {
     Vec3 axis1{1.0, 0.0, 0.0}, axis2{0.0, 0.0, 1.0};
     int size1 = 1, size2 = 1;
-    int adaptive = 0;  // subdivision level; POV default when `adaptive` absent is 0
+    // subdivision level: split while below it (or while corners differ). Without `adaptive`
+    // POV-Ray 3.7 uses 100 (point.cpp), i.e. every grid point is tested (docs/blender.md)
+    int adaptive = 100;
     bool jitter = false;
     bool circular = false;
     bool orient = false;
+    bool illumination = false;  // area_illumination: shaded from every grid point
 };
 
 struct Light {

@@ -160,6 +160,7 @@ povtrace_image_test(camera_cylinder3    40  0.005)
 povtrace_image_test(camera_cylinder4    40  0.005)
 povtrace_image_test(camera_spherical    40  0.005)
 povtrace_image_test(camera_normal       40  0.005)   # normal { bumps } on the camera rays
+povtrace_image_test(area_illumination   40  0.005)   # every grid point of an area light shades
 # Any example without a line above still gets a test, at the standard thresholds.
 file(GLOB _all_examples CONFIGURE_DEPENDS ${POVTRACE_EXAMPLES_DIR}/*.pov)
 foreach(f IN LISTS _all_examples)

@@ -149,6 +149,11 @@ private:
                          const Vec3& normal, const RGB& pigment, double attenuation,
                          const SurfaceInfo& info, const InteriorStack& media, TraceContext& ctx,
                          RGB* shadow_cache) const;
+    // An area_illumination area light's diffuse, phong and specular (area_illumination.cpp).
+    RGB full_area_light(const PreparedLight& pl, size_t index, const Finish& finish, const Vec3& point,
+                        const Vec3& dir, const Vec3& normal, const RGB& pigment, double attenuation,
+                        const SurfaceInfo& info, const InteriorStack& media, TraceContext& ctx,
+                        RGB* shadow_cache) const;
     // Direction and distance to a light (optionally to an offset point of an area light);
     // POV-Ray's ComputeOneWhiteLightRay.
     void light_ray(const PreparedLight& pl, const Vec3& point, const Vec3& offset, Vec3& dir,

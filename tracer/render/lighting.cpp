@@ -200,6 +200,10 @@ RGB Integrator::lights_for_layer(const Finish& fin, const Vec3& point, const Vec
     for (size_t i = 0; i < lights_.size(); ++i) {
         const PreparedLight& pl = lights_[i];
         const Light& l = *pl.light;
+        if (l.area && l.area_light.illumination) {
+            out += full_area_light(pl, i, fin, point, d, normal, pigment, attenuation, info, media, ctx, shadow_cache);
+            continue;
+        }
         Vec3 ldir;
         double depth;
         light_ray(pl, point, Vec3(0.0), ldir, depth);
