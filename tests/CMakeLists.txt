@@ -56,6 +56,9 @@ endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/image/CMakeLists.txt)
   add_subdirectory(image)
 endif()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/blender/CMakeLists.txt)
+  add_subdirectory(blender)   # after image/: uses compare_images
+endif()
 
 # The cli tests run the povtrace executable end to end.
 if(TARGET povtrace_cli_tests)

@@ -44,6 +44,7 @@ difference { object { DATACube } object { DATACube scale 0.5 translate x } insid
     CHECK(p.scene.lights.size() == 2);
     CHECK(p.scene.lights[0].location.x == Approx(4.076245));
     CHECK(p.scene.lights[0].area);
+    CHECK(p.scene.lights[0].area_light.illumination);
     CHECK(p.scene.lights[1].point_at.z == Approx(4.0));
     CHECK(p.scene.camera.aperture == 0.25);
     CHECK(p.scene.background.transmit == 1.0);
@@ -51,7 +52,8 @@ difference { object { DATACube } object { DATACube scale 0.5 translate x } insid
     const auto& m = *std::get<pov::Mesh>(p.scene.objects[0].geometry).data;
     CHECK(m.faces.size() == 2);
     CHECK(m.textures[0]->layers[0].finish->reflection.fresnel);
-    CHECK(p.scene.objects[0].interior->caustics == Approx(0.15));
+    // interior{caustics c} keeps 45 c, as POV-Ray 3.7 does (the exporter writes 0.15 everywhere)
+    CHECK(p.scene.objects[0].interior->caustics == Approx(0.15 * 45.0));
     // radiosity and photons were ignored with a warning
     CHECK(joined(p.messages).find("radiosity is not supported") != std::string::npos);
 }
@@ -62,4 +64,37 @@ TEST_CASE("Blender's orthographic camera form", "[blender][camera]") {
     CHECK(p.scene.camera.kind == pov::Camera::Kind::Orthographic);
     CHECK(glm::length(p.scene.camera.right) == Approx(40.0));
     CHECK(glm::length(p.scene.camera.up) == Approx(22.5));
+}
+
+TEST_CASE("interior caustics keeps 45 times its value; the old finish form keeps its own", "[blender][textures]") {
+    // POV-Ray 3.7 multiplies interior{caustics c} by 45 when it reads it (its shadow rays use
+    // 1 + |N.L|^(45 c)); finish{caustics c} (3.0 syntax) is moved to the interior unscaled.
+    auto p = parse("sphere { 0, 1 pigment { rgbt 0.9 } interior { caustics 0.15 } }\n"
+                   "sphere { 0, 1 pigment { rgbt 0.9 } finish { caustics 0.15 } }");
+    REQUIRE(p.scene.objects.size() == 2);
+    CHECK(p.scene.objects[0].interior->caustics == Approx(6.75));
+    CHECK(p.scene.objects[1].interior->caustics == Approx(0.15));
+}
+
+TEST_CASE("an object's radiosity{} and no_radiosity are read silently without global radiosity", "[blender]") {
+    // Blender's exporter writes `radiosity { importance 0.5 }` in every mesh; POV-Ray does not
+    // warn about it when the scene has no global radiosity (the exporter's radiosity off).
+    auto p = parse("#version 3.7;\nglobal_settings { assumed_gamma 1.0 }\n"
+                   "sphere { 0, 1 pigment { rgb 1 } radiosity { importance 0.5 } no_radiosity }\n"
+                   "mesh2 { vertex_vectors { 3, <0,0,0>, <1,0,0>, <0,1,0> } face_indices { 1, <0,1,2> }\n"
+                   "  radiosity { importance 1 } }");
+    CHECK(p.scene.objects.size() == 2);
+    CHECK(p.messages.empty());
+}
+
+TEST_CASE("an area light without `adaptive` samples its whole grid, as POV-Ray 3.7", "[blender][lights]") {
+    // Blender's exporter writes no `adaptive` for its default (constant jittered, jitter off)
+    // area lamps: POV-Ray's default level is 100, not 0 (which tests only the four corners).
+    auto p = parse("light_source { <0, 5, 0> rgb 1 area_light <2,0,0>, <0,0,1> 7, 3 area_illumination }\n"
+                   "light_source { <0, 5, 0> rgb 1 area_light <2,0,0>, <0,0,1> 7, 3 adaptive 0 }");
+    REQUIRE(p.scene.lights.size() == 2);
+    CHECK(p.scene.lights[0].area_light.adaptive == 100);
+    CHECK(p.scene.lights[0].area_light.illumination);
+    CHECK(p.scene.lights[1].area_light.adaptive == 0);
+    CHECK_FALSE(p.scene.lights[1].area_light.illumination);
 }
