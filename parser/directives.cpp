@@ -173,6 +173,10 @@ void Parser::directive_declare(const Token& t, bool local) {
         expect(']', "after an array index");
     }
     expect('=', ("after '#" + t.text + " " + name.text + "'").c_str());
+    // A block value from a macro (`#local M = Matrix_Trans(...)`, whose body is a transform
+    // block) ends before that macro's #end is read, so its scope is still open here: a #local
+    // goes to the scope the directive was written in, as POV-Ray 3.7 takes it before the value.
+    const std::size_t scope_count = scopes_.size();
     Val v = parse_rvalue();
     if (auto* arr = std::get_if<std::shared_ptr<ArrayVal>>(&v)) {
         // arrays copy, element by element: an element may be changed in place later
@@ -206,7 +210,7 @@ void Parser::directive_declare(const Token& t, bool local) {
         val->data = std::move(v);
         val->deprecated = deprecated;
         val->deprecated_once = once;
-        assign(name.text, val, local);
+        assign(name.text, val, local, scope_count - 1);
     }
     // Only after the assignment: looking ahead may run the next directive.
     accept(';');

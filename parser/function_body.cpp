@@ -406,12 +406,12 @@ std::shared_ptr<const FunctionVal> Parser::parse_function(const Token& kw) {
             f->transform = tr;
         }
     } else if (first.is(Kw::k_spline)) {
+        no_params("spline");
         const Token sk = next();
-        out->unsupported = "spline function";
-        skip_block(sk);
-        f->kind = fn::Kind::Expr;
-        f->body = constant(0.0);
-        f->params = {"t"};  // a spline function takes the spline's parameter
+        f->kind = fn::Kind::Spline;
+        f->spline = parse_spline_block(sk)->fn->spline;
+        f->params = {"t"};
+        f->slots = 1;
     } else {
         BodyParser body(*this, *f);
         f->body = body.expression();
@@ -419,7 +419,7 @@ std::shared_ptr<const FunctionVal> Parser::parse_function(const Token& kw) {
     const Token close = next();
     if (!close.is('}')) error(close, "expected '}' to close the function body (opened at line " +
                                          std::to_string(open.line) + ")");
-    if (f->kind != fn::Kind::Expr && f->kind != fn::Kind::Internal) {
+    if (f->kind != fn::Kind::Expr && f->kind != fn::Kind::Internal && f->kind != fn::Kind::Spline) {
         f->params = {"x", "y", "z"};
         f->slots = 3;
     }
@@ -428,6 +428,7 @@ std::shared_ptr<const FunctionVal> Parser::parse_function(const Token& kw) {
 }
 
 Val Parser::call_function(const FunctionVal& fv, const Token& name) {
+    if (fv.fn && fv.fn->kind == fn::Kind::Spline) return call_spline(*fv.fn->spline, name);
     expect('(', "to call the function");
     std::vector<double> args;
     {

@@ -152,15 +152,12 @@ Val Parser::parse_builtin(const Token& kw) {
             return vec3(kw.kw == Kw::k_min_extent ? lo : hi);
         }
         case Kw::k_trace: return parse_trace_call(*this, kw);
+        case Kw::k_spline: return parse_spline_block(kw);
         case Kw::k_inside:
         case Kw::k_vturbulence: case Kw::k_internal: case Kw::k_bitwise_and: case Kw::k_bitwise_or:
-        case Kw::k_bitwise_xor: case Kw::k_spline: {
+        case Kw::k_bitwise_xor: {
             unsupported(kw, kw.text);
-            // check mode: skip the arguments (or the spline's block); the value is 0 or <0,0,0>
-            if (kw.is(Kw::k_spline)) {
-                skip_block(kw);
-                return 0.0;
-            }
+            // check mode: skip the arguments; the value is 0 or <0,0,0>
             skip_parenthesised(kw);
             if (kw.is(Kw::k_inside) || kw.is(Kw::k_internal) || kw.is(Kw::k_bitwise_and) ||
                 kw.is(Kw::k_bitwise_or) || kw.is(Kw::k_bitwise_xor))

@@ -22,6 +22,8 @@
 namespace pov::parse {
 
 std::string with_article(const char* noun);  // "a float", "an object"
+// The spline a value holds (a declared spline or a spline function), else null.
+const Spline* spline_of(const Val& v);
 
 // Moves the patterned pigments and normals of every layer of `tex` by `t` (textures are kept in
 // world space and follow the object they are on). Solid colours are left shared.
@@ -87,6 +89,10 @@ public:
     // (parser/function_body.cpp), and an SDL call F(...) of one, evaluated now.
     std::shared_ptr<const FunctionVal> parse_function(const Token& kw);
     Val call_function(const FunctionVal& f, const Token& name);
+    // spline { ... } after the keyword, as a one-parameter vector function, and a call S(...)
+    // of one in SDL (parser/splines.cpp).
+    std::shared_ptr<const FunctionVal> parse_spline_block(const Token& kw);
+    Val call_spline(const Spline& s, const Token& name);
     int noise_generator() const { return scene_.settings.noise_generator; }
     Val primary_value() { return parse_primary(); }  // one operand, no operators after it
 
@@ -151,7 +157,8 @@ private:
     // symbol tables: [0] global, then one per include file / macro call
     std::vector<std::unordered_map<std::string, ValuePtr>> scopes_;
     ValuePtr lookup(const std::string& name) const;
-    void assign(const std::string& name, ValuePtr v, bool local);
+    // `scope`: for a #local, the scope it was written in (if still open; default the innermost)
+    void assign(const std::string& name, ValuePtr v, bool local, std::size_t scope = std::size_t(-1));
 
     // expressions
     Val parse_ternary();

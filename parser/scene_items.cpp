@@ -470,7 +470,8 @@ Val Parser::parse_rvalue() {
             case Kw::k_rainbow: return parse_rainbow_block();
             case Kw::k_media: return std::shared_ptr<const Media>(std::make_shared<Media>(parse_media_block()));
             case Kw::k_density: return parse_density_block();
-            case Kw::k_spline: case Kw::k_density_map: {
+            case Kw::k_spline: return parse_spline_block(t);
+            case Kw::k_density_map: {
                 unsupported(t, t.text);
                 skip_block(t);
                 auto u = std::make_shared<UnsupportedVal>();

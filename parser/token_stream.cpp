@@ -1,5 +1,6 @@
 // The token layer: a stack of token sources (the main file, included files, macro
 // bodies) with directives and macro calls executed as tokens are fetched.
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 
@@ -75,7 +76,7 @@ ValuePtr Parser::lookup(const std::string& name) const {
 // to the parameter changes the caller's identifier, as in POV-Ray 3.7 (where the table entry
 // of such a parameter points at the caller's entry: source/backend/parser/parse.cpp,
 // Parse_RValue, and tokenize.cpp, Read_Symbol).
-void Parser::assign(const std::string& name, ValuePtr v, bool local) {
+void Parser::assign(const std::string& name, ValuePtr v, bool local, std::size_t scope) {
     const auto store = [&](ValuePtr& slot) {
         if (!slot) {
             slot = std::move(v);
@@ -87,7 +88,7 @@ void Parser::assign(const std::string& name, ValuePtr v, bool local) {
         slot->deprecated_warned = false;
     };
     if (local) {
-        store(scopes_.back()[name]);
+        store(scopes_[std::min(scope, scopes_.size() - 1)][name]);
         return;
     }
     for (auto it = scopes_.rbegin(); it != scopes_.rend(); ++it) {

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "scene/math.hpp"
+#include "scene/spline.hpp"
 
 namespace pov {
 
@@ -52,8 +53,9 @@ struct Node {
 using NodePtr = std::shared_ptr<const Node>;
 
 // What a function is: an expression, one of POV-Ray's internal functions, or a vector
-// function built from a pattern, a pigment or a transform.
-enum class Kind : unsigned char { Expr, Internal, Pattern, Pigment, Transform };
+// function built from a pattern, a pigment, a transform or a spline (scene/spline.hpp; a
+// declared SDL `spline { ... }` is held as such a function of one parameter).
+enum class Kind : unsigned char { Expr, Internal, Pattern, Pigment, Transform, Spline };
 
 struct Function {
     Kind kind = Kind::Expr;
@@ -64,7 +66,10 @@ struct Function {
     std::shared_ptr<const Pattern> pattern;  // Pattern (value in [0, 1], maps ignored)
     std::shared_ptr<const Pigment> pigment;  // Pigment: <r, g, b, f, t>
     Transform transform;                     // Transform: the point moved by it
-    int components() const { return kind == Kind::Pigment ? 5 : kind == Kind::Transform ? 3 : 1; }
+    std::shared_ptr<const Spline> spline;    // Spline: its value at the one parameter
+    int components() const {
+        return kind == Kind::Pigment ? 5 : kind == Kind::Transform ? 3 : kind == Kind::Spline ? spline->terms : 1;
+    }
     int arity() const { return int(params.size()); }
 };
 

@@ -135,6 +135,7 @@ void Program::run(const Instr* begin, const Instr* end, double* r) const {
                 r[i->dst + 2] = q.z;
                 break;
             }
+            case Code::Spline: splines_[std::size_t(i->aux)]->eval(r[i->a], r + i->dst); break;
         }
     }
 }
@@ -518,6 +519,20 @@ private:
                 }
                 break;
             }
+            case Kind::Spline: {
+                Instr i;
+                i.code = Code::Spline;
+                i.aux = spline_index(f);
+                i.a = reg_of(args.at(0));
+                const Operand base = emit(i, 5);
+                const int terms = f.components();
+                if (member >= 0) {
+                    out.push_back(Operand{false, 0.0, base.reg + std::min(member, terms - 1)});
+                } else {
+                    for (int c = 0; c < terms; ++c) out.push_back(Operand{false, 0.0, base.reg + c});
+                }
+                break;
+            }
         }
         --depth_;
     }
@@ -527,6 +542,14 @@ private:
         p_.patterns_.push_back(std::make_unique<tex::PatternEval>(*f.pattern, opt_.noise_generator));
         const int id = int(p_.patterns_.size()) - 1;
         pattern_ids_[&f] = id;
+        return id;
+    }
+
+    int spline_index(const Function& f) {
+        if (auto it = spline_ids_.find(&f); it != spline_ids_.end()) return it->second;
+        p_.splines_.push_back(f.spline);
+        const int id = int(p_.splines_.size()) - 1;
+        spline_ids_[&f] = id;
         return id;
     }
 
@@ -548,7 +571,7 @@ private:
     std::map<Key, std::int32_t> cse_;
     std::vector<Key> cse_log_;
     std::map<std::vector<std::int32_t>, std::int32_t> blocks_;
-    std::map<const Function*, int> pattern_ids_, pigment_ids_;
+    std::map<const Function*, int> pattern_ids_, pigment_ids_, spline_ids_;
 };
 
 std::shared_ptr<const Program> compile(const Function& f, const CompileOptions& options) {

@@ -27,6 +27,7 @@ enum class Code : std::uint8_t {
     Pattern,         // aux = pattern index; args a, a+1, a+2
     Pigment,         // aux = pigment index; args a..a+2; component n (5 = gray)
     Transform,       // aux = transform index; args a..a+2; component n
+    Spline,          // aux = spline index; arg a; all five components from dst
 };
 
 struct Instr {
@@ -77,6 +78,7 @@ private:
     std::unique_ptr<tex::TexturePool> pool_;
     std::vector<const tex::PigmentEval*> pigments_;
     std::vector<Transform> transforms_;
+    std::vector<std::shared_ptr<const Spline>> splines_;
 };
 
 std::shared_ptr<const Program> compile(const Function& f, const CompileOptions& options = {});
