@@ -8,6 +8,7 @@
 
 #include "parser/parser.hpp"
 #include "parser/trace.hpp"
+#include "tracer/texture/noise.hpp"
 
 namespace pov::parse {
 
@@ -153,16 +154,32 @@ Val Parser::parse_builtin(const Token& kw) {
         }
         case Kw::k_trace: return parse_trace_call(*this, kw);
         case Kw::k_spline: return parse_spline_block(kw);
-        case Kw::k_inside:
-        case Kw::k_vturbulence: case Kw::k_internal: case Kw::k_bitwise_and: case Kw::k_bitwise_or:
-        case Kw::k_bitwise_xor: {
+        case Kw::k_inside: return parse_inside_call(*this, kw);
+        case Kw::k_vturbulence: {
+            // vturbulence(lambda, omega, octaves, point): POV-Ray's DTurbulence, octaves
+            // truncated and held to 1..10 as its parser does
+            expect('(', "after vturbulence");
+            tex::Turbulence turb;
+            {
+                RelationsScope rel(*this, true);
+                turb.lambda = parse_float();
+                optional_comma();
+                turb.omega = parse_float();
+                optional_comma();
+                const double oct = parse_float();
+                turb.octaves = std::isnan(oct) || oct < 1 ? 1 : oct > 10 ? 10 : int(oct);
+                optional_comma();
+                const Vec3 p = parse_vector3();
+                optional_comma();
+                expect(')', "closing vturbulence(");
+                return vec3(tex::dturbulence(p, turb));
+            }
+        }
+        case Kw::k_internal: case Kw::k_bitwise_and: case Kw::k_bitwise_or: case Kw::k_bitwise_xor: {
             unsupported(kw, kw.text);
-            // check mode: skip the arguments; the value is 0 or <0,0,0>
+            // check mode: skip the arguments; the value is 0
             skip_parenthesised(kw);
-            if (kw.is(Kw::k_inside) || kw.is(Kw::k_internal) || kw.is(Kw::k_bitwise_and) ||
-                kw.is(Kw::k_bitwise_or) || kw.is(Kw::k_bitwise_xor))
-                return 0.0;
-            return VecVal{};
+            return 0.0;
         }
         default: break;
     }

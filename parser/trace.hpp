@@ -1,5 +1,6 @@
 #pragma once
-// The SDL function trace(object, start, direction [, normal_identifier]) (parser/trace.cpp).
+// The SDL functions trace(object, start, direction [, normal_identifier]) and
+// inside(object, point) (parser/trace.cpp).
 #include "parser/parser.hpp"
 
 namespace pov::parse {
@@ -8,5 +9,7 @@ namespace pov::parse {
 // with the object (or <0,0,0>), storing the outward normal there (or <0,0,0>) in the vector
 // identifier if one is given, as POV-Ray 3.7 does (docs/shapes.md).
 Val parse_trace_call(Parser& p, const Token& kw);
+// inside(object, point) after the keyword: 1 if the point is inside the object, else 0.
+Val parse_inside_call(Parser& p, const Token& kw);
 
 }  // namespace pov::parse
