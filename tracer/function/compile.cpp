@@ -539,7 +539,9 @@ private:
 
     int pattern_index(const Function& f) {
         if (auto it = pattern_ids_.find(&f); it != pattern_ids_.end()) return it->second;
-        p_.patterns_.push_back(std::make_unique<tex::PatternEval>(*f.pattern, opt_.noise_generator));
+        // through the pool: pigment_pattern's pigment and the waves table come with it
+        if (!p_.pool_) p_.pool_ = std::make_unique<tex::TexturePool>(opt_.noise_generator);
+        p_.patterns_.push_back(std::make_unique<tex::PatternEval>(p_.pool_->prepare(*f.pattern)));
         const int id = int(p_.patterns_.size()) - 1;
         pattern_ids_[&f] = id;
         return id;

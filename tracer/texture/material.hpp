@@ -85,9 +85,11 @@ public:
     const TextureEval* texture(const Texture& t);
     const PigmentEval* pigment(const Pigment& p);
     const NormalEval* normal(const NormalPerturbation& n);
+    // A pattern's evaluator with what it reads from the pool (pigment_pattern's pigment, the
+    // waves table); the pool must outlive it.
+    PatternEval prepare(const Pattern& p);
 
 private:
-    PatternEval prepare(const Pattern& p);
     int noise_generator_;
     WaveTable waves_;  // waves and ripples sources for the scene's number_of_waves
     std::deque<TextureEval> textures_;

@@ -181,3 +181,13 @@ TEST_CASE("a function too complex once inlined is an error, not a hang", "[funct
     s += "#declare A = F24(1, 2, 3);\n";
     CHECK_THAT(parse_error(s), Catch::Contains("test.pov:26:14") && Catch::Contains("function too complex"));
 }
+
+TEST_CASE("a pattern function of pigment_pattern reads the pigment's grey", "[functions]") {
+    // POV-Ray 3.7 prints 1.000000 and 0.986699 (incdemo/func_gradient.pov's fn_test): agate is
+    // 0.9867 there, past the map's 0.6 entry, so the pigment is white
+    const std::string decl =
+        "#declare F = function { pattern { pigment_pattern { agate color_map { [0.4 rgb 0] [0.6 rgb 1] } scale 0.8 } } }\n"
+        "#declare G = function { pattern { agate scale 0.8 } }\n";
+    CHECK(value("global_settings { noise_generator 1 }\n" + decl, "F(0.1, 0.2, 0)") == Approx(1.0));
+    CHECK(value("global_settings { noise_generator 1 }\n" + decl, "G(0.1, 0.2, 0)") == Approx(0.986699).margin(1e-6));
+}
