@@ -518,6 +518,7 @@ ShapeParser shape_parser(Kw k) {
         case Kw::k_lathe: return parse_lathe;
         case Kw::k_height_field: return parse_height_field;
         case Kw::k_blob: return parse_blob;
+        case Kw::k_parametric: return parse_parametric;
         default: return nullptr;
     }
 }
@@ -525,7 +526,7 @@ ShapeParser shape_parser(Kw k) {
 bool unsupported_shape_keyword(Kw k) {
     switch (k) {
         case Kw::k_julia_fractal:
-        case Kw::k_parametric: case Kw::k_bicubic_patch: case Kw::k_sphere_sweep: case Kw::k_light_group:
+        case Kw::k_bicubic_patch: case Kw::k_sphere_sweep: case Kw::k_light_group:
             return true;
         default: return false;
     }

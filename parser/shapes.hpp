@@ -18,4 +18,7 @@ ShapeParser shape_parser(Kw k);
 // location if they reach the scene.
 bool unsupported_shape_keyword(Kw k);
 
+// parametric { ... } (parser/parametric.cpp)
+Geometry parse_parametric(Parser& p, const Token& kw);
+
 }  // namespace pov::parse

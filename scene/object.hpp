@@ -119,6 +119,21 @@ struct Isosurface {
     bool all_intersections = false;
 };
 
+// parametric { fx, fy, fz  <u1, v1>, <u2, v2>  [contained_by { box | sphere }] [accuracy a]
+// [max_gradient g] [precompute depth, x, y, z] } (POV-Ray 3.7 shape/fpmetric.cpp): the surface
+// (fx, fy, fz)(u, v) over the uv rectangle, u and v being the functions' x and y. No inside.
+struct Parametric {
+    std::shared_ptr<const fn::Function> f[3];
+    Vec2 uv_lo{0.0}, uv_hi{1.0};
+    bool sphere_container = false;
+    Vec3 box_lo{-1.0}, box_hi{1.0};
+    Vec3 center{0.0};
+    double radius = 1.0;
+    double accuracy = 0.001, max_gradient = 1.0;
+    int precompute_depth = 0;                   // 0: none
+    bool precompute[3] = {false, false, false};  // which of x, y, z
+};
+
 enum class CsgOp { Union, Merge, Intersection, Difference };
 struct Csg {
     CsgOp op = CsgOp::Union;
@@ -127,7 +142,8 @@ struct Csg {
 
 using Geometry = std::variant<Sphere, Box, Cylinder, Cone, Plane, Torus, Disc, Triangle,
                               SmoothTriangle, Mesh, Polygon, Csg, Quadric, Poly,
-                              Superellipsoid, Sor, Glyph, Isosurface, HeightField, Blob, Prism, Lathe>;
+                              Superellipsoid, Sor, Glyph, Isosurface, HeightField, Blob, Prism, Lathe,
+                              Parametric>;
 
 struct ObjectFlags {
     bool no_shadow = false;

@@ -127,6 +127,8 @@ povtrace_image_test(height_field        40  0.005)
 povtrace_image_test(depth_of_field      40  0.005)
 povtrace_image_test(isosurface          40  0.005)
 povtrace_image_test(function_pattern    40  0.005)
+povtrace_image_test(parametric          40  0.005)
+povtrace_image_test(splines             40  0.005)
 # Media and lights (docs/media.md). Method 3 is deterministic in POV-Ray (jitter 0), so the
 # normal thresholds hold (measured: emission, spot shaft, cylinder light inf dB; absorbing
 # glass 76.5 dB, 0.003% off; smoke 57 dB, 0.005% off; looks_like 102 dB, 0% off;

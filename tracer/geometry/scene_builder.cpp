@@ -7,6 +7,7 @@
 #include "tracer/function/program.hpp"
 #include "tracer/geometry/isosurface.hpp"
 #include "tracer/geometry/mesh.hpp"
+#include "tracer/geometry/parametric.hpp"
 #include "tracer/geometry/polynomial.hpp"
 
 namespace pov::trace {
@@ -249,6 +250,33 @@ LeafSpec to_render(const Isosurface& s, const SourceLoc& where) {
     r.stats->max_gradient = s.max_gradient;
     r.stats->evaluate = s.evaluate;
     return {r, {}};
+}
+
+LeafSpec to_render(const Parametric& s, const SourceLoc& where) {
+    auto d = std::make_shared<ParametricData>();
+    fn::CompileOptions o;
+    o.noise_generator = t_noise_generator;
+    for (int k = 0; k < 3; ++k) {
+        if (!s.f[k]) throw SceneError(where, "parametric without its three functions");
+        try {
+            d->f[k] = fn::compile(*s.f[k], o);
+        } catch (const std::runtime_error& e) {
+            throw SceneError(where, e.what());
+        }
+    }
+    d->uv_lo = s.uv_lo;
+    d->uv_hi = s.uv_hi;
+    d->sphere = s.sphere_container;
+    d->lo = s.box_lo;
+    d->hi = s.box_hi;
+    d->c = s.center;
+    d->r = s.radius;
+    d->accuracy = s.accuracy;
+    d->max_gradient = s.max_gradient;
+    d->precompute_depth = s.precompute_depth;
+    for (int k = 0; k < 3; ++k) d->precompute[k] = s.precompute[k];
+    d->build_precompute();
+    return {ParametricShape{d}, {}};
 }
 
 LeafSpec to_render(const HeightField& h, const SourceLoc&) {

@@ -179,6 +179,14 @@ struct LatheShape {
     POV_RENDER_SHAPE_MEMBERS
 };
 
+// parametric (parametric.cpp): POV-Ray's subdivision of the uv rectangle with max_gradient
+// bounds; the nearest crossing only, a sheet (no inside). Parts encode the hit's uv.
+struct ParametricData;
+struct ParametricShape {
+    std::shared_ptr<const ParametricData> data;
+    POV_RENDER_SHAPE_MEMBERS
+};
+
 class MeshAccel;  // mesh.hpp
 struct MeshShape {
     std::shared_ptr<const MeshAccel> mesh;
@@ -189,7 +197,7 @@ struct MeshShape {
 using Shape = std::variant<SphereShape, BoxShape, PlaneShape, ConeShape, TorusShape, DiscShape,
                            TriangleShape, PolygonShape, MeshShape, QuadricShape, PolyShape,
                            SuperellipsoidShape, SorShape, GlyphShape, IsosurfaceShape, HeightFieldShape, BlobShape,
-                           PrismShape, LatheShape>;
+                           PrismShape, LatheShape, ParametricShape>;
 
 template <class S>
 concept RenderShape = requires(const S& s, const Leaf* leaf, const Vec3& v, double t, Hits& out, Vec2& uv, int part) {
