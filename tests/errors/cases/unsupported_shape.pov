@@ -1,2 +1,2 @@
 #version 3.7;
-parametric { function { u } function { v } function { 0 } <0, 0>, <1, 1> }
+bicubic_patch { type 1 flatness 0.01 u_steps 3 v_steps 3 <0,0,0> }

@@ -52,7 +52,7 @@ TEST_CASE("check mode goes on past unsupported blocks, modifiers, functions and 
         "camera { fisheye location <0, 0, -5> look_at 0 angle 180 }\n"                  // 1
         "fog { distance 10 rgb 1 }\n"                                                  // 2
         "union { sphere { 0, 1 } julia_fractal { <0.4, 0.2, 0, 0> } torus { 1, 0.1 } }\n"  // 3
-        "#declare F = function { spline { linear_spline 0, <0,0,0>, 1, <1,1,1> } }\n"  // 4
+        "#declare F = function(a) { a }\n"                                              // 4
         "sphere { 0, F(1) + 1.0 finish { subsurface { translucency 1 } } }\n"          // 5
         "sphere { 0, 1 normal { facets 0.5 } }\n"                                      // 6
         "light_group { light_source { 0 rgb 1 } sphere { 0, 1 } }\n");               // 7
@@ -60,7 +60,7 @@ TEST_CASE("check mode goes on past unsupported blocks, modifiers, functions and 
     for (const auto& u : c.found) got.push_back(u.feature + " @ " + where(u));
     CHECK(got == std::vector<std::string>{
                      "julia_fractal @ test.pov:3:25",
-                     "spline function @ test.pov:5:13", "finish 'subsurface' @ test.pov:5:33", "normal pattern 'facets' @ test.pov:6:24",
+                     "finish 'subsurface' @ test.pov:5:33", "normal pattern 'facets' @ test.pov:6:24",
                      "light_group @ test.pov:7:1"});
     // the fisheye camera and the fog are supported now; a fisheye's angle may be 180 or more
     CHECK(c.scene.camera.location.z == -5.0);

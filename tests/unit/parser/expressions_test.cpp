@@ -161,7 +161,8 @@ TEST_CASE("domain errors are errors with a location", "[expressions][errors]") {
     CHECK(parse_error("#declare B = acos(2);").find("error: acos()") != std::string::npos);
     CHECK(parse_error("#declare B = 1 + Nope;").find("test.pov:1:18: error: undefined identifier 'Nope'") != std::string::npos);
     CHECK(parse_error("#declare B = <1, 2> + \"s\";").find("error: expected a float or vector, found a string") != std::string::npos);
-    CHECK(parse_error("#declare F = function { spline { linear_spline 0, <0,0,0>, 1, <1,1,1> } }\nsphere { 0, F(1) }").find("test.pov:2:13: error: spline function is not supported yet") != std::string::npos);
+    // a spline function gives a vector: not a radius
+    CHECK(parse_error("#declare F = function { spline { linear_spline 0, <0,0,0>, 1, <1,1,1> } }\nsphere { 0, F(1) }").find("test.pov:2:13: error: expected a float, found a vector") != std::string::npos);
 }
 
 TEST_CASE("deep nesting ends in an error, not a stack overflow", "[expressions][errors]") {
