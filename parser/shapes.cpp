@@ -525,13 +525,14 @@ ShapeParser shape_parser(Kw k) {
         case Kw::k_blob: return parse_blob;
         case Kw::k_julia_fractal: return parse_julia_fractal;
         case Kw::k_bicubic_patch: return parse_bicubic_patch;
+        case Kw::k_parametric: return parse_parametric;
         default: return nullptr;
     }
 }
 
 bool unsupported_shape_keyword(Kw k) {
     switch (k) {
-        case Kw::k_parametric: case Kw::k_sphere_sweep: case Kw::k_light_group:
+        case Kw::k_sphere_sweep: case Kw::k_light_group:
             return true;
         default: return false;
     }

@@ -21,5 +21,7 @@ bool unsupported_shape_keyword(Kw k);
 // Shapes with a parser of their own file.
 Geometry parse_julia_fractal(Parser& p, const Token& kw);  // shapes_julia.cpp
 Geometry parse_bicubic_patch(Parser& p, const Token& kw);  // shapes_bicubic.cpp
+// parametric { ... } (parser/parametric.cpp)
+Geometry parse_parametric(Parser& p, const Token& kw);
 
 }  // namespace pov::parse

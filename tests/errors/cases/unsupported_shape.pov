@@ -1,2 +1,2 @@
 #version 3.7;
-parametric { function { u } function { v } function { 0 } <0, 0>, <1, 1> }
+sphere_sweep { linear_spline 2, <0,0,0>, 1, <1,0,0>, 1 }
