@@ -147,6 +147,7 @@ void Parser::process_directive(const Token& t) {
 }
 
 void Parser::directive_declare(const Token& t, bool local) {
+    const std::size_t depth = scopes_.size();
     Token name = raw_next();
     std::string deprecated;
     bool once = false;
@@ -206,7 +207,7 @@ void Parser::directive_declare(const Token& t, bool local) {
         val->data = std::move(v);
         val->deprecated = deprecated;
         val->deprecated_once = once;
-        assign(name.text, val, local);
+        assign(name.text, val, local, depth);
     }
     // Only after the assignment: looking ahead may run the next directive.
     accept(';');

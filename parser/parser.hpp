@@ -151,7 +151,11 @@ private:
     // symbol tables: [0] global, then one per include file / macro call
     std::vector<std::unordered_map<std::string, ValuePtr>> scopes_;
     ValuePtr lookup(const std::string& name) const;
-    void assign(const std::string& name, ValuePtr v, bool local);
+    // depth: the number of scopes open when the directive began (default: all). A value
+    // parsed after it may run a macro body that opens scopes; as in POV-Ray, the name is
+    // bound in, or looked up from, the scopes that were open at the directive.
+    void assign(const std::string& name, ValuePtr v, bool local,
+                std::size_t depth = static_cast<std::size_t>(-1));
 
     // expressions
     Val parse_ternary();

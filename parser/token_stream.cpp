@@ -1,5 +1,6 @@
 // The token layer: a stack of token sources (the main file, included files, macro
 // bodies) with directives and macro calls executed as tokens are fetched.
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 
@@ -75,7 +76,8 @@ ValuePtr Parser::lookup(const std::string& name) const {
 // to the parameter changes the caller's identifier, as in POV-Ray 3.7 (where the table entry
 // of such a parameter points at the caller's entry: source/backend/parser/parse.cpp,
 // Parse_RValue, and tokenize.cpp, Read_Symbol).
-void Parser::assign(const std::string& name, ValuePtr v, bool local) {
+void Parser::assign(const std::string& name, ValuePtr v, bool local, std::size_t depth) {
+    depth = std::min(depth, scopes_.size());
     const auto store = [&](ValuePtr& slot) {
         if (!slot) {
             slot = std::move(v);
@@ -87,12 +89,12 @@ void Parser::assign(const std::string& name, ValuePtr v, bool local) {
         slot->deprecated_warned = false;
     };
     if (local) {
-        store(scopes_.back()[name]);
+        store(scopes_[depth - 1][name]);
         return;
     }
-    for (auto it = scopes_.rbegin(); it != scopes_.rend(); ++it) {
-        auto f = it->find(name);
-        if (f != it->end()) {
+    for (std::size_t i = depth; i-- > 0;) {
+        auto f = scopes_[i].find(name);
+        if (f != scopes_[i].end()) {
             store(f->second);
             return;
         }
@@ -323,7 +325,12 @@ void Parser::invoke_macro(const Token& name) {
             ++index;
             Token sep = next();
             if (sep.is(')')) break;
-            if (!sep.is(',')) error(sep, "expected ',' or ')' in the arguments of macro '" + name.text + "'");
+            if (sep.is(',')) continue;
+            // POV-Ray's comma between macro arguments is optional (parser_tokenizer.cpp,
+            // Invoke_Macro: Parse_Comma): `M(Obj -y, 0)` passes Obj and -y.
+            if (index >= def->params.size())
+                error(sep, "expected ')' after the arguments of macro '" + name.text + "'");
+            unget(std::move(sep));
         }
     }
     if (args.size() > def->params.size())

@@ -87,3 +87,33 @@ TEST_CASE("macro: an identifier undefined at the call is an error there", "[dire
     CHECK(e.find("test.pov:2:5:") != std::string::npos);
     CHECK(e.find("undefined identifier 'Nothing'") != std::string::npos);
 }
+
+TEST_CASE("macro: the comma between arguments may be left out, as in POV-Ray", "[directives][macros][compat]") {
+    // incdemo/shapes.pov: Align_Object(Center_Object(...) -y, <0,0,0>) passes three arguments
+    auto p = parse(
+        "#macro Place(O, D, S) object { O translate D scale S } #end\n"
+        "#macro Ball() sphere { 0, 1 } #end\n"
+        "Place(Ball() -y, 2)");
+    REQUIRE(p.scene.objects.size() == 1);
+    const auto& o = p.scene.objects[0];
+    CHECK(o.transform.point(pov::Vec3(0, 0, 0)) == pov::Vec3(0, -2, 0));
+    // between floats the minus continues the expression: 3 -1 is one argument, 2
+    CHECK(eval_float("R", "#macro Sub(A, B) #declare R = A - B; #end Sub(3 -1, 1)") == 1.0);
+    // too many arguments are still an error at the first one too many
+    const std::string e = parse_error("#macro One(A) #end\nOne(1 2)");
+    CHECK(e.find("test.pov:2:7:") != std::string::npos);
+}
+
+TEST_CASE("macro: #local X = M() binds X in the caller's scope, not in M's", "[directives][macros][compat]") {
+    // language/tracevines.pov: the macro's value ends with ';' inside its own body, so the
+    // #local completes while M's scope is still open; the name belongs to the caller.
+    CHECK(eval_float("Y",
+                     "#macro Val() #local Inner = 4; Inner; #end\n"
+                     "#macro Caller() #local V = Val() #declare Y = V * 2; #end\n"
+                     "Caller()") == 8.0);
+    // the same for #declare of a name that the inner macro has as a local
+    CHECK(eval_float("Q",
+                     "#declare Q = 1;\n"
+                     "#macro Val() #local Q = 5; 7; #end\n"
+                     "#declare Q = Val()") == 7.0);
+}
