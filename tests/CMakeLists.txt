@@ -30,7 +30,9 @@ function(povtrace_unit_tests area lib)
   endif()
   target_compile_definitions(povtrace_${area}_tests PRIVATE
     POVTRACE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" POVTRACE_BINARY_DIR="${PROJECT_BINARY_DIR}")
-  catch_discover_tests(povtrace_${area}_tests TEST_PREFIX "${area}: "
+  # --warn NoTests: a ctest entry whose name matches no test case fails instead of passing
+  # empty (a ';' in a test name once split it into two names that ran nothing).
+  catch_discover_tests(povtrace_${area}_tests TEST_PREFIX "${area}: " EXTRA_ARGS --warn NoTests
                        PROPERTIES SKIP_REGULAR_EXPRESSION "${POVTRACE_SKIP_MARKER}" LABELS "unit;${area}")
 endfunction()
 

@@ -26,7 +26,7 @@ TEST_CASE("POV-Ray switches set the render options", "[cli]") {
     CHECK(o.clock == Approx(0.5));
 }
 
-TEST_CASE("+A alone keeps POV-Ray's default threshold; -A turns it off", "[cli]") {
+TEST_CASE("+A alone keeps POV-Ray's default threshold, -A turns it off", "[cli]") {
     CHECK(parse_command_line({"+A"}).render.aa_threshold == Approx(0.3));
     CHECK(parse_command_line({"+A"}).render.antialias);
     CHECK_FALSE(parse_command_line({"+A", "-A"}).render.antialias);

@@ -222,7 +222,7 @@ TEST_CASE("transforms: non-uniform scale, rotation, nested CSG transforms", "[ge
     CHECK(std::abs(h.normal.x) == Approx(std::sqrt(0.5)));
 }
 
-TEST_CASE("push-down of texture, interior and flags; default texture", "[geometry][pushdown]") {
+TEST_CASE("push-down of texture, interior and flags, default texture", "[geometry][pushdown]") {
     auto tex_u = std::make_shared<Texture>();
     auto tex_c = std::make_shared<Texture>();
     auto interior = std::make_shared<Interior>();
@@ -255,7 +255,7 @@ TEST_CASE("push-down of texture, interior and flags; default texture", "[geometr
     CHECK(h.info->interior->ior == 1.0);
 }
 
-TEST_CASE("ray kinds: no_image, no_reflection; shadow visits stop", "[geometry][flags]") {
+TEST_CASE("ray kinds: no_image, no_reflection, shadow visits stop", "[geometry][flags]") {
     Scene sc;
     Object a = sphere(Vec3(0, 0, 5), 1);
     a.flags.no_image = true;

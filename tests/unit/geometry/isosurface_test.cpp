@@ -112,7 +112,7 @@ TEST_CASE("isosurface spans agree with its inside test", "[isosurface]") {
     CHECK(spans > 300);
 }
 
-TEST_CASE("a closed isosurface is cut by its container; an open one has no wall", "[isosurface]") {
+TEST_CASE("a closed isosurface is cut by its container, an open one has no wall", "[isosurface]") {
     // f = x + 10: inside everywhere in the box
     IsosurfaceShape s = make(internal_fn(61, {5.0}), 1.1);  // sphere of radius 5 covers the box
     Hits h;

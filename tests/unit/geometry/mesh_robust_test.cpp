@@ -55,7 +55,7 @@ TEST_CASE("mesh with inside_vector is a solid", "[geometry][mesh]") {
     CHECK(h.t == Approx(1.0));
 }
 
-TEST_CASE("mesh without inside_vector is a surface; per-face textures, normals, uv", "[geometry][mesh]") {
+TEST_CASE("mesh without inside_vector is a surface, per-face textures, normals, uv", "[geometry][mesh]") {
     auto m = cube_mesh(false);
     auto t0 = std::make_shared<Texture>();
     m->textures.push_back(t0);

@@ -121,7 +121,7 @@ TEST_CASE("complement (inverse, subtracted operand) drops inner surfaces, keeps 
     CHECK_FALSE(h.sheets[0].inner);
 }
 
-TEST_CASE("inner surfaces only in the sheet window; nested unions keep the children's", "[geometry][spans][union]") {
+TEST_CASE("inner surfaces only in the sheet window, nested unions keep the children's", "[geometry][spans][union]") {
     Hits w = span(kA, 0.0, 2.0);
     combine_union(w, span(kB, 1.0, 3.0), 1.5, 10.0);
     REQUIRE(w.sheets.size() == 1);

@@ -36,7 +36,7 @@ TEST_CASE("fog: defaults, colour, up turned by rotate and normalised, several fo
     CHECK(b.turb_depth == Approx(0.2));
 }
 
-TEST_CASE("fog: a declared fog is copied and modified; translate warns") {
+TEST_CASE("fog: a declared fog is copied and modified, translate warns") {
     const auto p = tp::parse(R"(
         #declare F = fog { distance 7 color rgb 1 }
         fog { F distance 9 translate 1 }
@@ -82,7 +82,7 @@ TEST_CASE("rainbow: errors POV-Ray gives") {
     CHECK(tp::parse_error("rainbow { direction z arc_angle 400 }").find("0 to 360") != std::string::npos);
 }
 
-TEST_CASE("sky_sphere: pigments in order, emission, transforms; empty is an error") {
+TEST_CASE("sky_sphere: pigments in order, emission, transforms, empty is an error") {
     const auto p = tp::parse(R"(
         #declare S = sky_sphere { pigment { rgb 1 } emission 0.5 }
         sky_sphere { S pigment { rgbt <1, 0, 0, 0.5> } rotate y * 90 }

@@ -82,7 +82,7 @@ TEST_CASE("#write then #read gives back strings, floats and vectors", "[io]") {
     CHECK(sp.radius == 0.1);  // exactly: the text read back is the double written
 }
 
-TEST_CASE("append adds to a file; defined() turns false after the last value", "[io]") {
+TEST_CASE("append adds to a file, defined() turns false after the last value", "[io]") {
     TempDir d("append");
     std::vector<std::string> msgs;
     const auto o = io_options(d, &msgs);

@@ -56,7 +56,7 @@ TEST_CASE("macro: expressions are passed by value", "[directives][macros][compat
     CHECK(radius(p.scene, 0) == 2.0);
 }
 
-TEST_CASE("macro: nested calls pass the reference on; locals of the caller", "[directives][macros][compat]") {
+TEST_CASE("macro: nested calls pass the reference on, locals of the caller", "[directives][macros][compat]") {
     // Outer's parameter handed to Inner still names the global
     CHECK(eval_float("X",
                      "#declare X = 1;\n"

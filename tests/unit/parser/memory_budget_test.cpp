@@ -67,7 +67,7 @@ TEST_CASE("after a refused scene the next one parses", "[parser][memory]") {
     CHECK(parse_error("#version 3.7;\n#declare A = array[1000];\nsphere { 0, 1 }\n").empty());
 }
 
-TEST_CASE("memory sizes: K M G T, powers of 1024; malformed ones refused", "[parser][memory]") {
+TEST_CASE("memory sizes: K M G T, powers of 1024, malformed ones refused", "[parser][memory]") {
     std::size_t b = 1;
     REQUIRE(memory::parse_size("0", b));
     CHECK(b == 0);

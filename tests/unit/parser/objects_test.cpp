@@ -158,7 +158,7 @@ TEST_CASE("CSG, inverse, clipped_by and flags", "[objects][csg]") {
     CHECK(only(q).transform.then(clip.transform).point(Vec3(0)) == Vec3(0));
 }
 
-TEST_CASE("several clipped_by and bounded_by blocks add up; materials give each object its own interior", "[objects][csg]") {
+TEST_CASE("several clipped_by and bounded_by blocks add up, materials give each object its own interior", "[objects][csg]") {
     // POV-Ray keeps every clipped_by block (the object is cut by all of them).
     auto p = parse("sphere { 0, 1 clipped_by { plane { y, 0 } } clipped_by { plane { x, 0 } } "
                    "bounded_by { box { -1, 1 } } bounded_by { sphere { 0, 2 } } }");
@@ -312,7 +312,7 @@ TEST_CASE("object errors name the location", "[objects][errors]") {
     CHECK(parse_error("julia_fractal { <0.4, 0.2, 0, 0> }").find("test.pov:1:1: error: julia_fractal is not supported yet") != std::string::npos);
 }
 
-TEST_CASE("finish { F } shares F; anything after F in the block makes a changed copy", "[textures]") {
+TEST_CASE("finish { F } shares F, anything after F in the block makes a changed copy", "[textures]") {
     auto p = parse("#declare F = finish { phong 0.5 phong_size 10 }\n"
                    "sphere { 0, 1 finish { F } }\n"
                    "sphere { 0, 1 finish { F phong 0.25 } }\n"

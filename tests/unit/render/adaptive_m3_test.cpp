@@ -50,7 +50,7 @@ TEST_CASE("+AM3: a flat image takes one sample per pixel") {
     for (const RGB& c : r.image.color) CHECK(c.r == 1.0);
 }
 
-TEST_CASE("+AM3: an edge pixel converges to its covered fraction; its neighbours stay exact") {
+TEST_CASE("+AM3: an edge pixel converges to its covered fraction, its neighbours stay exact") {
     // Edge at world x = 0.3: pixel 4 ([0, 1]) is 30% white, its centre (0.5) black.
     Scene s = edge_scene(0.3);
     RenderScene rs(s);
@@ -68,7 +68,7 @@ TEST_CASE("+AM3: an edge pixel converges to its covered fraction; its neighbours
     CHECK(r.rays.camera <= uint64_t(8 * 4 + 2 * 4 * 255));
 }
 
-TEST_CASE("+AM3: +R bounds the samples; a larger budget lowers the error") {
+TEST_CASE("+AM3: +R bounds the samples, a larger budget lowers the error") {
     Scene s = edge_scene(0.3);
     RenderScene rs(s);
     const RenderResult r1 = render(rs, am3(1));  // at most 4 samples per pixel

@@ -72,7 +72,7 @@ TEST_CASE("spotlight falloff: full inside radius, smoothstep to zero at falloff"
     CHECK(spotlight_factor(-0.5, 0.0, cr, cf) == 0.0);  // behind the light
 }
 
-TEST_CASE("interior fade: fade_color + (1 - fade_color)/(1 + (d/fd)^p); exponential at 1000") {
+TEST_CASE("interior fade: fade_color + (1 - fade_color)/(1 + (d/fd)^p), exponential at 1000") {
     Interior in;
     in.fade_distance = 2.0;
     in.fade_power = 2.0;

@@ -44,7 +44,7 @@ TEST_CASE("filter and transmit: the reference values of docs/povray-3.7.md §3")
     CHECK(ft.r == Approx(0.625));
 }
 
-TEST_CASE("background: colour and alpha; misses are background, not black") {
+TEST_CASE("background: colour and alpha, misses are background, not black") {
     Scene s;
     s.background = RGBFT(RGB(0.2, 0.4, 0.6), 0.0, 0.25);
     RenderScene rs(s);

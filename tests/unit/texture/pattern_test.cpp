@@ -242,7 +242,7 @@ TEST_CASE("pigment_map blends whole pigments evaluated at the warped point") {
     CHECK(c.rgb.b == Approx(0.0));
 }
 
-TEST_CASE("normals: a flat pattern leaves the normal alone; slope_map shapes the gradient") {
+TEST_CASE("normals: a flat pattern leaves the normal alone, slope_map shapes the gradient") {
     TexturePool pool;
     NormalPerturbation n;
     n.pattern.type = PatternType::gradient;
@@ -258,7 +258,9 @@ TEST_CASE("normals: a flat pattern leaves the normal alone; slope_map shapes the
     flat.slope_map = {{0.0, Vec2(0.5, 0.0)}, {1.0, Vec2(0.5, 0.0)}};
     Vec3 f(0.0, 1.0, 0.0);
     pool.normal(flat)->perturb(f, {0.3, 0.0, 0.0});
-    CHECK(f.x == Approx(0.0).margin(1e-9));
+    // POV-Ray's nine-digit pyramid directions sum to -1e-9 in x, not 0: a flat slope map
+    // leans the normal by 2.5e-9 (-2.5 * -1e-9), as in POV-Ray.
+    CHECK(f.x == Approx(2.5e-9).margin(1e-12));
     CHECK(f.y == Approx(1.0));
 }
 
