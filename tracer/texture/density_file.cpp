@@ -2,8 +2,8 @@
 #include "tracer/texture/density_file.hpp"
 
 #include <cmath>
-#include <fstream>
-#include <iterator>
+
+#include "tracer/texture/file_bytes.hpp"
 
 namespace pov::tex {
 
@@ -37,12 +37,12 @@ std::optional<DensityFile> parse_df3(const std::vector<unsigned char>& b, std::s
 }
 
 std::optional<DensityFile> read_df3(const std::string& path, std::string& err) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) {
-        err = "cannot read density file '" + path + "'";
+    std::vector<std::uint8_t> bytes;
+    std::string why;
+    if (!read_file_bytes(path, bytes, why)) {
+        err = "cannot read density file '" + path + "' (" + why + ")";
         return std::nullopt;
     }
-    const std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     std::optional<DensityFile> d = parse_df3(bytes, err);
     if (!d) err = "density file '" + path + "': " + err;
     return d;

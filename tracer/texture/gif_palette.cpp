@@ -2,6 +2,8 @@
 // control extension, image descriptor, variable-width LZW codes, interlaced row order).
 #include "tracer/texture/gif_palette.hpp"
 
+#include "tracer/texture/file_bytes.hpp"
+
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
@@ -27,18 +29,6 @@ struct Reader {
         return lo | (byte() << 8);
     }
 };
-
-bool read_file(const std::string& path, std::vector<uint8_t>& out) {
-    std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(path.c_str(), "rb"), &std::fclose);
-    if (!f) return false;
-    uint8_t buf[65536];
-    size_t n;
-    while ((n = std::fread(buf, 1, sizeof buf, f.get())) > 0) {
-        out.insert(out.end(), buf, buf + n);
-        if (out.size() > (size_t(1) << 28)) return false;
-    }
-    return true;
-}
 
 std::vector<std::array<float, 4>> colour_table(Reader& r, int size) {
     std::vector<std::array<float, 4>> t(static_cast<size_t>(size));
@@ -108,10 +98,11 @@ bool lzw_decode(const std::vector<uint8_t>& data, int min_size, std::vector<uint
 
 std::optional<GifIndexed> read_gif_indices(const std::string& path, std::string& error) {
     std::vector<uint8_t> file;
-    if (!read_file(path, file)) {
-        error = "cannot read";
-        return std::nullopt;
-    }
+    if (!read_file_bytes(path, file, error)) return std::nullopt;
+    return parse_gif_indices(file, error);
+}
+
+std::optional<GifIndexed> parse_gif_indices(const std::vector<uint8_t>& file, std::string& error) {
     if (file.size() < 13 || std::memcmp(file.data(), "GIF8", 4) != 0) {
         error = "not a GIF file";
         return std::nullopt;

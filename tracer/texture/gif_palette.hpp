@@ -18,5 +18,7 @@ struct GifIndexed {
 
 // nullopt (and a reason) for a file that is not a GIF, or is corrupt or truncated.
 std::optional<GifIndexed> read_gif_indices(const std::string& path, std::string& error);
+// The same from the file's bytes.
+std::optional<GifIndexed> parse_gif_indices(const std::vector<uint8_t>& file, std::string& error);
 
 }  // namespace pov::tex

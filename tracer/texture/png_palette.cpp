@@ -1,6 +1,8 @@
 // Indexed PNG reading (PNG specification, ISO/IEC 15948: chunks, zlib stream, row filters).
 #include "tracer/texture/png_palette.hpp"
 
+#include "tracer/texture/file_bytes.hpp"
+
 #include <zlib.h>
 
 #include <algorithm>
@@ -15,24 +17,6 @@ namespace {
 
 uint32_t be32(const uint8_t* p) { return uint32_t(p[0]) << 24 | uint32_t(p[1]) << 16 | uint32_t(p[2]) << 8 | p[3]; }
 
-bool read_file(const std::string& path, std::vector<uint8_t>& out, std::string& error) {
-    std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(path.c_str(), "rb"), &std::fclose);
-    if (!f) {
-        error = "cannot open";
-        return false;
-    }
-    uint8_t buf[65536];
-    size_t n;
-    while ((n = std::fread(buf, 1, sizeof buf, f.get())) > 0) {
-        out.insert(out.end(), buf, buf + n);
-        if (out.size() > (size_t(1) << 28)) {
-            error = "file too large";
-            return false;
-        }
-    }
-    return true;
-}
-
 int paeth(int a, int b, int c) {
     const int p = a + b - c, pa = std::abs(p - a), pb = std::abs(p - b), pc = std::abs(p - c);
     if (pa <= pb && pa <= pc) return a;
@@ -43,7 +27,11 @@ int paeth(int a, int b, int c) {
 
 std::optional<PngInfo> read_png_info(const std::string& path, std::string& error) {
     std::vector<uint8_t> file;
-    if (!read_file(path, file, error)) return std::nullopt;
+    if (!read_file_bytes(path, file, error)) return std::nullopt;
+    return parse_png_info(file, error);
+}
+
+std::optional<PngInfo> parse_png_info(const std::vector<uint8_t>& file, std::string& error) {
     static const uint8_t kSignature[8] = {137, 80, 78, 71, 13, 10, 26, 10};
     if (file.size() < 8 || std::memcmp(file.data(), kSignature, 8) != 0) {
         error = "not a PNG file";

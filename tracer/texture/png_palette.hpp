@@ -25,5 +25,7 @@ struct PngInfo {
 // nullopt (and a reason) for a file that is not a PNG or is corrupt. An interlaced indexed
 // PNG gives its chunks but no indices.
 std::optional<PngInfo> read_png_info(const std::string& path, std::string& error);
+// The same from the file's bytes.
+std::optional<PngInfo> parse_png_info(const std::vector<uint8_t>& file, std::string& error);
 
 }  // namespace pov::tex
