@@ -13,7 +13,7 @@ namespace pov::tex {
 
 namespace {
 
-struct Reader {
+struct GifReader {
     const std::vector<uint8_t>& b;
     size_t pos = 0;
     bool ok = true;
@@ -30,7 +30,7 @@ struct Reader {
     }
 };
 
-std::vector<std::array<float, 4>> colour_table(Reader& r, int size) {
+std::vector<std::array<float, 4>> colour_table(GifReader& r, int size) {
     std::vector<std::array<float, 4>> t(static_cast<size_t>(size));
     for (auto& e : t) {
         const int red = r.byte(), green = r.byte(), blue = r.byte();
@@ -107,7 +107,7 @@ std::optional<GifIndexed> parse_gif_indices(const std::vector<uint8_t>& file, st
         error = "not a GIF file";
         return std::nullopt;
     }
-    Reader r{file, 6};
+    GifReader r{file, 6};
     r.le16();  // screen width and height
     r.le16();
     const int flags = r.byte();
@@ -149,7 +149,11 @@ std::optional<GifIndexed> parse_gif_indices(const std::vector<uint8_t>& file, st
             data.insert(data.end(), file.begin() + long(r.pos), file.begin() + long(r.pos) + len);
             r.pos += size_t(len);
         }
-        if (!r.ok || w <= 0 || h <= 0 || palette.empty()) break;
+        if (!r.ok || w <= 0 || h <= 0 || palette.empty() || min_size < 2 || min_size > 8) break;
+        // Each LZW code takes at least min_size + 1 bits and gives at most 4096 indices: a
+        // frame larger than its data could ever fill is refused before its memory is taken
+        // (a 56-byte file claiming 26728 x 24933 pixels held the fuzzer for minutes).
+        if (size_t(w) * size_t(h) > data.size() * 8 / size_t(min_size + 1) * 4096) break;
         std::vector<uint8_t> seq(size_t(w) * size_t(h), 0);
         if (!lzw_decode(data, min_size, seq)) break;
         GifIndexed out;

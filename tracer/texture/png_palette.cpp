@@ -92,6 +92,12 @@ std::optional<PngInfo> parse_png_info(const std::vector<uint8_t>& file, std::str
     for (size_t i = 0; i < alpha.size() && i < palette.size(); ++i) palette[i][3] = alpha[i] / 255.0f;
 
     const size_t row_bytes = (size_t(width) * size_t(depth) + 7) / 8;
+    // Deflate expands at most 1032:1 (RFC 1951: a 258-byte match in as little as 2 bits), so
+    // image data that cannot hold the rows is refused before their memory is taken.
+    if ((row_bytes + 1) * height > idat.size() * 1032 + 64) {
+        error = "corrupt or truncated image data";
+        return std::nullopt;
+    }
     std::vector<uint8_t> raw((row_bytes + 1) * height);
     z_stream zs{};
     if (inflateInit(&zs) != Z_OK) {

@@ -15,7 +15,9 @@
 #include <string>
 #include <vector>
 
+#include "tracer/texture/gif_palette.hpp"
 #include "tracer/texture/image.hpp"
+#include "tracer/texture/png_palette.hpp"
 
 using namespace pov::tex;
 namespace fs = std::filesystem;
@@ -510,4 +512,45 @@ TEST_CASE("missing, empty, garbage and truncated files give an error, never a cr
         auto img = load_image((dir() / "corrupt_indexed.png").string(), err);
         CHECK((!img || img->width == 5));
     }
+}
+
+TEST_CASE("tiny GIF and PNG files claiming huge frames are refused before their memory is taken", "[image][fuzz]") {
+    // The file povtrace_file_fuzz found (tests/fuzz/file_fuzz.cpp): a 3x4 screen, then a
+    // 26728 x 24933 frame with 9 bytes of LZW data; it held the reader for minutes, 1.3 GB.
+    const unsigned char gif[] = {0x47, 0x49, 0x46, 0x38, 0x39, 0x61, 0x03, 0x00, 0x04, 0x00, 0x81, 0x00, 0x00, 0xff,
+                                 0x00, 0x00, 0x00, 0xff, 0x00, 0x00, 0x00, 0xff, 0x0a, 0x14, 0x1e, 0x21, 0xf9, 0x04,
+                                 0x01, 0x00, 0x02, 0x01, 0x00, 0x2c, 0x00, 0x00, 0x00, 0x00, 0x68, 0x68, 0x65, 0x61,
+                                 0x00, 0x02, 0x08, 0xc4, 0x28, 0x31, 0x20, 0x46, 0x2d, 0x41, 0x01, 0x00, 0x3b};
+    std::string err;
+    CHECK_FALSE(pov::tex::parse_gif_indices(std::vector<uint8_t>(std::begin(gif), std::end(gif)), err));
+    CHECK(err == "corrupt or truncated GIF");
+    // The same frame at 2 x 2 is read: the bound refuses only what the data cannot fill.
+    std::vector<uint8_t> small(std::begin(gif), std::end(gif));
+    small[38] = 2; small[39] = 0; small[40] = 2; small[41] = 0;
+    auto ok = pov::tex::parse_gif_indices(small, err);
+    REQUIRE(ok);
+    CHECK(ok->width == 2);
+    CHECK(ok->indices.size() == 4);
+
+    // An indexed PNG whose header claims 16384 x 16384 pixels over 10 bytes of IDAT.
+    const auto be32 = [](std::vector<uint8_t>& v, uint32_t x) {
+        for (int s = 24; s >= 0; s -= 8) v.push_back(uint8_t(x >> s));
+    };
+    const auto chunk = [&](std::vector<uint8_t>& v, const char* type, const std::vector<uint8_t>& data) {
+        be32(v, uint32_t(data.size()));
+        v.insert(v.end(), type, type + 4);
+        v.insert(v.end(), data.begin(), data.end());
+        be32(v, 0);  // the CRC is not checked by the palette reader
+    };
+    std::vector<uint8_t> png = {137, 80, 78, 71, 13, 10, 26, 10};
+    std::vector<uint8_t> ihdr;
+    be32(ihdr, 16384);
+    be32(ihdr, 16384);
+    ihdr.insert(ihdr.end(), {8, 3, 0, 0, 0});
+    chunk(png, "IHDR", ihdr);
+    chunk(png, "PLTE", {255, 0, 0});
+    chunk(png, "IDAT", {0x78, 0x9c, 0x63, 0x00, 0x00, 0x00, 0x01, 0x00, 0x01, 0x00});
+    chunk(png, "IEND", {});
+    CHECK_FALSE(pov::tex::parse_png_info(png, err));
+    CHECK(err == "corrupt or truncated image data");
 }
