@@ -12,6 +12,15 @@ option(POVTRACE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanit
 option(POVTRACE_WERROR "Treat warnings as errors" OFF)
 option(POVTRACE_TESTS "Build the test suite" ON)
 option(POVTRACE_FUZZ "Build the libFuzzer parser target (clang only)" OFF)
+# Unity build: each target's sources compiled in batches (CMake's default of 8 files), the
+# headers (PEGTL, the scene types, Catch2) parsed once per batch instead of once per file. The
+# README's set-up and test commands turn it on; for editing leave it off (a changed file then
+# recompiles alone). Names at file scope must differ between the files of a target
+# (docs/building.md).
+option(POVTRACE_UNITY "Unity (batched) build of every target" OFF)
+if(POVTRACE_UNITY)
+  set(CMAKE_UNITY_BUILD ON)
+endif()
 option(POVTRACE_X86_64_V3 "Compile for x86-64-v3 (AVX2, FMA, BMI2) when the build machine runs it" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic)

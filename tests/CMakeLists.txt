@@ -23,6 +23,9 @@ function(povtrace_unit_tests area lib)
   add_executable(povtrace_${area}_tests ${sources} $<TARGET_OBJECTS:povtrace_catch_main>)
   target_link_libraries(povtrace_${area}_tests PRIVATE ${lib} Catch2::Catch2)
   target_include_directories(povtrace_${area}_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  # Test files are written one by one (helpers of the same name, using-directives): no unity
+  # build for them; the precompiled Catch2 header below is their shared part.
+  set_target_properties(povtrace_${area}_tests PROPERTIES UNITY_BUILD OFF)
   # Catch2's header is a third of a test file's compile time: precompile it once per program
   # (not under a compiler launcher such as ccache, which would stop caching these files).
   if(NOT CMAKE_CXX_COMPILER_LAUNCHER)

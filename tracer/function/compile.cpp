@@ -14,7 +14,6 @@
 namespace pov::fn {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 constexpr long kMaxLoop = 10000000;  // sum/prod iterations (POV-Ray has no bound; a scene cannot mean more)
 
 double math1(Math1 f, double a) {

@@ -11,7 +11,6 @@
 namespace pov::fn {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kDeg = kPi / 180.0;
 
 // Most algebraic surfaces: the polynomial r scaled by the field strength and clamped to +-10.

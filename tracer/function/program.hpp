@@ -7,6 +7,7 @@
 // the caller's frame, so one program runs on every render thread without locks.
 #include <cstdint>
 #include <memory>
+#include <numbers>
 #include <vector>
 
 #include "scene/function.hpp"
@@ -18,6 +19,8 @@ class TexturePool;
 }  // namespace pov::tex
 
 namespace pov::fn {
+
+inline constexpr double kPi = std::numbers::pi;  // shared by compile.cpp and internal.cpp
 
 enum class Code : std::uint8_t {
     Mov, Neg, Add, Sub, Mul, Div, Lt, Le, Eq, Ne, Ge, Gt, And, Or,

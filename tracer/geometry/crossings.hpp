@@ -95,6 +95,8 @@ struct CurveSeg {
     int degree = 3;         // 1, 2 or 3
     Vec2 lo{-kInf}, hi{kInf};  // the segment's extent (inside tests skip segments beyond it)
     Vec2 at(double s) const { return ((A * s + B) * s + C) * s + D; }
+    // at(s), exact at the two ends
+    Vec2 point(double s) const { return s == 0.0 ? p0 : s == 1.0 ? p1 : at(s); }
     Vec2 tangent(double s) const { return (3.0 * A * s + 2.0 * B) * s + C; }
 };
 

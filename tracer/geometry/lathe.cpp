@@ -17,8 +17,6 @@ namespace pov::trace {
 namespace {
 thread_local std::vector<Crossing> tl_lathe_crossings;
 
-Vec2 point_at(const CurveSeg& c, double s) { return s == 0.0 ? c.p0 : s == 1.0 ? c.p1 : c.at(s); }
-
 // a[0..3] * b[0..3] -> r[0..6]
 void mul3(const double* a, const double* b, double* r) {
     for (int i = 0; i < 7; ++i) r[i] = 0.0;
@@ -45,7 +43,7 @@ bool LatheShape::inside(const Vec3& p) const {
         if (p.y < c.lo.y || p.y > c.hi.y || c.hi.x < r) continue;  // no crossing beyond r there
         const double g[4] = {c.D.y - p.y, c.C.y, c.B.y, c.A.y};
         sign_changes_01(g, c.degree, c.p0.y - p.y, c.p1.y - p.y, [&](double s) {
-            if (point_at(c, s).x >= r) in = !in;
+            if (c.point(s).x >= r) in = !in;
         });
     }
     return in;
@@ -83,7 +81,7 @@ void LatheShape::hits(const Leaf* leaf, const Vec3& o, const Vec3& d, double wlo
             g[0] += kc;
             auto gend = [&](const Vec2& q) { return ka * q.y * q.y + kb * q.y + kc - ky * q.x * q.x; };
             sign_changes_01(g, 2 * c.degree, gend(c.p0), gend(c.p1), [&](double s) {
-                const Vec2 q = point_at(c, s);
+                const Vec2 q = c.point(s);
                 double t = (q.y - p.y) / d.y;
                 // s is ill-conditioned for lines close to horizontal (two roots close together,
                 // amplified by 1 / d.y): Newton on (s, t) for rho(t)^2 = x(s)^2, y(t) = y(s)
@@ -110,7 +108,7 @@ void LatheShape::hits(const Leaf* leaf, const Vec3& o, const Vec3& d, double wlo
             const CurveSeg& c = segs[std::size_t(i)];
             const double g[4] = {c.D.y - p.y, c.C.y, c.B.y, c.A.y};
             sign_changes_01(g, c.degree, c.p0.y - p.y, c.p1.y - p.y, [&](double s) {
-                const double r = point_at(c, s).x;
+                const double r = c.point(s).x;
                 const double disc = pb * pb - a2 * (pc - r * r);
                 if (!(disc > 0.0)) return;
                 const double h = std::sqrt(disc);

@@ -39,8 +39,6 @@ double nearest_parameter(const CurveSeg& c, const Vec2& q) {
 
 namespace {
 thread_local std::vector<Crossing> tl_prism_crossings;
-
-Vec2 point_at(const CurveSeg& c, double s) { return s == 0.0 ? c.p0 : s == 1.0 ? c.p1 : c.at(s); }
 }  // namespace
 
 bool PrismShape::in_outline(double x, double z) const {
@@ -50,7 +48,7 @@ bool PrismShape::in_outline(double x, double z) const {
         if (z < c.lo.y || z > c.hi.y || c.hi.x <= x) continue;  // no crossing right of x there
         const double g[4] = {c.D.y - z, c.C.y, c.B.y, c.A.y};
         sign_changes_01(g, c.degree, c.p0.y - z, c.p1.y - z, [&](double s) {
-            if (point_at(c, s).x > x) in = !in;
+            if (c.point(s).x > x) in = !in;
         });
     }
     return in;
@@ -127,7 +125,7 @@ void PrismShape::hits(const Leaf* leaf, const Vec3& o, const Vec3& d, double wlo
                                      c.B.x * d.z - c.B.y * d.x, c.A.x * d.z - c.A.y * d.x};
                 const double g0 = c.p0.x * d.z - c.p0.y * d.x - k0, g1 = c.p1.x * d.z - c.p1.y * d.x - k0;
                 sign_changes_01(g, c.degree, g0, g1, [&](double s) {
-                    const Vec2 q = point_at(c, s);
+                    const Vec2 q = c.point(s);
                     const double t = use_x ? (q.x - p.x) / d.x : (q.y - p.z) / d.z;
                     if (in_height(t)) xs.push_back({t, 2 * i});
                 });
@@ -141,7 +139,7 @@ void PrismShape::hits(const Leaf* leaf, const Vec3& o, const Vec3& d, double wlo
                                  N.x * c.A.x + N.z * c.A.y};
             const double g0 = N.x * c.p0.x + N.y + N.z * c.p0.y, g1 = N.x * c.p1.x + N.y + N.z * c.p1.y;
             sign_changes_01(g, c.degree, g0, g1, [&](double s) {
-                const Vec2 q = point_at(c, s);
+                const Vec2 q = c.point(s);
                 const Vec3 W(q.x, 1.0, q.y);
                 const Vec3 dw = glm::cross(d, W);
                 const double den = glm::dot(dw, dw);

@@ -39,37 +39,6 @@ const Vec2 kHex37[] = {
     {0.0, -0.25}};
 const int kHex37Steps[] = {7, 6, 6, 4, 4, 4, 4, 2, 0};
 
-// Regularised upper incomplete gamma Q(a, x): series for x < a + 1, continued fraction
-// otherwise (Numerical Recipes section 6.2 formulation).
-double gamma_q(double a, double x) {
-    if (x <= 0.0) return 1.0;
-    const double lg = std::lgamma(a);
-    if (x < a + 1.0) {
-        double sum = 1.0 / a, term = sum, ap = a;
-        for (int i = 0; i < 1000; ++i) {
-            ap += 1.0;
-            term *= x / ap;
-            sum += term;
-            if (std::abs(term) < std::abs(sum) * 1e-16) break;
-        }
-        return 1.0 - sum * std::exp(-x + a * std::log(x) - lg);
-    }
-    double b = x + 1.0 - a, c = 1e300, d = 1.0 / b, h = d;
-    for (int i = 1; i < 1000; ++i) {
-        const double an = -i * (i - a);
-        b += 2.0;
-        d = an * d + b;
-        if (std::abs(d) < 1e-300) d = 1e-300;
-        c = b + an / c;
-        if (std::abs(c) < 1e-300) c = 1e-300;
-        d = 1.0 / d;
-        const double del = d * c;
-        h *= del;
-        if (std::abs(del - 1.0) < 1e-16) break;
-    }
-    return std::exp(-x + a * std::log(x) - lg) * h;
-}
-
 // POV-Ray's sub-random disc generator: point i (from 1) of the Halton sequences in bases 2
 // and 3, mapped to the disc of radius 0.5 by r^2 = 0.25 h2, angle = 2 pi h3.
 double radical_inverse(unsigned i, unsigned base) {
@@ -88,19 +57,6 @@ Vec2 disc_point(unsigned i) {
 }
 
 }  // namespace
-
-double chi_square_inverse_complemented(double df, double p) {
-    // Q(df/2, x/2) falls monotonically from 1 to 0: bisect on x.
-    if (p >= 1.0) return 0.0;
-    const double a = 0.5 * df;
-    double lo = 0.0, hi = std::max(1.0, df);
-    while (gamma_q(a, 0.5 * hi) > p) hi *= 2.0;
-    for (int i = 0; i < 200; ++i) {
-        const double mid = 0.5 * (lo + hi);
-        if (gamma_q(a, 0.5 * mid) > p) lo = mid; else hi = mid;
-    }
-    return 0.5 * (lo + hi);
-}
 
 CameraRays::CameraRays(const Camera& camera, int width, int height, int noise_generator)
     : cam_(camera), width_(width), height_(height) {
@@ -281,9 +237,9 @@ void CameraRays::setup_focal_blur() {
     const int n = cam_.blur_samples_max;
     thresholds_.assign(n, 0.0);
     if (n > 1) {
-        const double t1 = cam_.variance / chi_square_inverse_complemented(n - 1, cam_.confidence);
+        const double t1 = cam_.variance / chi_square_inverse_upper(n - 1, cam_.confidence);
         for (int i = 0; i < n; ++i)
-            thresholds_[i] = t1 * chi_square_inverse_complemented(i + 1, cam_.confidence);
+            thresholds_[i] = t1 * chi_square_inverse_upper(i + 1, cam_.confidence);
     }
 
     const Vec2* base = kGrid4;

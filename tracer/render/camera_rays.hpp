@@ -5,6 +5,7 @@
 #include <memory>
 #include <vector>
 
+#include "tracer/render/chi_square.hpp"
 #include "scene/camera.hpp"
 #include "tracer/geometry/ray.hpp"
 
@@ -78,8 +79,5 @@ private:
     double focal_scale_ = 1.0;  // focal distance / |direction|
 };
 
-// Inverse of the complemented chi-square distribution (Cephes' chdtri): the x with
-// P(chi2_df > x) = p.
-double chi_square_inverse_complemented(double df, double p);
 
 }  // namespace pov::trace

@@ -7,6 +7,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "tracer/render/chi_square.hpp"
 #include "scene/scene.hpp"
 #include "tracer/texture/material.hpp"
 
@@ -30,9 +31,6 @@ struct MediaEval {
 // direction to the light and the viewing ray's direction).
 double media_phase(int type, double eccentricity, double c);
 
-// x with Q(df / 2, x / 2) = y: the point beyond which a chi-square variable with df degrees
-// of freedom lies with probability y (Cephes' chdtri, as POV-Ray uses it).
-double chi_square_inverse_upper(double df, double y);
 
 class MediaSet {
 public:

@@ -7,13 +7,13 @@
 #include <numbers>
 
 #include "tracer/texture/density_file.hpp"
+#include "tracer/texture/constants.hpp"
 #include "tracer/texture/material.hpp"
 #include "tracer/texture/pattern_funcs.hpp"
 
 namespace pov::tex {
 
 namespace {
-constexpr double kEps = 1e-10;
 
 // POV-Ray's wrap of a slope value into [0, 1): exactly 1 stays just below 1.
 double wrap_unit(double v, bool near_one) {

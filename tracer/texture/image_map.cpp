@@ -1,6 +1,7 @@
 // POV-Ray 3.7 image lookups; see image_map.hpp. Colours are single precision where POV-Ray's
 // are (its Colour is float), interpolation sums in double as there.
 #include "tracer/texture/image_map.hpp"
+#include "tracer/texture/constants.hpp"
 
 #include <cmath>
 
@@ -9,8 +10,6 @@ namespace pov::tex {
 namespace {
 
 constexpr double kEpsilon = 1e-10;
-constexpr double kPi = 3.1415926535897932384626;
-constexpr double kTwoPi = 6.283185307179586476925286766560;
 
 using Colour5 = std::array<float, 5>;  // r, g, b, filter, transmit
 

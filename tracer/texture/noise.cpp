@@ -1,5 +1,6 @@
 // POV-Ray 3.7 noise, turbulence and their tables; see noise.hpp and docs/povray-noise.md.
 #include "tracer/texture/noise.hpp"
+#include "tracer/texture/constants.hpp"
 
 #include <algorithm>
 #include <array>
@@ -348,7 +349,6 @@ int hash3d(int a, int b, int c) {
 double pattern_rand(int index) { return kRands[unsigned(index) & (kPatternRands - 1)]; }
 
 namespace {
-constexpr double kTwoPi = 6.283185307179586476925286766560;
 }
 
 double cycloidal(double v) {

@@ -6,12 +6,12 @@
 #include <cmath>
 
 #include "tracer/texture/noise.hpp"
+#include "tracer/texture/constants.hpp"
 #include "tracer/texture/pattern_funcs.hpp"
 
 namespace pov::tex {
 
 namespace {
-constexpr double kEps = 1e-10;
 
 Turbulence turb_of(const PatternEval& pat) {
     return Turbulence{pat.turb.octaves, pat.turb.omega, pat.turb.lambda};

@@ -1,6 +1,7 @@
 // Warps and the value pipeline of a pattern (POV-Ray 3.7 pattern/warps.cpp Warp_EPoint,
 // Warp_Normal, UnWarp_Normal; pattern/pattern.cpp Evaluate_TPat).
 #include "tracer/texture/pattern_eval.hpp"
+#include "tracer/texture/constants.hpp"
 #include "tracer/function/program.hpp"
 
 #include <algorithm>
@@ -13,7 +14,6 @@ namespace pov::tex {
 
 namespace {
 constexpr double kCoordinateLimit = 1.0e17;
-constexpr double kTwoPi = 2.0 * std::numbers::pi;
 
 Turbulence turb_of(const TurbulenceParams& t) { return Turbulence{t.octaves, t.omega, t.lambda}; }
 

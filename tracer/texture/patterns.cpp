@@ -6,13 +6,12 @@
 #include <numbers>
 
 #include "tracer/texture/pattern_funcs.hpp"
+#include "tracer/texture/constants.hpp"
 #include "tracer/texture/noise.hpp"
 
 namespace pov::tex {
 
 namespace {
-constexpr double kEps = 1e-10;  // POV-Ray's EPSILON
-constexpr double kTwoPi = 2.0 * std::numbers::pi;
 
 // POV-Ray's FLOOR macro (texture.h): floor for x >= 0, -floor(-x) - 1 below (so a negative
 // whole number goes one lower).

@@ -72,7 +72,7 @@ TEST_CASE("focal blur: every aperture ray passes through the focal-plane point")
 
 TEST_CASE("chi-square inverse matches tabulated quantiles") {
     // P(chi2_1 > 2.7055) = 0.1, P(chi2_10 > 15.987) = 0.1, P(chi2_4 > 9.4877) = 0.05
-    CHECK(chi_square_inverse_complemented(1, 0.1) == Approx(2.7055).epsilon(1e-4));
-    CHECK(chi_square_inverse_complemented(10, 0.1) == Approx(15.987).epsilon(1e-4));
-    CHECK(chi_square_inverse_complemented(4, 0.05) == Approx(9.4877).epsilon(1e-4));
+    CHECK(chi_square_inverse_upper(1, 0.1) == Approx(2.7055).epsilon(1e-4));
+    CHECK(chi_square_inverse_upper(10, 0.1) == Approx(15.987).epsilon(1e-4));
+    CHECK(chi_square_inverse_upper(4, 0.05) == Approx(9.4877).epsilon(1e-4));
 }
