@@ -2,6 +2,8 @@
 // control extension, image descriptor, variable-width LZW codes, interlaced row order).
 #include "tracer/texture/gif_palette.hpp"
 
+#include "tracer/texture/file_bytes.hpp"
+
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
@@ -11,7 +13,7 @@ namespace pov::tex {
 
 namespace {
 
-struct Reader {
+struct GifReader {
     const std::vector<uint8_t>& b;
     size_t pos = 0;
     bool ok = true;
@@ -28,19 +30,7 @@ struct Reader {
     }
 };
 
-bool read_file(const std::string& path, std::vector<uint8_t>& out) {
-    std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(path.c_str(), "rb"), &std::fclose);
-    if (!f) return false;
-    uint8_t buf[65536];
-    size_t n;
-    while ((n = std::fread(buf, 1, sizeof buf, f.get())) > 0) {
-        out.insert(out.end(), buf, buf + n);
-        if (out.size() > (size_t(1) << 28)) return false;
-    }
-    return true;
-}
-
-std::vector<std::array<float, 4>> colour_table(Reader& r, int size) {
+std::vector<std::array<float, 4>> colour_table(GifReader& r, int size) {
     std::vector<std::array<float, 4>> t(static_cast<size_t>(size));
     for (auto& e : t) {
         const int red = r.byte(), green = r.byte(), blue = r.byte();
@@ -108,15 +98,16 @@ bool lzw_decode(const std::vector<uint8_t>& data, int min_size, std::vector<uint
 
 std::optional<GifIndexed> read_gif_indices(const std::string& path, std::string& error) {
     std::vector<uint8_t> file;
-    if (!read_file(path, file)) {
-        error = "cannot read";
-        return std::nullopt;
-    }
+    if (!read_file_bytes(path, file, error)) return std::nullopt;
+    return parse_gif_indices(file, error);
+}
+
+std::optional<GifIndexed> parse_gif_indices(const std::vector<uint8_t>& file, std::string& error) {
     if (file.size() < 13 || std::memcmp(file.data(), "GIF8", 4) != 0) {
         error = "not a GIF file";
         return std::nullopt;
     }
-    Reader r{file, 6};
+    GifReader r{file, 6};
     r.le16();  // screen width and height
     r.le16();
     const int flags = r.byte();
@@ -158,7 +149,11 @@ std::optional<GifIndexed> read_gif_indices(const std::string& path, std::string&
             data.insert(data.end(), file.begin() + long(r.pos), file.begin() + long(r.pos) + len);
             r.pos += size_t(len);
         }
-        if (!r.ok || w <= 0 || h <= 0 || palette.empty()) break;
+        if (!r.ok || w <= 0 || h <= 0 || palette.empty() || min_size < 2 || min_size > 8) break;
+        // Each LZW code takes at least min_size + 1 bits and gives at most 4096 indices: a
+        // frame larger than its data could ever fill is refused before its memory is taken
+        // (a 56-byte file claiming 26728 x 24933 pixels held the fuzzer for minutes).
+        if (size_t(w) * size_t(h) > data.size() * 8 / size_t(min_size + 1) * 4096) break;
         std::vector<uint8_t> seq(size_t(w) * size_t(h), 0);
         if (!lzw_decode(data, min_size, seq)) break;
         GifIndexed out;
