@@ -102,7 +102,7 @@ double flatness_of(const Patch& p) {
     return dist;
 }
 
-struct Builder {
+struct PatchMeshBuilder {
     const BicubicPatch& b;
     Patch cp;
     MeshData& m;
@@ -164,7 +164,7 @@ struct Builder {
 
 std::shared_ptr<const MeshData> tessellate_bicubic_patch(const BicubicPatch& b) {
     auto m = std::make_shared<MeshData>();
-    Builder bl{b, {}, *m};
+    PatchMeshBuilder bl{b, {}, *m};
     for (int i = 0; i < 4; ++i)
         for (int j = 0; j < 4; ++j) bl.cp[i][j] = b.p[i][j];
     bl.build(bl.cp, 0.0, 1.0, 0.0, 1.0, 0);
