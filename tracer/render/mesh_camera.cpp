@@ -4,12 +4,11 @@
 #include <cmath>
 
 #include "scene/object.hpp"
+#include "tracer/render/constants.hpp"
 
 namespace pov::trace {
 
 namespace {
-constexpr double kEpsilon = 1e-10;
-
 Vec3 single(const Vec3& v) { return Vec3(float(v.x), float(v.y), float(v.z)); }
 
 int uv_cell(double c) { return std::clamp(int(c * 10.0), 0, 9); }

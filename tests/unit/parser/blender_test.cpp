@@ -44,7 +44,7 @@ difference { object { DATACube } object { DATACube scale 0.5 translate x } insid
     CHECK(p.scene.lights.size() == 2);
     CHECK(p.scene.lights[0].location.x == Approx(4.076245));
     CHECK(p.scene.lights[0].area);
-    CHECK(p.scene.lights[0].area_light.illumination);
+    CHECK(p.scene.lights[0].area_illumination);
     CHECK(p.scene.lights[1].point_at.z == Approx(4.0));
     CHECK(p.scene.camera.aperture == 0.25);
     CHECK(p.scene.background.transmit == 1.0);
@@ -109,7 +109,7 @@ TEST_CASE("an area light without `adaptive` samples its whole grid, as POV-Ray 3
                    "light_source { <0, 5, 0> rgb 1 area_light <2,0,0>, <0,0,1> 7, 3 adaptive 0 }");
     REQUIRE(p.scene.lights.size() == 2);
     CHECK(p.scene.lights[0].area_light.adaptive == 100);
-    CHECK(p.scene.lights[0].area_light.illumination);
+    CHECK(p.scene.lights[0].area_illumination);
     CHECK(p.scene.lights[1].area_light.adaptive == 0);
-    CHECK_FALSE(p.scene.lights[1].area_light.illumination);
+    CHECK_FALSE(p.scene.lights[1].area_illumination);
 }
