@@ -49,28 +49,7 @@ Geometry parse_parametric(Parser& p, const Token& kw) {
             }
         } else if (t.is(Kw::k_contained_by)) {
             p.next();
-            p.expect('{', "after contained_by");
-            const Token s = p.next();
-            if (s.is(Kw::k_box)) {
-                p.expect('{', "after box");
-                const Vec3 c1 = p.parse_vector3();
-                p.optional_comma();
-                const Vec3 c2 = p.parse_vector3();
-                p.expect('}', "to close the box");
-                g.sphere_container = false;
-                g.box_lo = glm::min(c1, c2);
-                g.box_hi = glm::max(c1, c2);
-            } else if (s.is(Kw::k_sphere)) {
-                p.expect('{', "after sphere");
-                g.center = p.parse_vector3();
-                p.optional_comma();
-                g.radius = std::abs(p.parse_float());
-                p.expect('}', "to close the sphere");
-                g.sphere_container = true;
-            } else {
-                p.error(s, "contained_by takes a box or a sphere");
-            }
-            p.expect('}', "to close contained_by");
+            parse_contained_by(p, g.sphere_container, g.box_lo, g.box_hi, g.center, g.radius);
         } else {
             break;
         }

@@ -238,28 +238,7 @@ Geometry parse_isosurface(Parser& p, const Token& kw) {
             take_function(std::get<std::shared_ptr<const FunctionVal>>(t.sym->data), t);
         } else if (t.is(Kw::k_contained_by)) {
             p.next();
-            p.expect('{', "after contained_by");
-            const Token s = p.next();
-            if (s.is(Kw::k_box)) {
-                p.expect('{', "after box");
-                const Vec3 a = p.parse_vector3();
-                p.optional_comma();
-                const Vec3 b = p.parse_vector3();
-                p.expect('}', "to close the box");
-                iso.sphere_container = false;
-                iso.box_lo = glm::min(a, b);
-                iso.box_hi = glm::max(a, b);
-            } else if (s.is(Kw::k_sphere)) {
-                p.expect('{', "after sphere");
-                iso.center = p.parse_vector3();
-                p.optional_comma();
-                iso.radius = std::abs(p.parse_float());
-                p.expect('}', "to close the sphere");
-                iso.sphere_container = true;
-            } else {
-                p.error(s, "contained_by takes a box or a sphere");
-            }
-            p.expect('}', "to close contained_by");
+            parse_contained_by(p, iso.sphere_container, iso.box_lo, iso.box_hi, iso.center, iso.radius);
         } else if (t.is(Kw::k_threshold)) {
             p.next();
             iso.threshold = p.parse_float();
@@ -497,6 +476,33 @@ Geometry parse_blob(Parser& p, const Token& kw) {
     return b;
 }
 }  // namespace
+
+// contained_by { box { <a>, <b> } | sphere { <c>, r } } of isosurface and parametric (after
+// the keyword): POV-Ray's Parse_Isosurface / Parse_Parametric container.
+void parse_contained_by(Parser& p, bool& sphere, Vec3& box_lo, Vec3& box_hi, Vec3& center, double& radius) {
+    p.expect('{', "after contained_by");
+    const Token s = p.next();
+    if (s.is(Kw::k_box)) {
+        p.expect('{', "after box");
+        const Vec3 a = p.parse_vector3();
+        p.optional_comma();
+        const Vec3 b = p.parse_vector3();
+        p.expect('}', "to close the box");
+        sphere = false;
+        box_lo = glm::min(a, b);
+        box_hi = glm::max(a, b);
+    } else if (s.is(Kw::k_sphere)) {
+        p.expect('{', "after sphere");
+        center = p.parse_vector3();
+        p.optional_comma();
+        radius = std::abs(p.parse_float());
+        p.expect('}', "to close the sphere");
+        sphere = true;
+    } else {
+        p.error(s, "contained_by takes a box or a sphere");
+    }
+    p.expect('}', "to close contained_by");
+}
 
 ShapeParser shape_parser(Kw k) {
     switch (k) {

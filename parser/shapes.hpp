@@ -23,5 +23,7 @@ Geometry parse_julia_fractal(Parser& p, const Token& kw);  // shapes_julia.cpp
 Geometry parse_bicubic_patch(Parser& p, const Token& kw);  // shapes_bicubic.cpp
 // parametric { ... } (parser/parametric.cpp)
 Geometry parse_parametric(Parser& p, const Token& kw);
+// contained_by { box { a, b } | sphere { c, r } } after the keyword (isosurface, parametric).
+void parse_contained_by(Parser& p, bool& sphere, Vec3& box_lo, Vec3& box_hi, Vec3& center, double& radius);
 
 }  // namespace pov::parse

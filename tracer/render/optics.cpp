@@ -42,6 +42,16 @@ RGB metallic_tint(double metallic, double cos_angle, const RGB& pigment) {
     return RGB(1.0) + (metallic * (1.0 - fr)) * (pigment - RGB(1.0));
 }
 
+Vec3 reflection_direction(const Vec3& d, const Vec3& normal, const Vec3& raw_normal) {
+    Vec3 dir = d - 2.0 * glm::dot(d, normal) * normal;
+    const double below = glm::dot(dir, raw_normal);
+    if (below < 0.0) {
+        if (glm::dot(dir, normal) < 0.0) dir = d - 2.0 * glm::dot(d, raw_normal) * raw_normal;
+        else dir += (-2.0 * below) * raw_normal;
+    }
+    return glm::normalize(dir);
+}
+
 bool refract_direction(const Vec3& d, const Vec3& n_facing, double eta, Vec3& out) {
     const double n = -glm::dot(d, n_facing);
     const double t = 1.0 + eta * eta * (n * n - 1.0);

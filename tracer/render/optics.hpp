@@ -20,6 +20,11 @@ RGB reflectivity(const Reflection& r, double c, double ior_ratio, double& weight
 // Fr from x = acos(cos_angle) / (pi/2).
 RGB metallic_tint(double metallic, double cos_angle, const RGB& pigment);
 
+// The mirror direction of d about `normal` (a layer's perturbed normal). When the perturbed
+// normal would send it below the surface, POV-Ray's ComputeReflection fix: reflect about the
+// true normal `raw_normal` instead, or push it back above once more. Unit result.
+Vec3 reflection_direction(const Vec3& d, const Vec3& normal, const Vec3& raw_normal);
+
 // Heckbert refraction: D unit, N unit facing the incoming ray, eta = n1/n2.
 // Returns false on total internal reflection.
 bool refract_direction(const Vec3& d, const Vec3& n_facing, double eta, Vec3& out);

@@ -29,16 +29,6 @@ Vec3 rotate_about(const Vec3& v, const Vec3& a, double t) {
     return v * c + glm::cross(a, v) * s + a * (glm::dot(a, v) * (1.0 - c));
 }
 
-Vec3 reflect_dir(const Vec3& d, const Vec3& normal, const Vec3& raw_normal) {
-    Vec3 dir = d - 2.0 * glm::dot(d, normal) * normal;
-    const double below = glm::dot(dir, raw_normal);
-    if (below < 0.0) {
-        if (glm::dot(dir, normal) < 0.0) dir = d - 2.0 * glm::dot(d, raw_normal) * raw_normal;
-        else dir += (-2.0 * below) * raw_normal;
-    }
-    return glm::normalize(dir);
-}
-
 bool merged_on(PhotonSwitch light, PhotonSwitch obj) {
     return (light == PhotonSwitch::On || obj == PhotonSwitch::On) &&
            !(light == PhotonSwitch::Off || obj == PhotonSwitch::Off);
@@ -320,7 +310,7 @@ struct Shooter {
                 const RGB c = lr.exponent_inv != 1.0 ? lr.reflec * glm::pow(colour, RGB(lr.exponent_inv))
                                                      : lr.reflec * colour;
                 // POV-Ray reflects every layer about the last layer's normal.
-                trace(Ray{hit.point, reflect_dir(ray.dir, lay, raw)}, c, lr.weight * max3v(lr.reflec), media, level,
+                trace(Ray{hit.point, reflection_direction(ray.dir, lay, raw)}, c, lr.weight * max3v(lr.reflec), media, level,
                       true);
             }
         }
@@ -332,7 +322,7 @@ struct Shooter {
                      bool reflected) {
         Vec3 dir;
         if (!refract_direction(ray.dir, glm::dot(ray.dir, normal) <= 0.0 ? normal : -normal, eta, dir)) {
-            trace(Ray{hit.point, reflect_dir(ray.dir, normal, raw)}, colour, weight, media, level, true);
+            trace(Ray{hit.point, reflection_direction(ray.dir, normal, raw)}, colour, weight, media, level, true);
             return true;
         }
         trace(Ray{hit.point, dir}, colour * gfilcol, weight, beyond, level, reflected);

@@ -14,20 +14,6 @@
 
 namespace pov::trace {
 
-namespace {
-Vec3 reflection_direction(const Vec3& d, const Vec3& normal, const Vec3& raw_normal) {
-    Vec3 dir = d - 2.0 * glm::dot(d, normal) * normal;
-    // A perturbed normal can send the ray below the surface (POV-Ray's ComputeReflection
-    // fix): reflect about the true normal instead, or once more about it.
-    const double below = glm::dot(dir, raw_normal);
-    if (below < 0.0) {
-        if (glm::dot(dir, normal) < 0.0) dir = d - 2.0 * glm::dot(d, raw_normal) * raw_normal;
-        else dir += (-2.0 * below) * raw_normal;
-    }
-    return glm::normalize(dir);
-}
-}  // namespace
-
 Integrator::Integrator(const RenderScene& scene, const RenderSettings& settings)
     : scene_(scene),
       pov_(scene.scene()),

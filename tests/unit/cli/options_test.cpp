@@ -112,7 +112,7 @@ TEST_CASE("display, pause and verbose switches are accepted and ignored", "[cli]
     CHECK(o.input.empty());
 }
 
-TEST_CASE("quality below 9 turns radiosity off; the radiosity switches are accepted", "[cli][radiosity]") {
+TEST_CASE("quality below 9 turns radiosity off, the radiosity switches are accepted", "[cli][radiosity]") {
     CHECK(parse_command_line({"+Iscene.pov"}).render.quality == 9);
     CHECK(parse_command_line({"+Iscene.pov", "+Q8"}).render.quality == 8);
     CHECK(parse_command_line({"+Iscene.pov", "Quality=4"}).render.quality == 4);

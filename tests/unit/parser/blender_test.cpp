@@ -81,7 +81,7 @@ TEST_CASE("Blender's orthographic camera form", "[blender][camera]") {
     CHECK(glm::length(p.scene.camera.up) == Approx(22.5));
 }
 
-TEST_CASE("interior caustics keeps 45 times its value; the old finish form keeps its own", "[blender][textures]") {
+TEST_CASE("interior caustics keeps 45 times its value, the old finish form keeps its own", "[blender][textures]") {
     // POV-Ray 3.7 multiplies interior{caustics c} by 45 when it reads it (its shadow rays use
     // 1 + |N.L|^(45 c)); finish{caustics c} (3.0 syntax) is moved to the interior unscaled.
     auto p = parse("sphere { 0, 1 pigment { rgbt 0.9 } interior { caustics 0.15 } }\n"

@@ -64,7 +64,7 @@ TEST_CASE("object and light photons blocks", "[photons]") {
     CHECK_FALSE(q.messages.empty());
 }
 
-TEST_CASE("interior caustics is stored as 45 N; dispersion and its samples", "[photons]") {
+TEST_CASE("interior caustics is stored as 45 N, dispersion and its samples", "[photons]") {
     const auto p = parse("sphere { 0, 1 interior { caustics 1.5 dispersion 1.1 dispersion_samples 12 } }\n");
     const pov::Interior& in = *p.scene.objects[0].interior;
     CHECK(in.caustics == Approx(67.5));

@@ -109,7 +109,7 @@ TEST_CASE("spline entries: order, repeats, floats, terms", "[splines]") {
     CHECK(eval_vec("<0,0,0> + S3(1.5)", "#declare S3 = spline { cubic_spline 0, 1, 1, 4, 2, 8 }").x == 4.0);
 }
 
-TEST_CASE("S(t, type) evaluates a copy of another type; spline { S } copies", "[splines]") {
+TEST_CASE("S(t, type) evaluates a copy of another type, spline { S } copies", "[splines]") {
     CHECK(x_at("L(2, quadratic_spline)") == Approx(3.0).epsilon(1e-12));
     CHECK(x_at("Q(2, linear_spline)") == Approx(2.5));
     CHECK(x_at("L(1.5, cubic_spline)") == Approx(2.625).epsilon(1e-12));

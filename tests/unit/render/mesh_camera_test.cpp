@@ -67,7 +67,7 @@ TEST_CASE("mesh_camera 0: face = row x width + column of the shifted, clamped po
     CHECK_FALSE(rays.ray(3.0, 3.0, 0, r));
 }
 
-TEST_CASE("mesh_camera 0: ray n comes from mesh n; the location z offsets, direction z < 0 reverses") {
+TEST_CASE("mesh_camera 0: ray n comes from mesh n, the location z offsets, direction z < 0 reverses") {
     const MeshCamera mc = camera(2, 0, {strip(4), strip(4, 5.0)});
     MeshCameraRays rays(mc, 4, 1, 0.25, true);
     Ray r;
@@ -92,7 +92,7 @@ TEST_CASE("mesh_camera: the mesh's transformation moves the origin and turns the
     CHECK(std::abs(glm::normalize(r.dir).x) == Approx(1.0));
 }
 
-TEST_CASE("mesh_camera 1: the meshes' faces form one list; only the first ray finds a face") {
+TEST_CASE("mesh_camera 1: the meshes' faces form one list, only the first ray finds a face") {
     const MeshCamera mc = camera(2, 1, {strip(3), strip(5, 7.0)});
     MeshCameraRays rays(mc, 4, 2, 0.0, false);
     Ray r;
@@ -105,7 +105,7 @@ TEST_CASE("mesh_camera 1: the meshes' faces form one list; only the first ray fi
     CHECK_FALSE(rays.ray(0.0, 0.0, 1, r));  // POV-Ray adds rays x faces: beyond the list
 }
 
-TEST_CASE("mesh_camera 2: meshes side by side; the face index uses the image column") {
+TEST_CASE("mesh_camera 2: meshes side by side, the face index uses the image column") {
     const MeshCamera mc = camera(1, 2, {strip(20), strip(20, 3.0)});
     MeshCameraRays rays(mc, 8, 2, 0.0, false);  // bands of 4 columns
     Ray r;
