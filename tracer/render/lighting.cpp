@@ -161,18 +161,7 @@ double Integrator::light_attenuation(const PreparedLight& pl, const Vec3& dir,
         const Vec3 v1 = point - l.location;
         const double k = glm::dot(v1, pl.axis);
         if (!(k > 0.0)) return 0.0;
-        const double len = glm::length(v1 - k * pl.axis);
-        if (!(len < l.falloff)) return 0.0;
-        const double dist = 1.0 - len / l.falloff;
-        a = std::pow(dist, l.tightness);
-        if (l.radius > 0.0 && len > l.radius) {
-            // POV-Ray's cubic_spline(0, 1 - radius / falloff, dist): 0 at the falloff, 1 at the radius
-            const double hi = 1.0 - l.radius / l.falloff;
-            if (dist < hi) {
-                const double s = dist / hi;
-                a *= (3.0 - 2.0 * s) * s * s;
-            }
-        }
+        a = cylinder_factor(glm::length(v1 - k * pl.axis), l.tightness, l.radius, l.falloff);
     } else if (l.spotlight) {
         const double cos_theta = depth > 0.0 ? -glm::dot(dir, pl.axis) : glm::dot(dir, pl.axis);
         a = spotlight_factor(cos_theta, l.tightness, pl.cos_radius, pl.cos_falloff);

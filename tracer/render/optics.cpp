@@ -81,6 +81,20 @@ double spotlight_factor(double cos_theta, double tightness, double cos_radius, d
     return a;
 }
 
+double cylinder_factor(double from_axis, double tightness, double radius, double falloff) {
+    if (!(from_axis < falloff)) return 0.0;
+    const double dist = 1.0 - from_axis / falloff;
+    double a = std::pow(dist, tightness);
+    if (radius > 0.0 && from_axis > radius) {
+        const double hi = 1.0 - radius / falloff;  // 0 at the falloff, 1 at the radius
+        if (dist < hi) {
+            const double s = dist / hi;
+            a *= (3.0 - 2.0 * s) * s * s;
+        }
+    }
+    return a;
+}
+
 double light_fade(const Light& l, double distance) {
     if (l.fade_power > 0.0 && std::abs(l.fade_distance) > kEpsilon)
         return 2.0 / (1.0 + std::pow(distance / l.fade_distance, l.fade_power));

@@ -36,6 +36,11 @@ RGB interior_fade(const Interior& in, double distance);
 // cos_radius/cos_falloff are the cosines of the half-angles.
 double spotlight_factor(double cos_theta, double tightness, double cos_radius, double cos_falloff);
 
+// A cylinder light's factor at distance `from_axis` from its axis, on its lit side (POV-Ray's
+// Attenuate_Light): 0 from `falloff` out, else (1 - from_axis / falloff)^tightness, smoothed
+// by POV-Ray's cubic_spline(0, 1 - radius / falloff, .) between the radius and the falloff.
+double cylinder_factor(double from_axis, double tightness, double radius, double falloff);
+
 // Light distance attenuation: 2 / (1 + (d / fade_distance)^fade_power) when enabled.
 double light_fade(const Light& l, double distance);
 

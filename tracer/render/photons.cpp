@@ -411,19 +411,9 @@ void shoot_unit(const RenderScene& scene, const PhotonSettings& ps, int max_leve
                     if (l.spotlight) {
                         att = spotlight_factor(glm::dot(ray.dir, u.light_dir), l.tightness, cos_radius, cos_falloff);
                     } else if (l.cylinder) {
-                        if (glm::dot(ray.dir, u.light_dir) > 0.0 && from_axis < l.falloff) {
-                            const double d = 1.0 - from_axis / l.falloff;
-                            att = std::pow(d, l.tightness);
-                            if (l.radius > 0.0 && from_axis > l.radius) {
-                                const double hi = 1.0 - l.radius / l.falloff;
-                                if (d < hi) {
-                                    const double s = d / hi;
-                                    att *= (3.0 - 2.0 * s) * s * s;
-                                }
-                            }
-                        } else {
-                            att = 0.0;
-                        }
+                        att = glm::dot(ray.dir, u.light_dir) > 0.0
+                                  ? cylinder_factor(from_axis, l.tightness, l.radius, l.falloff)
+                                  : 0.0;
                     }
                     ++shot;
                     att /= double(xs * ys);
