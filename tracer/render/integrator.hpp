@@ -74,6 +74,10 @@ inline bool lights_object(const Light& l, const ObjectFlags* f) {
     return l.group < 0 ? f->lit_by_global() : f->light_group == l.group;
 }
 
+// The area light's axes as sampled from a point whose direction to the light's centre is
+// centre_dir: as given, or with `orient` turned to face the point, both of axis1's length.
+void area_axes(const AreaLight& al, const Vec3& centre_dir, Vec3& axis1, Vec3& axis2);
+
 // The offset from an area light's centre of grid sample (u, v) (POV-Ray's square grid, or
 // its disc mapping for circular lights); ctx's random stream jitters it (ctx may be null
 // without jitter).

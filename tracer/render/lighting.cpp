@@ -108,6 +108,19 @@ RGB shadow_filter(const tex::TextureEval& t, const Vec3& p_in, double caustics, 
 
 }  // namespace
 
+void area_axes(const AreaLight& al, const Vec3& centre_dir, Vec3& axis1, Vec3& axis2) {
+    axis1 = al.axis1;
+    axis2 = al.axis2;
+    if (!al.orient) return;
+    // Turn the light to face the point; both axes take axis1's length (square light).
+    const double len = glm::length(axis1);
+    const Vec3 up = std::abs(std::abs(centre_dir.z) - 1.0) < 0.01 ? Vec3(0.0, 1.0, 0.0) : Vec3(0.0, 0.0, 1.0);
+    axis1 = glm::normalize(glm::cross(centre_dir, up));
+    axis2 = glm::normalize(glm::cross(centre_dir, axis1));
+    axis1 *= len;
+    axis2 *= len;
+}
+
 Vec3 area_offset(const AreaLight& al, int n1, int n2, const Vec3& axis1, const Vec3& axis2, int u, int v,
                  TraceContext* ctx) {
     double ju = u, jv = v;
@@ -312,13 +325,8 @@ RGB Integrator::full_area_light(const PreparedLight& pl, const Finish& fin, cons
     const Light& l = *pl.light;
     const AreaLight& al = l.area_light;
     const int n1 = std::max(1, al.size1), n2 = std::max(1, al.size2);
-    Vec3 axis1 = al.axis1, axis2 = al.axis2;
-    if (al.orient) {
-        const double len = glm::length(axis1);
-        const Vec3 up = std::abs(std::abs(centre_dir.z) - 1.0) < 0.01 ? Vec3(0.0, 1.0, 0.0) : Vec3(0.0, 0.0, 1.0);
-        axis1 = glm::normalize(glm::cross(centre_dir, up)) * len;
-        axis2 = glm::normalize(glm::cross(centre_dir, glm::normalize(axis1))) * len;
-    }
+    Vec3 axis1, axis2;
+    area_axes(al, centre_dir, axis1, axis2);
     const RGB part = lc / double(n1 * n2);
     RGB out(0.0);
     for (int v = 0; v < n2; ++v)
@@ -504,17 +512,8 @@ RGB Integrator::area_shadow(const PreparedLight& pl, const Vec3& point, const Ve
     const Light& l = *pl.light;
     const AreaLight& al = l.area_light;
     const int n1 = std::max(1, al.size1), n2 = std::max(1, al.size2);
-    Vec3 axis1 = al.axis1, axis2 = al.axis2;
-    if (al.orient) {
-        // Turn the light to face the point; both axes take axis1's length (square light).
-        const double len = glm::length(axis1);
-        const Vec3 up = std::abs(std::abs(centre_dir.z) - 1.0) < 0.01 ? Vec3(0.0, 1.0, 0.0)
-                                                                      : Vec3(0.0, 0.0, 1.0);
-        axis1 = glm::normalize(glm::cross(centre_dir, up));
-        axis2 = glm::normalize(glm::cross(centre_dir, axis1));
-        axis1 *= len;
-        axis2 *= len;
-    }
+    Vec3 axis1, axis2;
+    area_axes(al, centre_dir, axis1, axis2);
     // Samples already taken, -1 = not yet (corners are shared between quadrants).
     std::array<RGB, 100> grid_small;
     std::vector<RGB> grid_big;
