@@ -3,6 +3,9 @@ include(Catch)
 
 add_library(povtrace_catch_main OBJECT catch_main.cpp)
 target_link_libraries(povtrace_catch_main PUBLIC Catch2::Catch2)
+if(POVTRACE_SANITIZE)
+  target_compile_options(povtrace_catch_main PRIVATE -fno-sanitize=undefined)
+endif()
 
 # A test whose prerequisite is missing is still listed, and ctest counts it as skipped (not
 # passed, not vanished): it prints POVTRACE_SKIPPED and the reason. Unit tests that find a
@@ -30,6 +33,11 @@ function(povtrace_unit_tests area lib)
   # (not under a compiler launcher such as ccache, which would stop caching these files).
   if(NOT CMAKE_CXX_COMPILER_LAUNCHER)
     target_precompile_headers(povtrace_${area}_tests PRIVATE <catch2/catch.hpp> <string> <vector> <memory>)
+  endif()
+  # Sanitizer build: the libraries keep ASan and UBSan; the test files themselves get ASan only.
+  # UBSan doubled their compile time (Catch2's expanded assertions) and checks no library code.
+  if(POVTRACE_SANITIZE)
+    target_compile_options(povtrace_${area}_tests PRIVATE -fno-sanitize=undefined)
   endif()
   target_compile_definitions(povtrace_${area}_tests PRIVATE
     POVTRACE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" POVTRACE_BINARY_DIR="${PROJECT_BINARY_DIR}")
