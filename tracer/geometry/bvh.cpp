@@ -1,6 +1,7 @@
 #include "tracer/geometry/bvh.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace pov::trace {
 
@@ -12,6 +13,11 @@ void Bvh::build(const std::vector<AABB>& boxes, int max_leaf) {
     for (std::size_t i = 0; i < boxes.size(); ++i) {
         order_[i] = int(i);
         centers[i] = boxes[i].center();
+        // A box with an infinite or NaN side (a mesh vertex computed as 1/0) has no usable
+        // centre: binning it would turn NaN into an int and sorting it breaks the ordering.
+        // It is binned at the origin; its node boxes only widen (the node test lets NaN pass).
+        for (int a = 0; a < 3; ++a)
+            if (!std::isfinite(centers[i][a])) centers[i][a] = 0.0;
     }
     nodes_.reserve(2 * boxes.size());
     build_node(boxes, centers, 0, int(boxes.size()), max_leaf, 0);

@@ -45,7 +45,8 @@ struct BvhRay {
 
 class Bvh {
 public:
-    // boxes must be finite and non-empty. Leaves hold at most `max_leaf` entries.
+    // boxes should be finite and non-empty; a non-finite one (a degenerate primitive) is
+    // accepted and only widens the nodes above it. Leaves hold at most `max_leaf` entries.
     void build(const std::vector<AABB>& boxes, int max_leaf = 4);
     bool empty() const { return nodes_.empty(); }
     const std::vector<int>& order() const { return order_; }
