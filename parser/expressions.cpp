@@ -1,9 +1,10 @@
-// Expressions: floats, vectors, colours, strings and identifiers, with POV-Ray's
-// operator precedence (lowest first): ?:  |  &  relations  + -  * /  unary  postfix.
+// Expressions: floats, vectors, colours, strings and identifiers, read with the precedence
+// ladder shared with function bodies (parser/precedence_ladder.hpp).
 #include <cmath>
 #include <cstdio>
 
 #include "parser/parser.hpp"
+#include "parser/precedence_ladder.hpp"
 
 namespace pov::parse {
 
@@ -229,62 +230,45 @@ bool Parser::optional_bool() {
     return true;
 }
 
-Val Parser::parse_ternary() {
-    Val c = parse_or();
-    if (!relations_ || !peek().is('?')) return c;
-    const Token q = next();
-    const bool cond = to_float(c, q) != 0.0;
-    Val a = parse_ternary();
-    expect(':', "in a ?: expression");
-    Val b = parse_ternary();
-    return cond ? a : b;
-}
+// The SDL operand builder of the shared precedence ladder (parser/precedence_ladder.hpp):
+// each operator is evaluated as soon as both operands are read.
+struct SdlLadderOps {
+    using Value = Val;
+    static constexpr bool kOneLogicLevel = true;  // POV-Ray 3.7's Parse_Logical: | and & alike
+    Parser& p;
 
-Val Parser::parse_or() {
-    Val a = parse_and();
-    while (relations_ && peek().is('|')) {
-        const Token op = next();
-        Val b = parse_and();
-        a = (to_float(a, op) != 0.0 || to_float(b, op) != 0.0) ? 1.0 : 0.0;
-    }
-    return a;
-}
+    Parser& parser() { return p; }
+    bool relations_on() const { return p.relations_; }
+    bool ternary_on() const { return true; }
 
-Val Parser::parse_and() {
-    Val a = parse_relation();
-    while (relations_ && peek().is('&')) {
-        const Token op = next();
-        Val b = parse_relation();
-        a = (to_float(a, op) != 0.0 && to_float(b, op) != 0.0) ? 1.0 : 0.0;
-    }
-    return a;
-}
-
-Val Parser::parse_relation() {
-    Val a = parse_additive();
-    if (!relations_) return a;
-    for (;;) {
+    bool relation_continues(const Val& a, const Token& t) const {
         // Relations compare floats, and strings with strings (byte by byte, as POV-Ray 3.7's
         // `#if (File != "")`); after a vector, '<' starts the next vector (`<1,2,3> <4,5,6>`
         // with the comma left out, as POV-Ray allows).
-        const bool text = std::holds_alternative<std::string>(a);
-        if (!text && !std::holds_alternative<double>(a)) return a;
-        const Token& p = peek();
-        if (p.kind != TokKind::Punct) return a;
-        const char op = p.op;
-        if (!(op == '<' || op == 'l' || op == '=' || op == 'n' || op == 'g' || (op == '>' && !g_in_vector))) return a;
-        if (op == '<' && no_less_than_) return a;  // a slope_map value before its <h, s>
-        const Token t = next();
-        Val b = parse_additive();
-        if (text) {
-            if (!std::holds_alternative<std::string>(b)) error(t, "a string can only be compared with a string");
+        if (!std::holds_alternative<std::string>(a) && !std::holds_alternative<double>(a)) return false;
+        if (t.op == '>' && g_in_vector) return false;
+        if (t.op == '<' && p.no_less_than_) return false;  // a slope_map value before its <h, s>
+        return true;
+    }
+
+    Val condition(const Token& q, Val c) { return p.to_float(c, q) != 0.0 ? 1.0 : 0.0; }
+    Val choose(const Token&, Val c, Val a, Val b) { return std::get<double>(c) != 0.0 ? a : b; }
+
+    Val logical(const Token& op, Val a, Val b) {
+        const bool x = p.to_float(a, op) != 0.0, y = p.to_float(b, op) != 0.0;
+        return (op.op == '|' ? (x || y) : (x && y)) ? 1.0 : 0.0;
+    }
+
+    Val relation(const Token& t, Val a, Val b) {
+        const char op = t.op;
+        if (std::holds_alternative<std::string>(a)) {
+            if (!std::holds_alternative<std::string>(b)) p.error(t, "a string can only be compared with a string");
             const int c = std::get<std::string>(a).compare(std::get<std::string>(b));
-            a = (op == '<' ? c < 0 : op == 'l' ? c <= 0 : op == '=' ? c == 0 : op == 'n' ? c != 0 : op == 'g' ? c >= 0 : c > 0)
-                    ? 1.0
-                    : 0.0;
-            continue;
+            return (op == '<' ? c < 0 : op == 'l' ? c <= 0 : op == '=' ? c == 0 : op == 'n' ? c != 0 : op == 'g' ? c >= 0 : c > 0)
+                       ? 1.0
+                       : 0.0;
         }
-        const double x = to_float(a, t), y = to_float(b, t);
+        const double x = p.to_float(a, t), y = p.to_float(b, t);
         bool r = false;
         switch (op) {
             case '<': r = x < y; break;
@@ -294,58 +278,41 @@ Val Parser::parse_relation() {
             case 'g': r = x >= y; break;
             case '>': r = x > y; break;
         }
-        a = r ? 1.0 : 0.0;
+        return r ? 1.0 : 0.0;
     }
-}
 
-Val Parser::parse_additive() {
-    Val a = parse_multiplicative();
-    for (;;) {
-        const Token& p = peek();
-        if (!(p.is('+') || p.is('-'))) return a;
-        const Token t = next();
-        Val b = parse_multiplicative();
-        const bool plus = t.op == '+';
-        if (std::holds_alternative<double>(a) && std::holds_alternative<double>(b)) {
-            const double x = std::get<double>(a), y = std::get<double>(b);
-            a = plus ? x + y : x - y;
-            continue;
+    Val arithmetic(const Token& t, Val a, Val b) {
+        if (t.op == '+' || t.op == '-') {
+            const bool plus = t.op == '+';
+            if (std::holds_alternative<double>(a) && std::holds_alternative<double>(b)) {
+                const double x = std::get<double>(a), y = std::get<double>(b);
+                return plus ? x + y : x - y;
+            }
+            VecVal u = p.to_vec(a, t), w = p.to_vec(b, t);
+            VecVal r;
+            r.n = std::max(u.n, w.n);
+            r.color = u.color || w.color;
+            // a shorter vector is padded with zeros (a float fills every component)
+            for (int i = 0; i < 5; ++i) {
+                const double ui = (u.n == 0 || i < u.n) ? u.c[static_cast<std::size_t>(i)] : 0.0;
+                const double wi = (w.n == 0 || i < w.n) ? w.c[static_cast<std::size_t>(i)] : 0.0;
+                r.c[static_cast<std::size_t>(i)] = plus ? ui + wi : ui - wi;
+            }
+            return r;
         }
-        VecVal u = to_vec(a, t), w = to_vec(b, t);
-        VecVal r;
-        r.n = std::max(u.n, w.n);
-        r.color = u.color || w.color;
-        // a shorter vector is padded with zeros (a float fills every component)
-        for (int i = 0; i < 5; ++i) {
-            const double ui = (u.n == 0 || i < u.n) ? u.c[static_cast<std::size_t>(i)] : 0.0;
-            const double wi = (w.n == 0 || i < w.n) ? w.c[static_cast<std::size_t>(i)] : 0.0;
-            r.c[static_cast<std::size_t>(i)] = plus ? ui + wi : ui - wi;
-        }
-        a = r;
-    }
-}
-
-Val Parser::parse_multiplicative() {
-    Val a = parse_unary();
-    for (;;) {
-        const Token& p = peek();
-        if (!(p.is('*') || p.is('/'))) return a;
-        const Token t = next();
-        Val b = parse_unary();
         const bool mul = t.op == '*';
         auto divide = [&](double x, double y) {
             if (y == 0.0) {
-                warning(t, "division by zero");
+                p.warning(t, "division by zero");
                 return HUGE_VAL;
             }
             return x / y;
         };
         if (std::holds_alternative<double>(a) && std::holds_alternative<double>(b)) {
             const double x = std::get<double>(a), y = std::get<double>(b);
-            a = mul ? x * y : divide(x, y);
-            continue;
+            return mul ? x * y : divide(x, y);
         }
-        VecVal u = to_vec(a, t), w = to_vec(b, t);
+        VecVal u = p.to_vec(a, t), w = p.to_vec(b, t);
         VecVal r;
         r.n = std::max(u.n, w.n);
         r.color = u.color || w.color;
@@ -356,24 +323,31 @@ Val Parser::parse_multiplicative() {
             const double wi = (w.n == 0 || i < w.n) ? w.c[k] : 0.0;
             r.c[k] = mul ? ui * wi : (in ? divide(ui, wi) : 0.0);
         }
-        a = r;
+        return r;
     }
-}
 
-Val Parser::parse_unary() {
-    const Token& p = peek();
-    if (p.is('-') || p.is('+') || p.is('!')) {
-        const Token t = next();
-        DepthGuard guard(*this, t);
-        Val v = parse_unary();
+    bool unary_operator(const Token& t, bool) const { return t.is('-') || t.is('+') || t.is('!'); }
+
+    Val unary(const Token& t, Val v) {
         if (t.op == '+') return v;
-        if (t.op == '!') return to_float(v, t) == 0.0 ? 1.0 : 0.0;
+        if (t.op == '!') return p.to_float(v, t) == 0.0 ? 1.0 : 0.0;
         if (const double* d = std::get_if<double>(&v)) return -*d;
-        VecVal w = to_vec(v, t);
+        VecVal w = p.to_vec(v, t);
         for (auto& c : w.c) c = -c;
         return w;
     }
-    return parse_postfix();
+
+    Val operand() { return p.parse_postfix(); }
+};
+
+Val Parser::parse_ternary() {
+    SdlLadderOps ops{*this};
+    return PrecedenceLadder<SdlLadderOps>(ops).ternary();
+}
+
+Val Parser::parse_additive() {
+    SdlLadderOps ops{*this};
+    return PrecedenceLadder<SdlLadderOps>(ops).additive();
 }
 
 Val Parser::parse_postfix() {

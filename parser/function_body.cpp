@@ -2,13 +2,13 @@
 // (scene/function.hpp), and SDL calls F(...) evaluated at parse time by the compiled program.
 // POV-Ray 3.7 parser/fnsyntax.cpp; what povtrace reproduces is in docs/functions.md.
 //
-// Operator precedence in function bodies, lowest first (POV-Ray's): |  &  relations
-// (< <= = != >= >)  + -  * /  unary - +  then calls and members. The levels are the SDL
-// expression ladder's (parser/expressions.cpp) without ?: and !, which functions lack.
+// Operators are read by the precedence ladder shared with SDL expressions
+// (parser/precedence_ladder.hpp); this file's BodyParser is its tree-building operand builder.
 #include <cmath>
 #include <stdexcept>
 
 #include "parser/parser.hpp"
+#include "parser/precedence_ladder.hpp"
 
 namespace pov::parse {
 
@@ -101,75 +101,51 @@ public:
 
     NodePtr expression() {
         DepthGuard guard(p_, p_.peek());
-        return parse_or();
+        return PrecedenceLadder<BodyParser>(*this).ternary();
     }
+
+    // The function language's operand builder of the shared precedence ladder
+    // (parser/precedence_ladder.hpp): each operator becomes a node of the tree.
+    using Value = NodePtr;
+    static constexpr bool kOneLogicLevel = false;  // | below &, as POV-Ray's function parser
+    Parser& parser() { return p_; }
+    bool relations_on() const { return true; }
+    bool ternary_on() const { return false; }  // no ?: in functions
+    bool relation_continues(const NodePtr&, const Token&) const { return true; }
+    NodePtr condition(const Token&, NodePtr c) { return c; }
+    NodePtr choose(const Token& q, NodePtr, NodePtr, NodePtr) {
+        p_.error(q, "'?' is not an operator of the function language");
+    }
+    NodePtr logical(const Token& op, NodePtr a, NodePtr b) {
+        return make(op.op == '|' ? Op::Or : Op::And, {std::move(a), std::move(b)});
+    }
+    NodePtr relation(const Token& t, NodePtr a, NodePtr b) {
+        Op op = Op::Lt;
+        switch (t.op) {
+            case '<': op = Op::Lt; break;
+            case 'l': op = Op::Le; break;
+            case '=': op = Op::Eq; break;
+            case 'n': op = Op::Ne; break;
+            case 'g': op = Op::Ge; break;
+            case '>': op = Op::Gt; break;
+        }
+        return make(op, {std::move(a), std::move(b)});
+    }
+    NodePtr arithmetic(const Token& t, NodePtr a, NodePtr b) {
+        const Op op = t.op == '+' ? Op::Add : t.op == '-' ? Op::Sub : t.op == '*' ? Op::Mul : Op::Div;
+        return make(op, {std::move(a), std::move(b)});
+    }
+    bool unary_operator(const Token& t, bool after_unary) const {
+        if (t.is('!')) p_.error(t, "'!' is not an operator of the function language");
+        const bool sign = t.is('-') || t.is('+');
+        // POV-Ray's function parser wants an operand after a sign: `- -x` is its error too
+        if (sign && after_unary) p_.error(t, "expected an operand after '-' or '+' in a function, found '" + std::string(1, t.op) + "'");
+        return sign;
+    }
+    NodePtr unary(const Token& op, NodePtr v) { return op.op == '-' ? make(Op::Neg, {std::move(v)}) : v; }
+    NodePtr operand() { return parse_primary(); }
 
 private:
-    NodePtr parse_or() {
-        NodePtr a = parse_and();
-        while (p_.peek().is('|')) {
-            p_.next();
-            a = make(Op::Or, {a, parse_and()});
-        }
-        return a;
-    }
-    NodePtr parse_and() {
-        NodePtr a = parse_relation();
-        while (p_.peek().is('&')) {
-            p_.next();
-            a = make(Op::And, {a, parse_relation()});
-        }
-        return a;
-    }
-    NodePtr parse_relation() {
-        NodePtr a = parse_additive();
-        for (;;) {
-            const Token& t = p_.peek();
-            if (t.kind != TokKind::Punct) return a;
-            Op op;
-            switch (t.op) {
-                case '<': op = Op::Lt; break;
-                case 'l': op = Op::Le; break;
-                case '=': op = Op::Eq; break;
-                case 'n': op = Op::Ne; break;
-                case 'g': op = Op::Ge; break;
-                case '>': op = Op::Gt; break;
-                default: return a;
-            }
-            p_.next();
-            a = make(op, {a, parse_additive()});
-        }
-    }
-    NodePtr parse_additive() {
-        NodePtr a = parse_multiplicative();
-        for (;;) {
-            const Token& t = p_.peek();
-            if (!t.is('+') && !t.is('-')) return a;
-            const bool plus = p_.next().op == '+';
-            a = make(plus ? Op::Add : Op::Sub, {a, parse_multiplicative()});
-        }
-    }
-    NodePtr parse_multiplicative() {
-        NodePtr a = parse_unary();
-        for (;;) {
-            const Token& t = p_.peek();
-            if (!t.is('*') && !t.is('/')) return a;
-            const bool mul = p_.next().op == '*';
-            a = make(mul ? Op::Mul : Op::Div, {a, parse_unary()});
-        }
-    }
-    NodePtr parse_unary() {
-        const Token& t = p_.peek();
-        if (t.is('-') || t.is('+')) {
-            const Token op = p_.next();
-            DepthGuard guard(p_, op);
-            NodePtr v = parse_unary();
-            return op.op == '-' ? make(Op::Neg, {v}) : v;
-        }
-        if (t.is('!')) p_.error(t, "'!' is not an operator of the function language");
-        return parse_primary();
-    }
-
     std::vector<NodePtr> arguments(const Token& name) {
         p_.expect('(', ("after " + name.text).c_str());
         std::vector<NodePtr> args;

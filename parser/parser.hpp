@@ -167,13 +167,10 @@ private:
                 std::size_t depth = static_cast<std::size_t>(-1));
 
     // expressions
+    // the shared precedence ladder (parser/precedence_ladder.hpp) over SDL values
+    friend struct SdlLadderOps;
     Val parse_ternary();
-    Val parse_or();
-    Val parse_and();
-    Val parse_relation();
     Val parse_additive();
-    Val parse_multiplicative();
-    Val parse_unary();
     Val parse_postfix();
     Val parse_primary();
     Val parse_vector_literal(const Token& open);
