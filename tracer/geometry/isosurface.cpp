@@ -55,6 +55,54 @@ bool container_chord(const IsosurfaceShape& s, const Vec3& o, const Vec3& d, dou
     int f1, f2;
     return box_roots(BoxShape{s.lo, s.hi}, o, d, t1, t2, f1, f2);
 }
+
+// POV-Ray's own query for an isosurface alone (not in CSG): from the ray's origin, the first
+// max_trace roots of g = sign * (f - threshold), each the far end of the first interval
+// shorter than the accuracy whose far end is below 0, searched left first by halving while
+// g(ta) + g(tb) < max_gradient * |d| * (tb - ta) (POV-Ray 3.7 IsoSurface::All_Intersections,
+// Function_Find_Root; docs/functions.md). Same subdivision points, so the same roots, hence
+// the same trace() results.
+struct FirstRoots {
+    const IsosurfaceShape& s;
+    Vec3 o, d;
+    double L;
+    double seen = 0.0;  // the largest slope met
+    double sign = 1.0;  // POV-Ray's Inv3
+    double root = 0.0;
+
+    double g(double t) const { return sign * s.value(o + t * d); }
+
+    // One Function_Find_Root over [t1, t2].
+    bool search(double t1, double t2) {
+        double g1 = g(t1);
+        if (s.open && g1 < 0.0) {
+            sign = -sign;
+            g1 = -g1;
+        }
+        const double g2 = g(t2);
+        const double t21 = t2 - t1;
+        return find_r(t1, g1, t2, g2, s.max_gradient * L * t21, t21, 1.0 / (L * t21), 0);
+    }
+
+    // Function_Find_Root_R: t21 is the interval's length, dt the bound over it.
+    bool find_r(double ta, double ga, double tb, double gb, double dt, double t21, double len, int depth) {
+        const double slope = std::abs((gb - ga) * len);
+        if (slope > seen && std::isfinite(slope)) seen = slope;
+        if (t21 < s.accuracy || depth > 60) {
+            if (gb < 0.0) {
+                root = tb;
+                return true;
+            }
+            return false;
+        }
+        if (!(ga + gb - dt < 0.0)) return false;
+        t21 *= 0.5;
+        dt *= 0.5;
+        const double tm = ta + t21;
+        const double gm = g(tm);
+        return find_r(ta, ga, tm, gm, dt, t21, 2.0 * len, depth + 1) || find_r(tm, gm, tb, gb, dt, t21, 2.0 * len, depth + 1);
+    }
+};
 }  // namespace
 
 double IsosurfaceShape::value(const Vec3& p) const {
@@ -65,6 +113,10 @@ double IsosurfaceShape::value(const Vec3& p) const {
 void IsosurfaceShape::hits(const Leaf* leaf, const Vec3& o, const Vec3& d, double, double, Hits& out) const {
     double t1, t2;
     if (!container_chord(*this, o, d, t1, t2)) return;
+    if (lone) {
+        first_hits(leaf, o, d, t1, t2, out);
+        return;
+    }
     Search q{*this, o, d, glm::length(d), 0.0};
     if (!(q.L > 0.0)) return;
     q.bound = max_gradient * q.L;
@@ -87,6 +139,76 @@ void IsosurfaceShape::hits(const Leaf* leaf, const Vec3& o, const Vec3& d, doubl
         }
     }
     if (inside && t2 > start) out.spans.push_back(Span{start, t2, b0, wall});
+}
+
+// The lone query (FirstRoots): the crossings POV-Ray reports, in increasing t, made into
+// spans (a crossing's side follows the search's sign; an end with no crossing has no surface).
+void IsosurfaceShape::first_hits(const Leaf* leaf, const Vec3& o, const Vec3& d, double t1, double t2, Hits& out) const {
+    if (!(t2 > 0.0)) return;
+    FirstRoots q{*this, o, d, glm::length(d)};
+    if (!(q.L > 0.0)) return;
+    if (t1 < 0.0) t1 = 0.0;
+    struct X {
+        double t;
+        bool enter;
+        int part;
+    };
+    SmallVec<X, 4> xs;
+    const double acc = accuracy, near = max_gradient * accuracy * 4.0;
+    int found = 0;
+    bool far_wall = false;
+    if (!open) {
+        const double f1 = value(o + t1 * d);
+        if (t1 > acc) {
+            if (f1 < 0.0) {  // the ray meets the container where the function is inside
+                xs.push_back({t1, true, 1});
+                ++found;
+                q.sign = -1.0;
+            }
+        } else {
+            if (f1 < near) {
+                t1 = acc * 5.0;
+                if (value(o + t1 * d) < 0.0) q.sign = -1.0;
+            }
+            far_wall = value(o + t2 * d) < 0.0;
+        }
+    }
+    double tmin = std::min(t1, t2), tmax = t2;
+    if (tmax - tmin < acc) return;
+    if (tmin < acc && q.sign == 1.0) {
+        // the origin on the surface: step in
+        if (std::abs(value(o + tmin * d)) < near) {
+            tmin = acc * 5.0;
+            if (value(o + tmin * d) < 0.0) q.sign = -1.0;
+        }
+    }
+    const int traces = all_intersections ? 10 : max_trace;
+    for (; found < traces; ++found) {
+        if (!q.search(tmin, tmax)) break;
+        xs.push_back({q.root, q.sign > 0.0, 0});
+        tmin = q.root + acc * 5.0;
+        if (tmax - tmin < acc) break;
+        q.sign = -q.sign;
+    }
+    if (stats && q.seen > 0.0) stats->saw(q.seen);
+    if (far_wall && (xs.empty() || xs.back().t < t2)) xs.push_back({t2, false, 1});
+    if (xs.empty()) return;
+    bool inside = !xs[0].enter;
+    double start = -1.0;
+    Boundary b0{};
+    for (const X& x : xs) {
+        if (x.enter) {
+            if (inside) continue;
+            start = x.t;
+            b0 = Boundary{leaf, x.part, false};
+            inside = true;
+        } else {
+            if (!inside || !(x.t > start)) continue;
+            out.spans.push_back(Span{start, x.t, b0, Boundary{leaf, x.part, false}});
+            inside = false;
+        }
+    }
+    if (inside) out.spans.push_back(Span{start, t2 + 1.0, b0, Boundary{}});
 }
 
 bool IsosurfaceShape::inside(const Vec3& p) const {

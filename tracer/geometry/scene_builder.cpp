@@ -269,6 +269,9 @@ LeafSpec to_render(const Isosurface& s, const SourceLoc& where) {
     r.stats = std::make_shared<IsosurfaceStats>();
     r.stats->max_gradient = s.max_gradient;
     r.stats->evaluate = s.evaluate;
+    r.max_trace = s.max_trace;
+    r.all_intersections = s.all_intersections;
+    r.lone = true;  // until build_node finds it in a CSG
     return {r, {}};
 }
 
@@ -652,15 +655,17 @@ private:
         } else {
             idx = build_geometry(o, world, r);
         }
-        // a julia_fractal alone (not in a CSG, not clipped) answers POV-Ray's first-hit query
+        // a julia_fractal or isosurface alone (not in a CSG, not clipped) answers POV-Ray's first-hit query
         const bool in_csg = std::holds_alternative<Csg>(o.geometry) || !o.clipped_by.empty() || o.inverse;
         for (std::size_t k = first_leaf; k < out_.tree.leaves.size(); ++k)
             if (auto* j = std::get_if<JuliaShape>(&out_.tree.leaves[k].shape)) j->lone = j->lone && !in_csg;
+            else if (auto* i = std::get_if<IsosurfaceShape>(&out_.tree.leaves[k].shape)) i->lone = i->lone && !in_csg;
         std::vector<int> clips;
         const std::size_t first_clip_leaf = out_.tree.leaves.size();
         for (const Object& c : o.clipped_by) clips.push_back(build_node(c, world, Inherit{}));
         for (std::size_t k = first_clip_leaf; k < out_.tree.leaves.size(); ++k)
             if (auto* j = std::get_if<JuliaShape>(&out_.tree.leaves[k].shape)) j->lone = false;
+            else if (auto* i = std::get_if<IsosurfaceShape>(&out_.tree.leaves[k].shape)) i->lone = false;
         Node& n = out_.tree.nodes[std::size_t(idx)];
         n.inverse = o.inverse;
         n.clips.insert(n.clips.end(), clips.begin(), clips.end());

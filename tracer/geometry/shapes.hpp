@@ -110,8 +110,12 @@ struct IsosurfaceShape {
     Vec3 lo{-1.0}, hi{1.0}, c{0.0};
     double r = 1.0;
     std::shared_ptr<IsosurfaceStats> stats;
+    int max_trace = 1;               // roots of the lone query (POV-Ray's max_trace)
+    bool all_intersections = false;  // the lone query finds up to 10
+    bool lone = false;               // alone (not in CSG): POV-Ray's first-roots query
     POV_RENDER_SHAPE_MEMBERS
     double value(const Vec3& p) const;  // f(p) - threshold, NaN read as outside
+    void first_hits(const Leaf* leaf, const Vec3& o, const Vec3& d, double t1, double t2, Hits& out) const;
 };
 // height_field (height_field.cpp) in POV-Ray's grid units: x in [0, w-1], z in [0, h-1] (z = 0
 // is the image's bottom row), heights 0..65535 (the map to the unit box is the leaf frame).
