@@ -139,9 +139,17 @@ void Program::run(const Instr* begin, const Instr* end, double* r) const {
     }
 }
 
+// Plain loops: a few doubles each, where a call of memcpy cost more than the copy (GCC would
+// turn the loops back into that call).
+#if defined(__GNUC__) && !defined(__clang__)
+__attribute__((optimize("no-tree-loop-distribute-patterns")))
+#endif
 void Program::execute(double* regs, const double* args) const {
-    std::memcpy(regs, args, sizeof(double) * std::size_t(arity_));
-    if (!consts_.empty()) std::memcpy(regs + arity_, consts_.data(), sizeof(double) * consts_.size());
+    const int na = arity_;
+    for (int j = 0; j < na; ++j) regs[j] = args[j];
+    const double* c = consts_.data();
+    const int nc = int(consts_.size());
+    for (int j = 0; j < nc; ++j) regs[na + j] = c[j];
     run(code_.data(), code_.data() + code_.size(), regs);
 }
 
@@ -262,6 +270,13 @@ private:
             if (c == Code::Mul && b.is_const && b.value == 1.0) return a;
             if (c == Code::Mul && a.is_const && a.value == 1.0) return b;
             if (c == Code::Div && b.is_const && b.value == 1.0) return a;
+            // a / 2^k is a * 2^-k to the bit (both round the same real number once)
+            if (c == Code::Div && b.is_const && std::isfinite(b.value) && b.value != 0.0) {
+                int e = 0;
+                const double m = std::frexp(b.value, &e);
+                if (std::abs(m) == 0.5 && e - 1 >= -1021 && e - 1 <= 1021)
+                    return binary(Code::Mul, a, konst(std::ldexp(std::copysign(1.0, m), 1 - e)));
+            }
             if (c == Code::Sub && b.is_const && b.value == 0.0 && !std::signbit(b.value)) return a;
             if (c == Code::Add && b.is_const && b.value == 0.0 && std::signbit(b.value)) return a;
         }
