@@ -35,7 +35,7 @@ def main():
              "| scene | POV-Ray wall s | povtrace wall s | wall ratio | POV-Ray CPU s | povtrace CPU s | CPU ratio | "
              "POV-Ray render s | povtrace render s | render ratio |",
              "|---|---|---|---|---|---|---|---|---|---|"]
-    ratios = []
+    ratios, cpu_ratios = [], []
     for path in args.scenes:
         path = os.path.abspath(path)
         name = os.path.splitext(os.path.basename(path))[0]
@@ -54,12 +54,14 @@ def main():
         m = {rn: [statistics.median(x[k] for x in v) for k in range(3)] for rn, v in res.items()}
         p, q = m["povray"], m["povtrace"]
         ratios.append(q[0] / p[0])
+        cpu_ratios.append(q[1] / p[1])
         line = "| %s | %.2f | %.2f | **%.2f** | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f |" % (
             name, p[0], q[0], q[0] / p[0], p[1], q[1], q[1] / p[1], p[2], q[2], q[2] / p[2])
         print(line, flush=True)
         lines.append(line)
     if ratios:
-        lines.append("\nMedian wall ratio: **%.2f** over %d scenes.\n" % (statistics.median(ratios), len(ratios)))
+        lines.append("\nMedian wall ratio: **%.2f**, median CPU ratio: **%.2f**, over %d scenes.\n" % (
+            statistics.median(ratios), statistics.median(cpu_ratios), len(ratios)))
     with open(args.out, "w") as f:
         f.write("\n".join(lines) + "\n")
 
