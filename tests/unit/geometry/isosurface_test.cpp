@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 #include "scene/function.hpp"
@@ -139,4 +140,60 @@ TEST_CASE("a too small max_gradient is reported as POV-Ray does", "[isosurface]"
     const std::string w = isosurface_gradient_warning(*s.stats);
     CHECK_THAT(w, Catch::Contains("The maximum gradient found was 4.000") &&
                       Catch::Contains("set to 2.500. The isosurface may contain holes!"));
+}
+
+// Robustness of the lone query (POV-Ray's first-root search): from random points inside a
+// closed f_sphere isosurface in random directions, the first crossing is always the exit and
+// lies within the accuracy outside the exact sphere (the root is the far end of an interval
+// shorter than the accuracy on which the searched sign drops below 0); from random points
+// outside, aimed at the sphere, the first crossing is the entry, within the accuracy inside. Figures in tests/stress/RESULTS.md.
+TEST_CASE("a lone isosurface has no leaks from inside and every root within the accuracy", "[isosurface][stress]") {
+    const double radius = 0.8;
+    IsosurfaceShape s = make(internal_fn(61, {radius}), 1.1);
+    s.lone = true;
+    std::mt19937 rng(29);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    auto direction = [&] {
+        for (;;) {
+            const Vec3 v(u(rng), u(rng), u(rng));
+            const double l = glm::length(v);
+            if (l > 0.1 && l <= 1.0) return v / l;
+        }
+    };
+    const int rays = 1000000;
+    long leaks = 0, wrong_side = 0, off_surface = 0;
+    double worst = 0.0;
+    for (int i = 0; i < rays; ++i) {
+        const bool from_inside = (i & 1) == 0;
+        Vec3 o, d;
+        if (from_inside) {
+            do o = Vec3(u(rng), u(rng), u(rng)) * radius;
+            while (glm::length(o) > radius - 0.01);
+            d = direction();
+        } else {
+            o = direction() * 3.0;
+            d = glm::normalize(direction() * (radius * 0.9) * std::abs(u(rng)) - o);
+        }
+        Hits h;
+        s.hits(nullptr, o, d, 1e-9, kInf, h);
+        // the first crossing after the origin, and whether it is an entry (the lone query's
+        // span from inside starts before the origin; one from outside starts at the entry)
+        if (h.spans.empty()) {
+            ++leaks;  // inside: no exit; outside: every ray is aimed into the sphere
+            continue;
+        }
+        const Span& sp = h.spans[0];
+        const bool entry = sp.t0 > 0.0;
+        const double t = entry ? sp.t0 : sp.t1;
+        if (entry == from_inside) ++wrong_side;
+        const double miss = radius - glm::length(o + t * d);
+        worst = std::max(worst, std::abs(miss));
+        // the root is the far end of its interval: just inside at an entry, just outside at an exit
+        if (!(entry ? miss >= 0.0 && miss <= s.accuracy : miss <= 0.0 && miss >= -s.accuracy)) ++off_surface;
+    }
+    std::printf("FIGURE isosurface_sphere lone rays %d  leaks %ld  wrong_side %ld  off_surface %ld  worst %.3g (bound 0, accuracy %g)\n",
+                rays, leaks, wrong_side, off_surface, worst, s.accuracy);
+    CHECK(leaks == 0);
+    CHECK(wrong_side == 0);
+    CHECK(off_surface == 0);
 }
