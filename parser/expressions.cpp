@@ -602,11 +602,13 @@ Val Parser::parse_primary() {
                 case Kw::k_true: case Kw::k_yes: case Kw::k_on: return 1.0;
                 case Kw::k_false: case Kw::k_no: case Kw::k_off: return 0.0;
                 case Kw::k_clock: return options_.clock;
-                case Kw::k_clock_delta: return 1.0;
-                case Kw::k_clock_on: return 0.0;
-                case Kw::k_initial_clock: return 0.0;
-                case Kw::k_final_clock: return 1.0;
-                case Kw::k_frame_number: case Kw::k_initial_frame: case Kw::k_final_frame: return 0.0;
+                case Kw::k_clock_delta: return options_.clock_delta;
+                case Kw::k_clock_on: return options_.clock_on ? 1.0 : 0.0;
+                case Kw::k_initial_clock: return options_.initial_clock;
+                case Kw::k_final_clock: return options_.final_clock;
+                case Kw::k_frame_number: return options_.frame_number;
+                case Kw::k_initial_frame: return options_.initial_frame;
+                case Kw::k_final_frame: return options_.final_frame;
                 case Kw::k_image_width: return static_cast<double>(options_.image_width);
                 case Kw::k_image_height: return static_cast<double>(options_.image_height);
                 case Kw::k_version: return scene_.version;

@@ -14,7 +14,11 @@ namespace pov::parse {
 struct ParseOptions {
     std::vector<std::string> library_paths;                    // +L dirs, searched after the scene's folder
     std::vector<std::pair<std::string, std::string>> declares;  // Declare=Name=Value (float text, or a string)
-    double clock = 0.0;                                         // +K
+    double clock = 0.0;                                         // +K, or the frame's clock
+    // What the animation keywords read (docs/animation.md); POV-Ray makes them all 0 in a still.
+    double clock_delta = 0.0, initial_clock = 0.0, final_clock = 0.0;
+    double frame_number = 0.0, initial_frame = 0.0, final_frame = 0.0;
+    bool clock_on = false;                                      // a clock was given (+K, or animating)
     int image_width = 800, image_height = 600;                  // for image_width/image_height
     std::function<void(const std::string&)> message_sink;       // #debug/#warning text and warnings; default: stderr
     bool use_default_library = true;                            // append POV-Ray's installed include dir

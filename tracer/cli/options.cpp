@@ -106,6 +106,22 @@ bool apply_switch(Options& o, bool plus, const std::string& body, const std::str
         o.ignored.push_back(arg);    // radiosity vain pretrace, cache file: accepted without effect
         return true;
     }
+    // Animation (docs/animation.md): +KFI +KFF +KI +KF +KC, +SF +EF, +STP; partial renders:
+    // +SR +ER +SC +EC (the mosaic preview's +SP/+EP are taken above).
+    auto& a = o.animation;
+    if (starts("kfi")) { a.initial_frame = parse_int(value_after(3), arg, -1000000000, 1000000000); return true; }
+    if (starts("kff")) { a.final_frame = parse_int(value_after(3), arg, -1000000000, 1000000000); return true; }
+    if (starts("kla")) throw OptionError("clockless animation (" + arg + ") is not supported");
+    if (starts("kc")) { a.cyclic = plus; return true; }
+    if (starts("ki")) { a.initial_clock = parse_number(value_after(2), arg); return true; }
+    if (starts("kf")) { a.final_clock = parse_number(value_after(2), arg); return true; }
+    if (starts("stp")) { a.frame_step = parse_int(value_after(3), arg, 1, 1000000000); return true; }
+    if (starts("sf")) { a.subset_start = parse_number(value_after(2), arg); return true; }
+    if (starts("ef")) { a.subset_end = parse_number(value_after(2), arg); return true; }
+    if (starts("sr")) { o.region.start_row = parse_number(value_after(2), arg); return true; }
+    if (starts("er")) { o.region.end_row = parse_number(value_after(2), arg); return true; }
+    if (starts("sc")) { o.region.start_column = parse_number(value_after(2), arg); return true; }
+    if (starts("ec")) { o.region.end_column = parse_number(value_after(2), arg); return true; }
     switch (std::tolower(static_cast<unsigned char>(body[0]))) {
         case 'i':
             o.input = unquote(value_after(1));
@@ -140,6 +156,7 @@ bool apply_switch(Options& o, bool plus, const std::string& body, const std::str
         case 'k':
             if (body.size() > 1 && std::isalpha(static_cast<unsigned char>(body[1]))) return false;
             o.clock = parse_number(value_after(1), arg);
+            o.clock_set = true;
             return true;
         case 'q':  // quality: radiosity needs 9 or more (the rest of +Q has no effect)
             if (plus && body.size() > 1 && std::isdigit(static_cast<unsigned char>(body[1])))
@@ -147,8 +164,12 @@ bool apply_switch(Options& o, bool plus, const std::string& body, const std::str
             else
                 o.ignored.push_back(arg);
             return true;
-        case 'd': case 'p': case 'v': case 'x': case 'c':
-            // display, pause, verbose, abort-on-keypress, continue: nothing to do here
+        case 'c':
+            if (body.size() > 1) return false;
+            o.continue_trace = plus;
+            return true;
+        case 'd': case 'p': case 'v': case 'x':
+            // display, pause, verbose, abort-on-keypress: nothing to do here
             o.ignored.push_back(arg);
             return true;
         default: return false;
@@ -193,7 +214,22 @@ void apply_ini_setting(Options& o, const std::string& raw_key, const std::string
         o.bits_per_color = bits > 8 ? 16 : 8;
     } else if (key == "output_to_file") o.output_to_file = parse_bool(value, what);
     else if (key == "output_alpha") o.output_alpha = o.render.alpha = parse_bool(value, what);
-    else if (key == "clock") o.clock = parse_number(value, what);
+    else if (key == "clock") {
+        o.clock = parse_number(value, what);
+        o.clock_set = true;
+    } else if (key == "initial_frame") o.animation.initial_frame = parse_int(value, what, -1000000000, 1000000000);
+    else if (key == "final_frame") o.animation.final_frame = parse_int(value, what, -1000000000, 1000000000);
+    else if (key == "initial_clock") o.animation.initial_clock = parse_number(value, what);
+    else if (key == "final_clock") o.animation.final_clock = parse_number(value, what);
+    else if (key == "cyclic_animation") o.animation.cyclic = parse_bool(value, what);
+    else if (key == "frame_step") o.animation.frame_step = parse_int(value, what, 1, 1000000000);
+    else if (key == "subset_start_frame") o.animation.subset_start = parse_number(value, what);
+    else if (key == "subset_end_frame") o.animation.subset_end = parse_number(value, what);
+    else if (key == "start_row") o.region.start_row = parse_number(value, what);
+    else if (key == "end_row") o.region.end_row = parse_number(value, what);
+    else if (key == "start_column") o.region.start_column = parse_number(value, what);
+    else if (key == "end_column") o.region.end_column = parse_number(value, what);
+    else if (key == "continue_trace") o.continue_trace = parse_bool(value, what);
     else if (key == "work_threads") r.threads = parse_int(value, what, 1, 512);
     else if (key == "quality") r.quality = parse_int(value, what, 0, 11);
     else if (key == "declare") {
@@ -204,7 +240,7 @@ void apply_ini_setting(Options& o, const std::string& raw_key, const std::string
                key == "high_reproducibility" || key == "radiosity_vain_pretrace" ||
                key == "radiosity_file_name" || key == "radiosity_from_file" || key == "radiosity_to_file" ||
                key == "bounding" || key == "bounding_threshold" || key == "render_block_size" ||
-               key == "test_abort" || key == "test_abort_count" || key == "continue_trace" ||
+               key == "test_abort" || key == "test_abort_count" ||
                key == "create_histogram" || key == "display_gamma" || key == "file_gamma" ||
                key == "draw_vistas" || key == "light_buffer" || key == "vista_buffer" ||
                key == "remove_bounds" || key == "split_unions" || key == "preview_start_size" ||
@@ -267,6 +303,16 @@ void apply_argument(Options& o, const std::string& arg) {
         o.memory_limit = bytes;
         return;
     }
+    if (arg.rfind("--tile=", 0) == 0 || arg == "--tile") {
+        const std::string spec = arg.size() > 7 ? arg.substr(7) : std::string();
+        const auto slash = spec.find('/');
+        if (slash == std::string::npos) throw OptionError("--tile= needs K/N, e.g. --tile=3/16, not '" + spec + "'");
+        const int n = parse_int(spec.substr(slash + 1), "the tile count N of --tile=K/N", 1, kMaxImageSide);
+        const int k = parse_int(spec.substr(0, slash), "the tile number K of --tile=K/N", 1, n);
+        o.tile = std::make_pair(k, n);
+        return;
+    }
+    if (arg == "--merge") { o.merge_requested = true; return; }
     if (arg.rfind("--", 0) == 0) throw OptionError("unknown option '" + arg + "' (see --help)");
     if ((arg[0] == '+' || arg[0] == '-') && arg.size() > 1) {
         if (!apply_switch(o, arg[0] == '+', arg.substr(1), arg))
@@ -286,6 +332,7 @@ void apply_argument(Options& o, const std::string& arg) {
     }
     const std::string ext = lower(std::filesystem::path(name).extension().string());
     if (ext == ".ini") apply_ini_file(o, name, section);
+    else if (o.merge_requested) o.merge_parts.push_back(arg);
     else o.input = arg;
 }
 
@@ -305,17 +352,19 @@ FileType resolved_file_type(const Options& o) {
     return FileType::PNG;
 }
 
+std::string file_extension(FileType t) {
+    switch (t) {
+        case FileType::EXR: return ".exr";
+        case FileType::TGA: return ".tga";
+        case FileType::PPM: return ".ppm";
+        case FileType::HDR: return ".hdr";
+        case FileType::PNG: break;
+    }
+    return ".png";
+}
+
 std::string resolved_output_path(const Options& o) {
-    auto ext_for = [](FileType t) {
-        switch (t) {
-            case FileType::EXR: return ".exr";
-            case FileType::TGA: return ".tga";
-            case FileType::PPM: return ".ppm";
-            case FileType::HDR: return ".hdr";
-            case FileType::PNG: break;
-        }
-        return ".png";
-    };
+    const auto ext_for = file_extension;
     const FileType type = o.file_type.value_or(FileType::PNG);
     if (o.output.empty())
         return std::filesystem::path(o.input).stem().string() + ext_for(type);
@@ -341,6 +390,18 @@ Renders a POV-Ray 3.7 scene. Options follow POV-Ray's syntax:
   +L<dir>         add an include folder (repeatable)
   +WT<n>          worker threads (default: all cores)
   +K<clock>       clock value            +UA        write an alpha channel
+  +KFI<n> +KFF<n> animate frames n..m    +KI<c> +KF<c>  initial and final clock (0, 1)
+  +KC             cyclic animation       +SF<n> +EF<n>  render frames n..m only (or
+  +STP<n>         every n-th frame                  fractions 0..1 of the frames)
+  +SR +ER +SC +EC start/end row and column (1-based, or fractions 0..1): the rest of
+                  the image is written black
+  +C              skip a frame or part whose output file exists
+  --tile=K/N      render band K of N and write it as <output>.tileKofN.part
+  --merge +O<img> [parts]  assemble part files (default <img>.tile*of*.part) into
+                  the image, byte for byte as a full render writes it
+  (Initial_Frame=, Final_Frame=, Initial_Clock=, Final_Clock=, Cyclic_Animation=,
+  Subset_Start_Frame=, Subset_End_Frame=, Frame_Step=, Start_Row=, End_Row=,
+  Start_Column=, End_Column=, Continue_Trace= in INI files)
   Declare=Name=Value   declare a float (or string) identifier
   file.ini[sect]  read options from an INI file (Input_File_Name=, Width=, Antialias=on, ...)
   --allow-write=DIR  let #fopen write files in DIR and below (repeatable; / = anywhere).

@@ -31,6 +31,10 @@ struct RenderSettings {
     int aa_block_size = 32;
     // +Q / Quality: only its radiosity rule is implemented (radiosity needs quality >= 9).
     int quality = 9;
+    // The part of the image traced (+SR +ER +SC +EC, --tile, MPI tiles; docs/animation.md):
+    // half-open pixel bounds, x1/y1 < 0 meaning the image's edge. Pixels inside are exactly
+    // those of a full render; those outside are left unwritten (the caller blacks them out).
+    int region_x0 = 0, region_y0 = 0, region_x1 = -1, region_y1 = -1;
 };
 
 }  // namespace pov::trace

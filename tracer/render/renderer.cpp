@@ -40,7 +40,7 @@ public:
     void add(uint64_t units) {
         if (!on_) return;
         const uint64_t done = done_.fetch_add(units) + units;
-        const int pct = int(done * 100 / total_) / step_ * step_;
+        const int pct = int(std::min<uint64_t>(done * 100 / total_, 100)) / step_ * step_;
         if (pct <= shown_.load(std::memory_order_relaxed)) return;
         std::lock_guard<std::mutex> lock(print_);
         if (pct <= shown_.load(std::memory_order_relaxed)) return;
@@ -94,9 +94,17 @@ TraceColour scaled(const TraceColour& a, double s) { return {a.rgb * s, a.transm
 class ImageRenderer {
 public:
     ImageRenderer(const Integrator& integ, const RenderSettings& s, const AaMetric& metric)
-        : integ_(integ), s_(s), metric_(metric), progress_(s.progress, work_units(s)) {}
+        : integ_(integ), s_(s), metric_(metric), win_(window(s)), progress_(s.progress, work_units(s)) {}
+
+    // The traced part of the image (RenderSettings::region_*), clamped to the image.
+    static Tile window(const RenderSettings& s) {
+        auto edge = [](int v, int size) { return v < 0 ? size : std::min(v, size); };
+        const int x0 = std::clamp(s.region_x0, 0, s.width), y0 = std::clamp(s.region_y0, 0, s.height);
+        return {x0, y0, std::max(x0, edge(s.region_x1, s.width)), std::max(y0, edge(s.region_y1, s.height))};
+    }
 
     void run(Image& img) {
+        if (win_.x0 >= win_.x1 || win_.y0 >= win_.y1) return;  // an empty region: nothing traced
         if (!s_.antialias) plain(img);
         else if (s_.aa_method == AaMethod::Recursive) adaptive_m2(img);
         else if (s_.aa_method == AaMethod::ErrorDriven) adaptive_m3(img);
@@ -116,7 +124,8 @@ public:
 
 private:
     static uint64_t work_units(const RenderSettings& s) {
-        const uint64_t px = uint64_t(s.width) * uint64_t(s.height);
+        const Tile w = window(s);
+        const uint64_t px = uint64_t(w.x1 - w.x0) * uint64_t(w.y1 - w.y0);
         return s.antialias ? 2 * px : px;
     }
 
@@ -150,7 +159,7 @@ private:
     }
 
     void plain(Image& img) {
-        trace_region(0, 0, s_.width, s_.height, 0.0, 0.0,
+        trace_region(win_.x0, win_.y0, win_.x1, win_.y1, 0.0, 0.0,
                      [&](int x, int y, const TraceColour& c) { store(img, x, y, c); });
     }
 
@@ -179,7 +188,11 @@ private:
         auto col_at = [&](int c, int y) -> TraceColour& {
             return frames[rows_size + size_t(c) * size_t(h + 1) + size_t(y + 1)];
         };
-        trace_region(-1, -1, w, h, 0.0, 0.0, [&](int x, int y, const TraceColour& c) {
+        // The blocks the window touches, whole, with their frames: a block's result depends only
+        // on its own and its frame's centres, so the window's pixels are those of a full render.
+        const int bx0 = win_.x0 / bs * bs, by0 = win_.y0 / bs * bs;
+        const int bx1 = std::min(w, (win_.x1 + bs - 1) / bs * bs), by1 = std::min(h, (win_.y1 + bs - 1) / bs * bs);
+        trace_region(bx0 - 1, by0 - 1, bx1, by1, 0.0, 0.0, [&](int x, int y, const TraceColour& c) {
             if (x < 0 && y < 0) return;
             if ((y + 1) % bs == 0 && y + 1 < h) row_at((y + 1) / bs, x) = c;
             if ((x + 1) % bs == 0 && x + 1 < w) col_at((x + 1) / bs, y) = c;
@@ -189,7 +202,7 @@ private:
                 img.alpha[i] = c.transmit;
             }
         });
-        const std::vector<Tile> blocks = make_tiles(0, 0, w, h, bs);
+        const std::vector<Tile> blocks = make_tiles(bx0, by0, bx1, by1, bs);
         tbb::parallel_for(size_t(0), blocks.size(), [&](size_t bi) {
             const Tile& b = blocks[bi];
             const int bw = b.x1 - b.x0, bh = b.y1 - b.y0;
@@ -273,7 +286,9 @@ private:
         const double jit = s_.jitter ? std::clamp(s_.jitter_amount, 0.0, 1.0) : 0.0;
         std::vector<TraceColour, HugePageAllocator<TraceColour>> centre(size_t(w) * h);
         std::vector<AaMetric::Encoded, HugePageAllocator<AaMetric::Encoded>> enc(centre.size());
-        trace_region(0, 0, w, h, 0.0, 0.0, [&](int x, int y, const TraceColour& c) {
+        // The window's centres and their neighbours', which decide which pixels are refined.
+        trace_region(std::max(0, win_.x0 - 1), std::max(0, win_.y0 - 1), std::min(w, win_.x1 + 1),
+                     std::min(h, win_.y1 + 1), 0.0, 0.0, [&](int x, int y, const TraceColour& c) {
             centre[size_t(y) * w + x] = c;
             enc[size_t(y) * w + x] = metric_.encode(c);
         });
@@ -288,7 +303,7 @@ private:
                     d = std::max(d, metric_.distance(e, enc[size_t(yy) * w + xx]));
             return d;
         };
-        const std::vector<Tile> tiles = make_tiles(0, 0, w, h, s_.tile_size);
+        const std::vector<Tile> tiles = make_tiles(win_.x0, win_.y0, win_.x1, win_.y1, s_.tile_size);
         tbb::parallel_for(size_t(0), tiles.size(), [&](size_t i) {
             const Tile& t = tiles[i];
             for (int y = t.y0; y < t.y1; ++y)
@@ -362,13 +377,13 @@ private:
         const double js = jitter_scale(double(sub + 1));
         FramedGrid<TraceColour> corners(w, h);  // corner (x, y) stored at (x - 1, y - 1)
         FramedGrid<AaMetric::Encoded> encoded(w, h);
-        trace_region(0, 0, w + 1, h + 1, -0.5, -0.5, [&](int x, int y, const TraceColour& c) {
+        trace_region(win_.x0, win_.y0, win_.x1 + 1, win_.y1 + 1, -0.5, -0.5, [&](int x, int y, const TraceColour& c) {
             corners.at(x - 1, y - 1) = c;
             encoded.at(x - 1, y - 1) = metric_.encode(c);
         });
         tbb::enumerable_thread_specific<SubdivisionBuffer> buffers(
             [sub] { return SubdivisionBuffer(sub + 1); });
-        const std::vector<Tile> tiles = make_tiles(0, 0, w, h, s_.tile_size);
+        const std::vector<Tile> tiles = make_tiles(win_.x0, win_.y0, win_.x1, win_.y1, s_.tile_size);
         tbb::parallel_for(size_t(0), tiles.size(), [&](size_t i) {
             const Tile& t = tiles[i];
             SubdivisionBuffer& buf = buffers.local();
@@ -453,6 +468,7 @@ private:
     const Integrator& integ_;
     const RenderSettings& s_;
     const AaMetric& metric_;
+    Tile win_;
     Progress progress_;
     tbb::enumerable_thread_specific<RayCounts> counts_;
 };
