@@ -277,8 +277,20 @@ void apply_ini_file(Options& o, const std::string& path, const std::string& sect
         }
         if (!active || (section.empty() && seen_section)) continue;
         const auto eq = line.find('=');
-        if (eq == std::string::npos || line[0] == '+' || line[0] == '-') {
-            apply_argument(o, line);  // a bare switch or file name inside an INI file
+        if (line[0] == '+' || line[0] == '-') {
+            // switches, several to a line as POV-Ray allows ("+kf0.1666 +kff20 +kc declare=fp=0")
+            std::string word;
+            for (size_t i = 0; i <= line.size(); ++i)
+                if (i == line.size() || std::isspace(static_cast<unsigned char>(line[i]))) {
+                    if (!word.empty()) apply_argument(o, word);
+                    word.clear();
+                } else {
+                    word += line[i];
+                }
+            continue;
+        }
+        if (eq == std::string::npos) {
+            apply_argument(o, line);  // a bare file name inside an INI file
             continue;
         }
         apply_ini_setting(o, line.substr(0, eq), line.substr(eq + 1), origin);

@@ -150,3 +150,14 @@ TEST_CASE("animation: +C skips the frames already written", "[cli][animation][e2
     REQUIRE(r.exit_code == 0);
     CHECK(slurp(dir / "c2.ppm") != "sentinel");
 }
+
+TEST_CASE("animation: several switches on one INI line as in POV-Ray's splinefollow.ini", "[cli][animation]") {
+    const fs::path dir = scratch();
+    write_file(dir / "k.ini", "Input_File_Name=k.pov\n+kf0.1666 +kff20 +kc declare=fp=0\nCyclic_Animation=on\n");
+    const Options o = parse_command_line({(dir / "k.ini").string()});
+    CHECK(o.animation.final_clock == Approx(0.1666));
+    CHECK(o.animation.final_frame == 20);
+    CHECK(o.animation.cyclic);
+    REQUIRE(o.declares.size() == 1);
+    CHECK(o.declares[0].first == "fp");
+}
