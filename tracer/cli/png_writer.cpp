@@ -1,7 +1,6 @@
 #include "tracer/cli/png_writer.hpp"
 
 #include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
 #include <zlib.h>
 
 #include <algorithm>
@@ -16,6 +15,7 @@ namespace {
 constexpr std::size_t kWindow = 32768;           // deflate's history: the dictionary of a piece
 constexpr std::size_t kMinPiece = 256 * 1024;    // smaller pieces would cost more than they save
 constexpr std::size_t kMaxIdat = 1u << 20;       // IDAT chunk size (any is valid)
+constexpr std::size_t kMaxPieces = 16;            // enough for the cores of one machine
 
 void put32(std::vector<unsigned char>& out, uint32_t v) {
     out.push_back(static_cast<unsigned char>(v >> 24));
@@ -82,10 +82,11 @@ std::vector<unsigned char> png_file(int width, int height, int channels, int bit
         for (std::size_t i = row_bytes; i-- > bpp;) raw[i] = static_cast<unsigned char>(raw[i] - raw[i - bpp]);
     });
 
-    // Pieces of whole rows, one per core (fewer for small images).
+    // Pieces of whole rows: one per kMinPiece bytes, at most kMaxPieces, never a function of the
+    // core count, so that the file's bytes are the same on every machine and in every process
+    // (an MPI rank bound to one core, a merge of --tile parts: docs/animation.md).
     const std::size_t total = filtered.size();
-    const std::size_t cores = std::size_t(std::max(1, tbb::this_task_arena::max_concurrency()));
-    const std::size_t pieces = std::clamp<std::size_t>(total / kMinPiece, 1, std::max<std::size_t>(1, cores));
+    const std::size_t pieces = std::clamp<std::size_t>(total / kMinPiece, 1, kMaxPieces);
     std::vector<std::size_t> cut(pieces + 1);
     for (std::size_t k = 0; k <= pieces; ++k) cut[k] = (std::size_t(height) * k / pieces) * stride;
     std::vector<std::vector<unsigned char>> deflated(pieces);

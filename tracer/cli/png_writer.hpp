@@ -1,6 +1,7 @@
 #pragma once
 // PNG files (ISO/IEC 15948) made here rather than through libpng so that the deflate
-// stream is made in parallel: rows are Sub-filtered, split into one piece per core, each
+// stream is made in parallel: rows are Sub-filtered, split into pieces of >= 256 KiB (at most 16,
+// whatever the core count, so the bytes never depend on the machine), each
 // piece deflated on its own (primed with the 32 KiB before it, as pigz does) and the pieces
 // joined into one zlib stream. At 1280x960 the single-threaded deflate was ~0.1 s of CPU.
 #include <cstdint>

@@ -8,6 +8,8 @@
 #include "tracer/cli/part_file.hpp"
 #include "tracer/cli/region.hpp"
 
+#include <sched.h>
+
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -98,21 +100,21 @@ TEST_CASE("partial render: tiles merged are the full render byte for byte", "[cl
     write_file(dir / "s.pov", kScene);
     // 70 x 50: three +AM1 blocks across, two down, and bands that cut through them
     for (const std::string aa : {"-A", "+A0.1 +AM1 +R2", "+A0.1 +AM2 +R2", "+A0.1 +AM3 +R2"}) {
-        for (const std::string extra : {"", " +UA", " +SR0.3 +ER40 +SC11 +EC0.8"}) {
+        for (const std::string extra : {"", " +UA +SR0.3 +ER40 +SC11 +EC0.8"}) {
             const std::string base = "+I" + (dir / "s.pov").string() + " +W70 +H50 -D " + aa + extra;
             const fs::path full = dir / "full.png", merged = dir / "merged.png";
             fs::remove(merged);
             for (const auto& e : fs::directory_iterator(dir))
                 if (e.path().extension() == ".part") fs::remove(e.path());
             REQUIRE(run_povtrace(base + " +O" + full.string()).exit_code == 0);
-            const int n = 7;
+            const int n = 4;  // bands of 12-13 rows: the third crosses the +AM1 block edge at row 32
             for (int k = 1; k <= n; ++k) {
                 const Run r = run_povtrace(base + " +O" + merged.string() + " --tile=" + std::to_string(k) + "/" +
                                            std::to_string(n) + " +WT1");
                 REQUIRE(r.exit_code == 0);
             }
             CHECK_FALSE(fs::exists(merged));  // the tiles write part files only
-            const Run m = run_povtrace("--merge +O" + merged.string() + extra.substr(0, extra.find(" +S")));
+            const Run m = run_povtrace("--merge +O" + merged.string() + (extra.empty() ? "" : " +UA"));
             INFO(aa + extra + ": " + m.err);
             REQUIRE(m.exit_code == 0);
             CHECK(slurp(merged) == slurp(full));
@@ -167,4 +169,27 @@ TEST_CASE("partial render: +C skips a part already written", "[cli][partial][e2e
     REQUIRE(r.exit_code == 0);
     CHECK_THAT(r.err, Catch::Contains("skipped (+C)"));
     CHECK(fs::last_write_time(dir / "c.png.tile1of2.part") == t);
+}
+
+TEST_CASE("partial render: PNG bytes do not depend on the cores a process may use", "[cli][partial][e2e]") {
+    // A merge, an MPI rank bound to one core and a job on another machine must write the bytes
+    // of the full render: the PNG writer's deflate pieces are not one per core.
+    const fs::path dir = scratch() / "partial_cores";
+    fs::create_directories(dir);
+    write_file(dir / "s.pov", kScene);
+    const std::string base = "+I" + (dir / "s.pov").string() + " +W640 +H480 -D -A";
+    REQUIRE(run_povtrace(base + " +O" + (dir / "all.png").string()).exit_code == 0);
+    cpu_set_t all, one;
+    REQUIRE(sched_getaffinity(0, sizeof all, &all) == 0);
+    CPU_ZERO(&one);
+    for (int c = 0; c < CPU_SETSIZE; ++c)
+        if (CPU_ISSET(c, &all)) {
+            CPU_SET(c, &one);
+            break;
+        }
+    REQUIRE(sched_setaffinity(0, sizeof one, &one) == 0);  // povtrace inherits one core
+    const Run r = run_povtrace(base + " +O" + (dir / "one.png").string());
+    REQUIRE(sched_setaffinity(0, sizeof all, &all) == 0);
+    REQUIRE(r.exit_code == 0);
+    CHECK(slurp(dir / "one.png") == slurp(dir / "all.png"));
 }
