@@ -6,6 +6,9 @@
 #include <unistd.h>
 
 #include "tracer/cli/app.hpp"
+#ifdef POVTRACE_MPI
+#include "tracer/cli/mpi/mpi_run.hpp"
+#endif
 
 namespace {
 // glibc's malloc in transparent huge pages (the glibc >= 2.35 tunable): a scene of 10^5 objects
@@ -28,6 +31,13 @@ void restart_with_huge_page_malloc(char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+#ifdef POVTRACE_MPI
+    // Started by mpirun (Open MPI, or a PMI launcher): no re-exec under the MPI runtime.
+    if (std::getenv("OMPI_COMM_WORLD_SIZE") != nullptr || std::getenv("PMI_SIZE") != nullptr) {
+        std::vector<std::string> args(argv + 1, argv + argc);
+        return pov::cli::run_mpi(argc, argv, args);
+    }
+#endif
     restart_with_huge_page_malloc(argv);
     std::vector<std::string> args(argv + 1, argv + argc);
     return pov::cli::run(args);
