@@ -142,6 +142,28 @@ bool polynomial_has_root(const double* c, int degree, double lo, double hi) {
     return false;
 }
 
+int polynomial_pieces(const double* c, int degree, double lo, double hi, double* x, double* f) {
+    while (degree > 0 && c[degree] == 0.0) --degree;
+    if (degree < 3 || degree > kMaxPolyDegree || !(lo <= hi)) return 0;
+    // roots_impl's top level, step for step
+    double dc[kMaxPolyDegree];
+    for (int i = 0; i < degree; ++i) dc[i] = c[i + 1] * double(i + 1);
+    int np = 0;
+    x[np++] = lo;
+    double crit[kMaxPolyDegree];
+    const int nc = roots_impl(dc, degree - 1, lo, hi, crit, 1e-9);
+    for (int i = 0; i < nc; ++i)
+        if (crit[i] > x[np - 1]) x[np++] = crit[i];
+    if (hi > x[np - 1]) x[np++] = hi;
+    for (int i = 0; i < np; ++i) f[i] = poly_eval(c, degree, x[i]);
+    return np;
+}
+
+double polynomial_piece_root(const double* c, int degree, double a, double b, double fa, double fb) {
+    while (degree > 0 && c[degree] == 0.0) --degree;
+    return bracketed_root(c, degree, a, b, fa, fb, 2.0 * std::numeric_limits<double>::epsilon());
+}
+
 int polynomial_roots(const double* c, int degree, double lo, double hi, double* roots) {
     return roots_impl(c, degree, lo, hi, roots, 2.0 * std::numeric_limits<double>::epsilon());
 }

@@ -21,4 +21,13 @@ int polynomial_roots(const double* c, int degree, double lo, double hi, double* 
 // search for the roots themselves (any-hit shadow tests need only their existence).
 bool polynomial_has_root(const double* c, int degree, double lo, double hi);
 
+// The monotonic pieces polynomial_roots splits [lo, hi] into, for callers that want only some
+// of the roots: x[0] = lo < x[1] < ... < x[n-1] = hi (the derivative's roots between, found
+// exactly as polynomial_roots finds them) and f[i] = p(x[i]). Returns n (at most degree + 1;
+// 0 when the polynomial is constant, degree > kMaxPolyDegree, or lo > hi). For degree >= 3.
+int polynomial_pieces(const double* c, int degree, double lo, double hi, double* x, double* f);
+// The root polynomial_roots reports in a piece [a, b] whose ends' values fa, fb are nonzero and
+// of opposite signs: the same bits.
+double polynomial_piece_root(const double* c, int degree, double a, double b, double fa, double fb);
+
 }  // namespace pov::trace

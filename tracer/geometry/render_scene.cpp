@@ -261,10 +261,21 @@ inline bool solid_crossings(const BuiltScene& bs, const SolidFast& fast, int si,
         if (!(t > tmin && t < tmax)) return true;
         return f(Candidate{t, Boundary{&l, 0, false}, si, !leaving, false});
     }
-    case 4:  // TorusShape: an any-hit test needs no roots, only whether one lies in (tmin, tmax)
-        if (want == Want::Any)
-            return !torus_crosses(*std::get_if<TorusShape>(&l.shape), o, d, tmin, tmax) || f(Candidate{});
+    case 4: {  // TorusShape: an any-hit test needs no roots, only whether one lies in (tmin, tmax)
+        const TorusShape& ts = *std::get_if<TorusShape>(&l.shape);
+        if (want == Want::Any) return !torus_crosses(ts, o, d, tmin, tmax) || f(Candidate{});
+        if (want == Want::Nearest) {
+            // the first crossing only, all closest_hit keeps of one solid (a second crossing
+            // of the same torus within the coincidence tolerance of the first, which could
+            // win the tie rule, needs a line tangent to the torus to within rounding)
+            double t;
+            bool entering;
+            const int r = torus_nearest(ts, o, d, tmin, tmax, t, entering);
+            if (r == 0) return true;
+            if (r > 0) return f(Candidate{t, Boundary{&l, 0, false}, si, entering, false});
+        }
         return general_crossings(bs, fast, si, ray, slab, o, d, tmin, tmax, want, f);
+    }
     default: return general_crossings(bs, fast, si, ray, slab, o, d, tmin, tmax, want, f);
     }
 }

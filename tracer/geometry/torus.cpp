@@ -101,3 +101,36 @@ bool torus_crosses(const TorusShape& s, const Vec3& o, const Vec3& d, double tmi
 }
 
 }  // namespace pov::trace
+
+namespace pov::trace {
+
+// The roots in order are the spans' ends torus_hits makes: with p > 0 at both ends of the
+// chord and no exact zero, each piece of polynomial_pieces where p changes sign holds one root,
+// an entry where p turns negative, an exit where it turns positive, and torus_hits pairs them
+// in that order. The first root past tmin is then the first crossing emit_crossings passes.
+// Only that root is searched for; roots of pieces wholly before tmin are skipped by their
+// ends (t rounds monotonically: a root <= x gives tc + root <= tc + x).
+int torus_nearest(const TorusShape& s, const Vec3& o, const Vec3& d, double tmin, double tmax, double& t,
+                  bool& entering) {
+    TorusLine q;
+    if (!torus_line(s, o, d, q)) return 0;
+    double x[5], f[5];
+    const int n = polynomial_pieces(q.c, 4, q.lo, q.hi, x, f);
+    if (n < 2 || !(f[0] > 0.0) || !(f[n - 1] > 0.0)) return -1;
+    for (int i = 1; i + 1 < n; ++i)
+        if (f[i] == 0.0) return -1;  // a tangency at a critical point: torus_hits decides
+    for (int i = 0; i + 1 < n; ++i) {
+        if ((f[i] < 0.0) == (f[i + 1] < 0.0)) continue;
+        if (q.tc + x[i + 1] <= tmin) continue;
+        if (q.tc + x[i] >= tmax) return 0;
+        const double r = q.tc + polynomial_piece_root(q.c, 4, x[i], x[i + 1], f[i], f[i + 1]);
+        if (!(r > tmin)) continue;
+        if (!(r < tmax)) return 0;
+        t = r;
+        entering = f[i] > 0.0;
+        return 1;
+    }
+    return 0;
+}
+
+}  // namespace pov::trace
