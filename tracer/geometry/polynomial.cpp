@@ -22,7 +22,14 @@ void eval_with_derivative(const double* c, int degree, double x, double& f, doub
     }
 }
 
-// The single root in [a, b] given p(a), p(b) of opposite signs.
+// The single root in [a, b] given p(a), p(b) of opposite signs. Newton safeguarded by
+// bisection; it stops when a step is below `tol` relative, when the bracket is an ulp wide,
+// or when |p(x)| is within the rounding bound of Horner's rule at x (Higham, Accuracy and
+// Stability of Numerical Algorithms, 5.1: |error| <= 2 n eps sum |c_i| |x|^i), after one
+// more Newton step: there the computed sign of p is noise, so bisecting on it could not place
+// the root better. Without that
+// last test a root near x = 0 (where tol * |x| is far below the noise) was bisected down to
+// the ulp: 20 steps per root on average for the torus's quartic instead of 5.
 double bracketed_root(const double* c, int degree, double a, double b, double fa, double fb, double tol) {
     constexpr double eps = std::numeric_limits<double>::epsilon();
     // regula falsi start: good when the piece is nearly linear
@@ -33,6 +40,15 @@ double bracketed_root(const double* c, int degree, double a, double b, double fa
         double f, df;
         eval_with_derivative(c, degree, x, f, df);
         if (f == 0.0) return x;
+        double size = std::abs(c[degree]);
+        for (int i = degree - 1; i >= 0; --i) size = size * std::abs(x) + std::abs(c[i]);
+        if (std::abs(f) <= 4.0 * degree * eps * size) {
+            // one last Newton step, kept if it lowers |p|: the bound is pessimistic where p
+            // is well conditioned, and from this close one step reaches the rounding level
+            const double xn = (df != 0.0) ? x - f / df : x;
+            if (xn > a && xn < b && xn != x && std::abs(poly_eval(c, degree, xn)) < std::abs(f)) return xn;
+            return x;
+        }
         if ((f < 0.0) == neg_a) a = x;
         else b = x;
         double xn = (df != 0.0) ? x - f / df : a;
