@@ -22,7 +22,14 @@ void eval_with_derivative(const double* c, int degree, double x, double& f, doub
     }
 }
 
-// The single root in [a, b] given p(a), p(b) of opposite signs.
+// The single root in [a, b] given p(a), p(b) of opposite signs. Newton safeguarded by
+// bisection; it stops when a step is below `tol` relative, when the bracket is an ulp wide,
+// or when |p(x)| is within the rounding bound of Horner's rule at x (Higham, Accuracy and
+// Stability of Numerical Algorithms, 5.1: |error| <= 2 n eps sum |c_i| |x|^i), after one
+// more Newton step: there the computed sign of p is noise, so bisecting on it could not place
+// the root better. Without that
+// last test a root near x = 0 (where tol * |x| is far below the noise) was bisected down to
+// the ulp: 20 steps per root on average for the torus's quartic instead of 5.
 double bracketed_root(const double* c, int degree, double a, double b, double fa, double fb, double tol) {
     constexpr double eps = std::numeric_limits<double>::epsilon();
     // regula falsi start: good when the piece is nearly linear
@@ -33,6 +40,15 @@ double bracketed_root(const double* c, int degree, double a, double b, double fa
         double f, df;
         eval_with_derivative(c, degree, x, f, df);
         if (f == 0.0) return x;
+        double size = std::abs(c[degree]);
+        for (int i = degree - 1; i >= 0; --i) size = size * std::abs(x) + std::abs(c[i]);
+        if (std::abs(f) <= 4.0 * degree * eps * size) {
+            // one last Newton step, kept if it lowers |p|: the bound is pessimistic where p
+            // is well conditioned, and from this close one step reaches the rounding level
+            const double xn = (df != 0.0) ? x - f / df : x;
+            if (xn > a && xn < b && xn != x && std::abs(poly_eval(c, degree, xn)) < std::abs(f)) return xn;
+            return x;
+        }
         if ((f < 0.0) == neg_a) a = x;
         else b = x;
         double xn = (df != 0.0) ? x - f / df : a;
@@ -140,6 +156,28 @@ bool polynomial_has_root(const double* c, int degree, double lo, double hi) {
         prev = b;
     }
     return false;
+}
+
+int polynomial_pieces(const double* c, int degree, double lo, double hi, double* x, double* f) {
+    while (degree > 0 && c[degree] == 0.0) --degree;
+    if (degree < 3 || degree > kMaxPolyDegree || !(lo <= hi)) return 0;
+    // roots_impl's top level, step for step
+    double dc[kMaxPolyDegree];
+    for (int i = 0; i < degree; ++i) dc[i] = c[i + 1] * double(i + 1);
+    int np = 0;
+    x[np++] = lo;
+    double crit[kMaxPolyDegree];
+    const int nc = roots_impl(dc, degree - 1, lo, hi, crit, 1e-9);
+    for (int i = 0; i < nc; ++i)
+        if (crit[i] > x[np - 1]) x[np++] = crit[i];
+    if (hi > x[np - 1]) x[np++] = hi;
+    for (int i = 0; i < np; ++i) f[i] = poly_eval(c, degree, x[i]);
+    return np;
+}
+
+double polynomial_piece_root(const double* c, int degree, double a, double b, double fa, double fb) {
+    while (degree > 0 && c[degree] == 0.0) --degree;
+    return bracketed_root(c, degree, a, b, fa, fb, 2.0 * std::numeric_limits<double>::epsilon());
 }
 
 int polynomial_roots(const double* c, int degree, double lo, double hi, double* roots) {
