@@ -37,13 +37,8 @@ std::string key_of(const tex::ImageGammaOptions& o, const std::string& path) {
 }
 }  // namespace
 
-void Parser::parse_image_block(const Token& kw, Pattern& pat) {
-    const Token open = expect('{', ("after " + kw.text).c_str());
-    BarrierScope blocks(*this, false);
-    DepthGuard guard(*this, open);
-    const PatternType type = pat.type;
-    image_bump_size_.reset();
-
+// [type] "file" [gamma ...] [premultiplied ...]: the image file, read once per file and decoding.
+std::shared_ptr<const tex::ImageMap> Parser::parse_image_file(const Token& kw, PatternType type) {
     // [type] "file"
     tex::ImageGammaOptions opt;
     const char* ext = nullptr;
@@ -57,8 +52,6 @@ void Parser::parse_image_block(const Token& kw, Pattern& pat) {
                 have_type = true;
                 break;
             }
-        if (!have_type && (peek().is(Kw::k_function)))
-            error(peek(), kw.text + " from a function is not supported yet");
     }
     const Token name_tok = peek();
     if (!have_type && name_tok.kind != TokKind::String && !(name_tok.kind == TokKind::Ident && name_tok.sym))
@@ -106,15 +99,39 @@ void Parser::parse_image_block(const Token& kw, Pattern& pat) {
         if (!m) error(name_tok, err);  // names the file and says why
         it = image_files_.emplace(key, std::make_shared<const tex::ImageMap>(std::move(*m))).first;
     }
-    tex::ImageMap m = *it->second;
-    bool changed = false;
-    m.use = tex::ImageUse::Colour;
+    return it->second;
+}
+
+void Parser::parse_image_block(const Token& kw, Pattern& pat, std::vector<std::shared_ptr<const Texture>>* materials) {
+    const Token open = expect('{', ("after " + kw.text).c_str());
+    BarrierScope blocks(*this, false);
+    DepthGuard guard(*this, open);
+    const PatternType type = pat.type;
+    image_bump_size_.reset();
+
+    std::shared_ptr<const tex::ImageMap> base;
+    if (peek().is(Kw::k_function)) {  // an image computed from a function (parser/function_image.cpp)
+        base = parse_function_image(next());
+    } else {
+        base = parse_image_file(kw, type);
+    }
+    tex::ImageMap m = *base;
+    bool changed = materials != nullptr;  // material_map: use None
+    m.use = materials ? tex::ImageUse::None : tex::ImageUse::Colour;
 
     for (;;) {
         Token t = next();
         if (t.is('}')) break;
         if (t.kind == TokKind::End) error(t, "unexpected end of file: missing '}'");
         if (t.kind != TokKind::Keyword) error(t, "unexpected token in " + kw.text);
+        if (materials && t.is(Kw::k_texture)) {
+            materials->push_back(parse_texture_block());
+            continue;
+        }
+        if (materials && !materials->empty()) error(t, "expected a texture or '}' in " + kw.text);
+        if (materials && !(t.is(Kw::k_once) || t.is(Kw::k_interpolate) || t.is(Kw::k_map_type) || t.is(Kw::k_repeat) ||
+                           t.is(Kw::k_offset) || t.is(Kw::k_gamma) || t.is(Kw::k_premultiplied)))
+            error(t, "unexpected '" + t.text + "' in " + kw.text);
         changed = true;
         switch (t.kw) {
             case Kw::k_map_type: {
@@ -129,7 +146,7 @@ void Parser::parse_image_block(const Token& kw, Pattern& pat) {
                 // lookups leave other values undefined: an error here.
                 const Token v_tok = peek();
                 const int v = parse_int("interpolate", 0, 1000);
-                if (!(v >= 2 && v <= 4) && !(v == 0 && type != PatternType::image_map))
+                if (!(v >= 2 && v <= 4) && !(v == 0 && type != PatternType::image_map) && !materials)
                     error(v_tok, "invalid interpolate value " + std::to_string(v) +
                                      (type == PatternType::image_map ? " (2, 3 or 4)" : " (0, 2, 3 or 4)"));
                 m.interpolate = v;
@@ -185,7 +202,7 @@ void Parser::parse_image_block(const Token& kw, Pattern& pat) {
                 error(t, "unexpected '" + t.text + "' in " + kw.text);
         }
     }
-    pat.image = changed ? std::make_shared<const tex::ImageMap>(std::move(m)) : it->second;
+    pat.image = changed ? std::make_shared<const tex::ImageMap>(std::move(m)) : base;
 }
 
 }  // namespace pov::parse

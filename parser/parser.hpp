@@ -215,11 +215,15 @@ public:
     void parse_slope(SlopeParams& s);
     void parse_density_file(Pattern& pat);
     void parse_tiles(Texture& tex);
+    void parse_material_map(const Token& kw, Texture& tex);  // parser/material_map.cpp
+    std::shared_ptr<const tex::ImageMap> parse_function_image(const Token& kw);  // parser/function_image.cpp
+    std::shared_ptr<const tex::ImageMap> parse_image_file(const Token& kw, PatternType type);  // parser/images.cpp
     void parse_object_pattern(const Token& kw, Pattern& pat);  // object_pattern.cpp
     void close_object_pattern(const Pattern& pat);
     // image_map/bump_map/image_pattern { ... } (images.cpp); a bump_map's bump_size goes to
     // image_bump_size_
-    void parse_image_block(const Token& kw, Pattern& pat);
+    // `materials`: material_map's textures, read where they appear in the block
+    void parse_image_block(const Token& kw, Pattern& pat, std::vector<std::shared_ptr<const Texture>>* materials = nullptr);
     // `entry`: the contents of a map entry, up to (not including) its `]`; else a block body
     // up to and including its `}`.
     void parse_pigment_body(Pigment& p, bool entry);

@@ -14,7 +14,7 @@ namespace pov::parse {
 
 bool is_unsupported_pattern_keyword(Kw k) {
     switch (k) {
-        case Kw::k_pavement: case Kw::k_tiling: case Kw::k_material_map:
+        case Kw::k_pavement:
             return true;
         default: return false;
     }
@@ -140,6 +140,14 @@ bool Parser::parse_pattern_keyword(const Token& t, Pattern& pat) {
             break;
         }
         case PatternType::slope: parse_slope(pat.slope); break;
+        case PatternType::tiling: {  // POV-Ray stores the number as an unsigned char
+            const Token at = peek();
+            const double v = parse_float();
+            const int n = (v >= 0.0 && v < 256.0) ? int(v) : -1;
+            if (n < 1 || n > 27) error(at, "Tiling number must be between 1 and 27.");
+            pat.tiling = n;
+            break;
+        }
         case PatternType::object: parse_object_pattern(t, pat); break;
         case PatternType::density_file: parse_density_file(pat); break;
         default: break;

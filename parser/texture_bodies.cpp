@@ -41,6 +41,10 @@ void Parser::parse_texture_body(Texture& tex, bool entry) {
             parse_tiles(tex);
             continue;
         }
+        if (t.is(Kw::k_material_map)) {
+            parse_material_map(t, tex);
+            continue;
+        }
         if (t.is(Kw::k_uv_mapping)) {  // the rest of the block is the uv-mapped texture
             tex.uv_mapping = true;
             continue;

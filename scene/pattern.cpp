@@ -17,7 +17,7 @@ const PatternInfo& pattern_info(PatternType t) { return kInfo[std::size_t(t)]; }
 
 PatternType pattern_from_name(const std::string& name) {
     for (std::size_t i = 1; i < kInfo.size(); ++i)
-        if (name == kInfo[i].name) return PatternType(i);
+        if (name == kInfo[i].name && !(kInfo[i].flags & kInternal)) return PatternType(i);
     return PatternType::Count;
 }
 

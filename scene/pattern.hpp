@@ -58,9 +58,10 @@ struct SlopeParams {
 //   kNormalOnly  only as a normal (facets)
 //   kTodo     parsed, but not drawn yet: reported as not supported where used
 //   kAverage  no value: the map's entries are averaged with their weights (average)
+//   kInternal no keyword of its own: made by the parser (material_map's image index)
 enum PatternFlag : unsigned {
     kNoFreq = 1u, kList2 = 2u, kList3 = 4u, kList4 = 8u, kList6 = 16u, kTurbInside = 32u,
-    kNoise = 64u, kNormalOnly = 128u, kTodo = 256u, kAverage = 512u,
+    kNoise = 64u, kNormalOnly = 128u, kTodo = 256u, kAverage = 512u, kInternal = 1024u,
 };
 
 // X(keyword, default wave, flags)
@@ -87,6 +88,7 @@ enum PatternFlag : unsigned {
     X(magnet, Ramp, 0)                                \
     X(object, Ramp, kNoFreq | kList2)                 \
     X(mandel, Ramp, 0)                                \
+    X(material_map, Ramp, kNoFreq | kInternal)        \
     X(pigment_pattern, Ramp, 0)                       \
     X(slope, Ramp, 0)                                 \
     X(aoi, Ramp, 0)                                   \
@@ -105,6 +107,7 @@ enum PatternFlag : unsigned {
     X(spiral2, Triangle, 0)                           \
     X(spotted, Ramp, kNoise)                          \
     X(square, Ramp, kNoFreq | kList4)                 \
+    X(tiling, Ramp, 0)                                \
     X(triangular, Ramp, kNoFreq | kList6)             \
     X(waves, Ramp, kNoise)                            \
     X(wood, Triangle, kNoise | kTurbInside)           \
@@ -172,6 +175,8 @@ struct Pattern {
     bool crackle_solid = false;
     double control0 = 1.0, control1 = 1.0;  // quilted
     int arms = 0;                            // spiral1/2
+    int tiling = 1;                          // tiling: which of the 27 (1..27)
+    int materials = 0;                       // material_map: how many textures
     double agate_turb = 1.0;
     double facets_size = 0.1, facets_coords = 0.0, facets_metric = 2.0;
     int noise_generator = 0;  // 0: the scene's

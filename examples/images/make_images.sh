@@ -30,3 +30,13 @@ png = (b'\x89PNG\r\n\x1a\n' + chunk(b'IHDR', struct.pack('>IIBBBBB', 32, 32, 8, 
        chunk(b'PLTE', bytes([230, 26, 26, 26, 26, 230])) + chunk(b'IDAT', zlib.compress(rows, 9)) + chunk(b'IEND', b''))
 open('palette.png', 'wb').write(png)
 PY
+# a palette image with four indices for material_map: 16x16, index (x // 4 + y // 4) % 4
+python3 - <<'PY'
+import struct, zlib
+def chunk(t, d): return struct.pack('>I', len(d)) + t + d + struct.pack('>I', zlib.crc32(t + d) & 0xffffffff)
+rows = b''.join(b'\0' + bytes(((x // 4) + (y // 4)) % 4 for x in range(16)) for y in range(16))
+png = (b'\x89PNG\r\n\x1a\n' + chunk(b'IHDR', struct.pack('>IIBBBBB', 16, 16, 8, 3, 0, 0, 0)) +
+       chunk(b'PLTE', bytes([0, 0, 0, 80, 80, 80, 160, 160, 160, 240, 240, 240])) +
+       chunk(b'IDAT', zlib.compress(rows, 9)) + chunk(b'IEND', b''))
+open('materials.png', 'wb').write(png)
+PY

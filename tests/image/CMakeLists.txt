@@ -134,6 +134,9 @@ povtrace_image_test(isosurface          40  0.005)
 povtrace_image_test(function_pattern    40  0.005)
 povtrace_image_test(patterns_object_normals 40 0.005)  # measured 74.3 dB, 0.01% off
 povtrace_image_test(texture_map_layered 40  0.005)   # measured 101.8 dB, 0% off
+povtrace_image_test(patterns_tiling     40  0.005)
+povtrace_image_test(material_map        40  0.005)
+povtrace_image_test(image_function      40  0.005)
 povtrace_image_test(parametric          40  0.005)
 povtrace_image_test(splines             40  0.005)
 # Media and lights (docs/media.md). Method 3 is deterministic in POV-Ray (jitter 0), so the

@@ -85,6 +85,8 @@ PatternEval::PatternEval(const Pattern& p, int scene_noise_generator) {
     c0 = p.control0;
     c1 = p.control1;
     arms = p.arms;
+    tiling = p.tiling;
+    materials = p.materials;
     agate_turb = p.agate_turb;
     facets_size = p.facets_size;
     facets_coords = p.facets_coords;

@@ -69,6 +69,8 @@ struct PatternEval {
     bool solid = false;                 // crackle
     double c0 = 1.0, c1 = 1.0;          // quilted
     int arms = 0;
+    int tiling = 1;  // tiling_patterns.cpp
+    int materials = 0;  // material_map (material_map.cpp)
     double agate_turb = 1.0;
     double facets_size = 0.1, facets_coords = 0.0, facets_metric = 2.0;
     int noise_generator = 2;  // resolved (never 0)

@@ -1,2 +1,2 @@
 #version 3.7;
-sphere { 0, 1 pigment { tiling 25 } }
+sphere { 0, 1 pigment { pavement } }

@@ -28,14 +28,14 @@ std::string where(const pov::UnsupportedFeature& u) {
 
 }  // namespace
 
-TEST_CASE("check mode lists a tiling pigment and a sphere_sweep, each at its place", "[parser][check]") {
+TEST_CASE("check mode lists a pavement pigment and a sphere_sweep, each at its place", "[parser][check]") {
     const std::string scene =
-        "sphere { 0, 1 pigment { tiling } }\n"
+        "sphere { 0, 1 pigment { pavement } }\n"
         "sphere_sweep { linear_spline 2, <0, 0, 0>, 1, <1, 0, 0>, 1 }\n"
         "sphere { 2, 1 }\n";
     const Checked c = check(scene);
     REQUIRE(c.found.size() == 2);
-    CHECK(c.found[0].feature == "pigment pattern 'tiling'");
+    CHECK(c.found[0].feature == "pigment pattern 'pavement'");
     CHECK(where(c.found[0]) == "test.pov:1:25");
     CHECK(c.found[1].feature == "sphere_sweep");
     CHECK(where(c.found[1]) == "test.pov:2:1");
@@ -43,7 +43,7 @@ TEST_CASE("check mode lists a tiling pigment and a sphere_sweep, each at its pla
     REQUIRE_FALSE(c.scene.objects.empty());
     CHECK(std::get<pov::Sphere>(c.scene.objects.back().geometry).center.x == 2.0);
     // a render stops at the first, with the normal message
-    CHECK(parse_error(scene).find("test.pov:1:25: error: pigment pattern 'tiling' is not supported yet") !=
+    CHECK(parse_error(scene).find("test.pov:1:25: error: pigment pattern 'pavement' is not supported yet") !=
           std::string::npos);
 }
 

@@ -245,13 +245,16 @@ sphere { 0, 1 material { texture { pigment { rgbf <1, 1, 1, 0.9> } finish { F sp
 }
 
 TEST_CASE("unsupported patterns are errors only when used", "[objects][textures][errors]") {
-    CHECK_NOTHROW(parse("#declare P = pigment { tiling 20 color_map { [0 rgb 0] [1 rgb 1] } }\nsphere { 0, 1 }"));
-    const std::string e = parse_error("#declare P = pigment { tiling 20 }\n#declare Q = P;\nsphere { 0, 1 pigment { Q } }");
-    CHECK(e.find("test.pov:1:24: error: pigment pattern 'tiling' is not supported yet") != std::string::npos);
+    CHECK_NOTHROW(parse("#declare P = pigment { pavement color_map { [0 rgb 0] [1 rgb 1] } }\nsphere { 0, 1 }"));
+    const std::string e = parse_error("#declare P = pigment { pavement }\n#declare Q = P;\nsphere { 0, 1 pigment { Q } }");
+    CHECK(e.find("test.pov:1:24: error: pigment pattern 'pavement' is not supported yet") != std::string::npos);
     CHECK(parse_error("sphere { 0, 1 normal { pavement 0.5 } }").find("normal pattern 'pavement' is not supported yet") != std::string::npos);
     // inside a pigment_map entry and a texture_map entry
-    CHECK(parse_error("sphere { 0, 1 pigment { bozo pigment_map { [0 rgb 1] [1 tiling 20 scale 2] } } }").find("test.pov:1:57: error: pigment pattern 'tiling' is not supported yet") != std::string::npos);
-    CHECK(parse_error("sphere { 0, 1 texture { bozo texture_map { [0 pigment { rgb 1 }] [1 pigment { tiling 1 }] } } }").find("pigment pattern 'tiling' is not supported yet") != std::string::npos);
+    CHECK(parse_error("sphere { 0, 1 pigment { bozo pigment_map { [0 rgb 1] [1 pavement scale 2] } } }").find("test.pov:1:57: error: pigment pattern 'pavement' is not supported yet") != std::string::npos);
+    CHECK(parse_error("sphere { 0, 1 texture { bozo texture_map { [0 pigment { rgb 1 }] [1 pigment { pavement }] } } }").find("pigment pattern 'pavement' is not supported yet") != std::string::npos);
+    // tiling and material_map are drawn now
+    CHECK_NOTHROW(parse("sphere { 0, 1 pigment { tiling 20 } normal { tiling 3, 0.5 } }"));
+    CHECK(parse_error("sphere { 0, 1 pigment { tiling 0 } }").find("Tiling number must be between 1 and 27") != std::string::npos);
     CHECK(parse_error("sphere { 0, 1 finish { subsurface { translucency 0.3 } } }").find("finish 'subsurface' is not supported yet") != std::string::npos);
     CHECK(parse("sphere { 0, 1 normal { } }").scene.objects[0].texture->layers[0].normal == nullptr);
     // shapes not supported yet: declaring is fine, using is the error
