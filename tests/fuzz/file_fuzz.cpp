@@ -12,6 +12,7 @@
 #include "scene/font.hpp"
 #include "tracer/texture/density_file.hpp"
 #include "tracer/texture/gif_palette.hpp"
+#include "tracer/texture/png_decode.hpp"
 #include "tracer/texture/png_palette.hpp"
 
 namespace {
@@ -49,7 +50,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     switch (data[0] % 4) {
         case 0: df3(file); break;
         case 1: font(file); break;
-        case 2: (void)pov::tex::parse_png_info(file, err); break;
+        case 2: (void)pov::tex::parse_png_info(file, err); (void)pov::tex::decode_png_direct(file); break;
         case 3: (void)pov::tex::parse_gif_indices(file, err); break;
     }
     return 0;

@@ -11,7 +11,9 @@
 #include <new>
 
 #include "tracer/texture/image_module_abi.h"
+#include "tracer/texture/file_bytes.hpp"
 #include "tracer/texture/gif_palette.hpp"
+#include "tracer/texture/png_decode.hpp"
 #include "tracer/texture/png_palette.hpp"
 
 namespace pov::tex {
@@ -73,6 +75,20 @@ std::string lower(std::string s) {
 }  // namespace
 
 std::optional<ImageData> load_image(const std::string& path, std::string& error) {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec)) {
+        error = "cannot open image file '" + path + "'";
+        return std::nullopt;
+    }
+    // Plain PNG files are read here, without loading the OpenImageIO module (png_decode.hpp).
+    if (std::vector<uint8_t> bytes; read_file_bytes(path, bytes, error)) {
+        if (auto png = decode_png_direct(bytes)) return png;
+    }
+    error.clear();
+    return load_image_with_module(path, error);
+}
+
+std::optional<ImageData> load_image_with_module(const std::string& path, std::string& error) {
     std::error_code ec;
     if (!std::filesystem::is_regular_file(path, ec)) {
         error = "cannot open image file '" + path + "'";

@@ -51,6 +51,8 @@ struct ImageData {
 // corrupt or truncated file, module missing) returns nullopt and a message in `error`; never
 // throws for a bad file.
 std::optional<ImageData> load_image(const std::string& path, std::string& error);
+// The same, always through OpenImageIO (load_image reads plain PNG files itself, png_decode.hpp).
+std::optional<ImageData> load_image_with_module(const std::string& path, std::string& error);
 
 // POV-Ray's image file types (the keyword before the file name, or the extension).
 enum class ImageFileType { Gif, Tga, Iff, Ppm, Pgm, Png, Jpeg, Tiff, Bmp, Exr, Hdr, Sys };

@@ -286,7 +286,7 @@ Vec3 dnoise(const Vec3& p) {
     Vec3 r(0.0);
     // POV-Ray's corner order for DNoise; the three components use consecutive groups of four
     // constants (R[k..k+3], R[k+4..k+7], R[k+8..k+11]).
-    auto add = [&](bool first, int h, int iz, double w, double x, double y, double z) {
+    auto add = [&](bool first, int h, int iz, double w, double x, double y, double z) __attribute__((always_inline)) {
         const int k = rslot(h, iz);
         const double cx = corner(k, w, x, y, z), cy = corner(k + 4, w, x, y, z), cz = corner(k + 8, w, x, y, z);
         if (first) {

@@ -135,9 +135,15 @@ Vec3 PatternEval::warp(const Vec3& world) const {
     Vec3 p = world;
     for (const WarpEval& e : warps) {
         switch (e.kind) {
-            case Warp::Kind::Transform:
-                p = Vec3(e.inv * Vec4(p, 1.0));
+            case Warp::Kind::Transform: {
+                // e.inv * <p, 1> without the fourth row, summed as glm sums it:
+                // (c0 x + c1 y) + (c2 z + c3), the same to the bit
+                const Mat4& m = e.inv;
+                p = Vec3((m[0][0] * p.x + m[1][0] * p.y) + (m[2][0] * p.z + m[3][0]),
+                         (m[0][1] * p.x + m[1][1] * p.y) + (m[2][1] * p.z + m[3][1]),
+                         (m[0][2] * p.x + m[1][2] * p.y) + (m[2][2] * p.z + m[3][2]));
                 break;
+            }
             case Warp::Kind::Turbulence: {
                 const Vec3 d = dturbulence(p, turb_of(e.w.turb));
                 p += d * e.w.turb.amount;
@@ -222,11 +228,20 @@ double shape_value(double v, const PatternEval& pat) {
 
 double PatternEval::value(const Vec3& p) const { return shape_value(fn(p, *this), *this); }
 
+namespace {
+// transpose(m) * <v, 0> without forming the transpose, summed as glm's mat4 * vec4 sums
+// ((c0 x + c1 y) + (c2 z + c3 0)), so the result is the same to the bit.
+inline Vec3 transpose_times(const Mat4& m, const Vec3& v) {
+    return Vec3((m[0][0] * v.x + m[0][1] * v.y) + m[0][2] * v.z, (m[1][0] * v.x + m[1][1] * v.y) + m[1][2] * v.z,
+                (m[2][0] * v.x + m[2][1] * v.y) + m[2][2] * v.z);
+}
+}  // namespace
+
 Vec3 PatternEval::warp_normal(const Vec3& n, bool no_scale) const {
     Vec3 r = no_scale ? n : glm::normalize(n);
     if (!any_transform_warp) return r;
     for (const WarpEval& e : warps)
-        if (e.kind == Warp::Kind::Transform) r = Vec3(glm::transpose(e.m) * Vec4(r, 0.0));
+        if (e.kind == Warp::Kind::Transform) r = transpose_times(e.m, r);
     return no_scale ? r : glm::normalize(r);
 }
 
@@ -234,7 +249,7 @@ Vec3 PatternEval::unwarp_normal(const Vec3& n, bool no_scale) const {
     Vec3 r = no_scale ? n : glm::normalize(n);
     if (!any_transform_warp) return r;
     for (auto it = warps.rbegin(); it != warps.rend(); ++it)
-        if (it->kind == Warp::Kind::Transform) r = Vec3(glm::transpose(it->inv) * Vec4(r, 0.0));
+        if (it->kind == Warp::Kind::Transform) r = transpose_times(it->inv, r);
     return no_scale ? r : glm::normalize(r);
 }
 
