@@ -23,6 +23,7 @@ namespace pov::trace {
 class MediaSet;         // tracer/render/media.hpp
 class ScenePhotons;     // tracer/render/photons.hpp
 struct MediaSampler;
+struct LayerLightTerms;  // tracer/render/lighting.cpp
 
 // A traced colour: linear RGB plus the transmittance seen through it (alpha = 1 - transmit).
 struct TraceColour {
@@ -203,10 +204,9 @@ private:
                          const SurfaceInfo& info, const InteriorStack& media, TraceContext& ctx,
                          RGB* shadow_cache) const;
     // area_illumination: diffuse and highlights summed over the area light's lightlets.
-    RGB full_area_light(const PreparedLight& pl, const Finish& fin, const Vec3& point, const Vec3& d,
-                        const Vec3& normal, const RGB& pigment, double attenuation, const Vec3& centre_dir,
-                        const RGB& lc, const Vec3& mirror, const Vec3& minus_d, bool double_illuminate,
-                        size_t light_index, TraceContext& ctx) const;
+    RGB full_area_light(const PreparedLight& pl, const LayerLightTerms& terms, const Vec3& d, const Vec3& centre_dir,
+                        const RGB& lc, bool double_illuminate, bool highlights, size_t light_index,
+                        TraceContext& ctx) const;
     // Direction and distance to a light (optionally to an offset point of an area light);
     // POV-Ray's ComputeOneWhiteLightRay.
     void light_ray(const PreparedLight& pl, const Vec3& point, const Vec3& offset, Vec3& dir,

@@ -201,23 +201,74 @@ RGB Integrator::irid_factor(const Finish& fin, const Vec3& light_dir, const Vec3
                1.0 + fin.irid * std::cos(interference / wl.b));
 }
 
+// The per-direction terms of one light at a shading point (POV-Ray's ComputeDiffuseColour,
+// ComputePhongColour and ComputeSpecularColour), for a whole light from its centre or for
+// one lightlet of an area light with area_illumination: one code path for both. What does
+// not depend on the light is computed once per layer (the mirror direction for phong, -D
+// for specular's half vector, the specular exponent, the diffuse factors of both sides).
+struct LayerLightTerms {
+    const Finish& fin;
+    const Vec3& point;
+    const Vec3& normal;
+    const RGB& pigment;
+    bool phong, specular, phong_cutoff;
+    Vec3 mirror{0.0}, minus_d{0.0};
+    double specular_exponent, front_diffuse, back_diffuse;
+
+    LayerLightTerms(const Finish& f, const Vec3& p, const Vec3& d, const Vec3& n, const RGB& pig, double attenuation)
+        : fin(f), point(p), normal(n), pigment(pig), phong(f.phong > 0.0), specular(f.specular > 0.0),
+          phong_cutoff(!(f.phong_size < 60.0)),  // POV-Ray drops c <= 0.0008 then
+          specular_exponent(f.specular > 0.0 ? 1.0 / f.roughness : 0.0),
+          front_diffuse(f.diffuse * attenuation), back_diffuse(f.diffuse_back * attenuation) {
+        if (phong) mirror = d - 2.0 * glm::dot(d, normal) * normal;
+        if (specular) minus_d = -d;
+    }
+
+    // Adds the light `lc` arriving from direction `ldir` (n_dot_l = N . ldir) to acc, in the
+    // order diffuse, phong, specular. Highlights: not for shadowless (fill) lights, back-side
+    // illumination nor radiosity sample rays (the caller decides).
+    void add(const Vec3& ldir, const RGB& lc, double n_dot_l, bool backside, bool highlights, size_t light_index,
+             RGB& acc) const {
+        if ((backside ? fin.diffuse_back : fin.diffuse) > 0.0) {
+            const double cos_in = std::abs(n_dot_l);
+            double intensity = fin.brilliance != 1.0 ? std::pow(cos_in, fin.brilliance) : cos_in;
+            intensity *= backside ? back_diffuse : front_diffuse;
+            // crand: POV-Ray subtracts crand times a random number in [0, 1) from the diffuse
+            // intensity (its sequence depends on the thread's render order, so it is not
+            // reproduced; this one is a hash of the point and the light: deterministic).
+            if (fin.crand > 0.0) intensity -= crand_number(point, light_index) * fin.crand;
+            acc += intensity * pigment * lc;
+        }
+        if (!highlights) return;
+        if (phong) {
+            const double c = glm::dot(mirror, ldir);
+            if (c > 0.0) {
+                const double intensity = (!phong_cutoff || c > 0.0008) ? fin.phong * std::pow(c, fin.phong_size) : 0.0;
+                const RGB cs = fin.metallic > 0.0 ? lc * metallic_tint(fin.metallic, n_dot_l, pigment) : lc;
+                acc += intensity * cs;
+            }
+        }
+        if (specular) {
+            const Vec3 h = 0.5 * (minus_d + ldir);
+            const double hl = glm::length(h);
+            if (hl > 0.0) {
+                const double c = glm::dot(h, normal) / hl;
+                if (c > 0.0) {
+                    const double intensity = fin.specular * std::pow(c, specular_exponent);
+                    const RGB cs = fin.metallic > 0.0 ? lc * metallic_tint(fin.metallic, n_dot_l, pigment) : lc;
+                    acc += intensity * cs;
+                }
+            }
+        }
+    }
+};
+
 RGB Integrator::lights_for_layer(const Finish& fin, const Vec3& point, const Vec3& d,
                                  const Vec3& normal, const RGB& pigment, double attenuation,
                                  const SurfaceInfo& info, const InteriorStack& media,
                                  TraceContext& ctx, RGB* shadow_cache) const {
-    // What does not depend on the light, computed once for all of them (the same
-    // expressions as per light before, so the results are identical): the mirror
-    // direction for phong, -D for specular's half vector, the specular exponent and the
-    // diffuse factors of both sides.
-    const bool phong = fin.phong > 0.0, specular = fin.specular > 0.0;
-    Vec3 mirror(0.0), minus_d(0.0);
-    if (phong) mirror = d - 2.0 * glm::dot(d, normal) * normal;
-    if (specular) minus_d = -d;
-    const double specular_exponent = specular ? 1.0 / fin.roughness : 0.0;
-    const bool phong_cutoff = !(fin.phong_size < 60.0);  // POV-Ray drops c <= 0.0008 then
+    const LayerLightTerms terms(fin, point, d, normal, pigment, attenuation);
     const bool double_illuminate = info.flags.double_illuminate;
-    const double front_diffuse = fin.diffuse * attenuation;
-    const double back_diffuse = fin.diffuse_back * attenuation;
     // Whether the diffuse term can be non-zero (intensity * pigment * light is exactly 0
     // when the finish's diffuse, the opacity or the pigment is).
     const bool colour_adds = attenuation != 0.0 && pigment != RGB(0.0);
@@ -232,7 +283,9 @@ RGB Integrator::lights_for_layer(const Finish& fin, const Vec3& point, const Vec
         double depth;
         light_ray(pl, point, Vec3(0.0), ldir, depth);
         // area_illumination: the cone, fade and side tests are made per lightlet below.
-        const bool full_area = l.area && l.area_illumination;
+        // Radiosity sample rays see an area light as a point light at its centre (POV-Ray
+        // clears its area-light quality flag for them), so they shade it as one too.
+        const bool full_area = l.area && l.area_illumination && ctx.rad.depth == 0;
         // An unattenuated light's factor is exactly 1 (l.color * 1.0 == l.color).
         RGB lc = (pl.unattenuated || full_area) ? l.color : l.color * light_attenuation(pl, ldir, depth, point);
         if (is_black(lc)) continue;  // outside a spotlight cone: no shadow ray either
@@ -245,16 +298,14 @@ RGB Integrator::lights_for_layer(const Finish& fin, const Vec3& point, const Vec
                 backside = true;
             }
         }
-        const double diffuse = backside ? fin.diffuse_back : fin.diffuse;
-        // Highlights: not for shadowless (fill) lights nor for back-side illumination.
-        // Nor for radiosity sample rays (POV-Ray: they would make the result splotchy).
+        // Nor highlights for radiosity sample rays (POV-Ray: they would make the result splotchy).
         const bool highlights = !(l.shadowless || backside || ctx.rad.depth > 0);
         if (!l.shadowless || pl.projector) {
             // A light that adds exactly nothing here needs no shadow ray: no diffuse term
             // (finish, opacity or pigment zero: mirrors, clear glass) and highlights that
             // miss (the c values tested are the ones the terms below compute).
             if (!full_area && !(backside ? back_diffuse_adds : front_diffuse_adds) && !pl.shadow_uses_rng &&
-                !highlight_may_add(fin, mirror, minus_d, normal, ldir, highlights))
+                !highlight_may_add(fin, terms.mirror, terms.minus_d, normal, ldir, highlights))
                 continue;
             // One shadow test per light and shading point, shared by all layers.
             if (shadow_cache[i].r < 0.0)
@@ -263,67 +314,32 @@ RGB Integrator::lights_for_layer(const Finish& fin, const Vec3& point, const Vec
         }
         if (is_black(lc)) continue;
         if (full_area) {
-            out += full_area_light(pl, fin, point, d, normal, pigment, attenuation, ldir, lc, mirror, minus_d,
-                                   double_illuminate, i, ctx);
+            out += full_area_light(pl, terms, d, ldir, lc, double_illuminate, highlights, i, ctx);
             continue;
         }
-
         // irid tints this light's whole contribution: summed apart first (else summed in
         // place, in the order of the terms)
-        RGB lo(0.0);
-        RGB& acc = fin.irid > 0.0 ? lo : out;
-        if (diffuse > 0.0) {
-            const double cos_in = std::abs(n_dot_l);
-            double intensity = fin.brilliance != 1.0 ? std::pow(cos_in, fin.brilliance) : cos_in;
-            intensity *= backside ? back_diffuse : front_diffuse;
-            // crand: POV-Ray subtracts crand times a random number in [0, 1) from the diffuse
-            // intensity (its sequence depends on the thread's render order, so it is not
-            // reproduced; this one is a hash of the point and the light: deterministic).
-            if (fin.crand > 0.0) intensity -= crand_number(point, i) * fin.crand;
-            acc += intensity * pigment * lc;
+        if (fin.irid > 0.0) {
+            RGB lo(0.0);
+            terms.add(ldir, lc, n_dot_l, backside, highlights, i, lo);
+            out += lo * irid_factor(fin, ldir, d, normal, point);
+        } else {
+            terms.add(ldir, lc, n_dot_l, backside, highlights, i, out);
         }
-        if (highlights) {
-            if (phong) {
-                const double c = glm::dot(mirror, ldir);
-                if (c > 0.0) {
-                    const double intensity = (!phong_cutoff || c > 0.0008)
-                                                 ? fin.phong * std::pow(c, fin.phong_size)
-                                                 : 0.0;
-                    const RGB cs = fin.metallic > 0.0
-                                       ? lc * metallic_tint(fin.metallic, n_dot_l, pigment)
-                                       : lc;
-                    acc += intensity * cs;
-                }
-            }
-            if (specular) {
-                const Vec3 h = 0.5 * (minus_d + ldir);
-                const double hl = glm::length(h);
-                if (hl > 0.0) {
-                    const double c = glm::dot(h, normal) / hl;
-                    if (c > 0.0) {
-                        const double intensity = fin.specular * std::pow(c, specular_exponent);
-                        const RGB cs = fin.metallic > 0.0
-                                           ? lc * metallic_tint(fin.metallic, n_dot_l, pigment)
-                                           : lc;
-                        acc += intensity * cs;
-                    }
-                }
-            }
-        }
-        if (fin.irid > 0.0) out += lo * irid_factor(fin, ldir, d, normal, point);
     }
     return out;
 }
 
 // POV-Ray's ComputeFullAreaDiffuseLight (area_illumination): the shadowed light colour is
 // split over the n1 x n2 lightlets; each has its own direction, cone and fade attenuation,
-// side test, diffuse and highlights (irid uses the centre's direction).
-RGB Integrator::full_area_light(const PreparedLight& pl, const Finish& fin, const Vec3& point, const Vec3& d,
-                                const Vec3& normal, const RGB& pigment, double attenuation, const Vec3& centre_dir,
-                                const RGB& lc, const Vec3& mirror, const Vec3& minus_d, bool double_illuminate,
+// side test, and the same diffuse and highlight terms as a whole light (irid uses the
+// centre's direction).
+RGB Integrator::full_area_light(const PreparedLight& pl, const LayerLightTerms& terms, const Vec3& d,
+                                const Vec3& centre_dir, const RGB& lc, bool double_illuminate, bool highlights,
                                 size_t light_index, TraceContext& ctx) const {
     const Light& l = *pl.light;
     const AreaLight& al = l.area_light;
+    const Finish& fin = terms.fin;
     const int n1 = std::max(1, al.size1), n2 = std::max(1, al.size2);
     Vec3 axis1, axis2;
     area_axes(al, centre_dir, axis1, axis2);
@@ -334,37 +350,17 @@ RGB Integrator::full_area_light(const PreparedLight& pl, const Finish& fin, cons
             const Vec3 offset = area_offset(al, n1, n2, axis1, axis2, u, v, al.jitter ? &ctx : nullptr);
             Vec3 dir;
             double depth;
-            light_ray(pl, point, offset, dir, depth);
-            const RGB c = part * light_attenuation(pl, dir, depth, point);
-            const double cos_in = glm::dot(normal, dir);
+            light_ray(pl, terms.point, offset, dir, depth);
+            const RGB c = part * light_attenuation(pl, dir, depth, terms.point);
+            const double cos_in = glm::dot(terms.normal, dir);
             bool backside = false;
             if (!double_illuminate && cos_in < kEpsilon) {
                 if (fin.diffuse_back == 0.0) continue;
                 backside = true;
             }
             RGB acc(0.0);
-            const double diffuse = backside ? fin.diffuse_back : fin.diffuse;
-            if (diffuse > 0.0) {
-                const double ci = std::abs(cos_in);
-                double intensity = fin.brilliance != 1.0 ? std::pow(ci, fin.brilliance) : ci;
-                intensity *= diffuse * attenuation;
-                if (fin.crand > 0.0) intensity -= crand_number(point, light_index) * fin.crand;
-                acc += intensity * pigment * c;
-            }
-            if (!l.shadowless && !backside) {
-                const RGB cs = fin.metallic > 0.0 ? c * metallic_tint(fin.metallic, cos_in, pigment) : c;
-                if (fin.phong > 0.0) {
-                    const double k = glm::dot(mirror, dir);
-                    if (k > 0.0 && (fin.phong_size < 60.0 || k > 0.0008)) acc += fin.phong * std::pow(k, fin.phong_size) * cs;
-                }
-                if (fin.specular > 0.0) {
-                    const Vec3 h = 0.5 * (minus_d + dir);
-                    const double hl = glm::length(h);
-                    const double k = hl > 0.0 ? glm::dot(h, normal) / hl : 0.0;
-                    if (k > 0.0) acc += fin.specular * std::pow(k, 1.0 / fin.roughness) * cs;
-                }
-            }
-            if (fin.irid > 0.0) acc *= irid_factor(fin, centre_dir, d, normal, point);
+            terms.add(dir, c, cos_in, backside, highlights && !backside, light_index, acc);
+            if (fin.irid > 0.0) acc *= irid_factor(fin, centre_dir, d, terms.normal, terms.point);
             out += acc;
         }
     return out;
