@@ -1,5 +1,6 @@
 // Shapes, CSG, object modifiers, meshes and light sources.
 #include <array>
+#include <cmath>
 #include <unordered_map>
 
 #include "parser/parser.hpp"
@@ -714,6 +715,28 @@ std::shared_ptr<const ObjectVal> Parser::parse_light(const Token& kw) {
         ov.light_only = false;
     }
     if (!tr.identity) transform_light(l, tr);
+    if (l.area) {
+        // POV-Ray's checks after each light: `circular` written with one point along an axis
+        // is an error (Parse_Light_Source); then (Post_Process) `orient` makes the light
+        // circular, and one made circular so with one point along an axis is not circular.
+        AreaLight& al = l.area_light;
+        if (al.orient) {
+            if (!al.circular) {
+                al.circular = true;
+                warning(kw, "orient can only be used with circular area lights; this area light is now circular");
+            }
+            if (std::abs(glm::length(al.axis1) - glm::length(al.axis2)) > 1e-10)
+                warning(kw, "with orient the two axes of an area light must be of equal length; only the first "
+                            "axis's length is used");
+            if (al.size1 != al.size2)
+                warning(kw, "with orient the two sample sizes of an area light should be equal");
+        }
+        if (al.circular && (al.size1 <= 1 || al.size2 <= 1)) {
+            if (!al.orient) error(kw, "a circular area light must have more than 1 point per axis");
+            warning(kw, "circular area lights must have more than one sample along each axis");
+            al.circular = false;
+        }
+    }
     ov.lights.push_back(l);
     return std::make_shared<ObjectVal>(std::move(ov));
 }

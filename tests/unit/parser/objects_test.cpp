@@ -296,6 +296,20 @@ union { sphere { 0, 1 } light_source { <0, 1, 0> rgb 1 } translate x }
     CHECK(p.scene.objects.size() == 1);
 }
 
+TEST_CASE("orient makes an area light circular, as in POV-Ray", "[objects][lights]") {
+    auto p = parse(R"(
+light_source { 0, rgb 1 area_light x, z, 5, 5 orient }
+light_source { 0, rgb 1 area_light x, z, 1, 4 orient }
+light_source { 0, rgb 1 area_light x, z, 5, 5 }
+)");
+    REQUIRE(p.scene.lights.size() == 3);
+    CHECK(p.scene.lights[0].area_light.orient);
+    CHECK(p.scene.lights[0].area_light.circular);   // made circular
+    CHECK(p.scene.lights[1].area_light.orient);
+    CHECK_FALSE(p.scene.lights[1].area_light.circular);  // one point along axis 1: not circular
+    CHECK_FALSE(p.scene.lights[2].area_light.circular);
+}
+
 TEST_CASE("background and global_settings", "[objects]") {
     auto p = parse("global_settings { assumed_gamma 1.0 max_trace_level 10 adc_bailout 0.01 ambient_light rgb 0.5 } background { rgbt <0.1, 0.2, 0.3, 0.4> }");
     CHECK(*p.scene.settings.assumed_gamma == 1.0);
