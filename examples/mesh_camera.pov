@@ -6,7 +6,11 @@
 // rest of the image traces no ray.
 #version 3.7;
 global_settings { assumed_gamma 1 }
-#declare Mode = clock;
+// +K4 .. +K7: the same with focal blur (POV-Ray 3.7 moves no ray through the aperture of a
+// mesh_camera: each blur sample takes its own sub-pixel position, and its number picks the
+// mesh of type 0 (so no more samples than meshes) or offsets the face list of type 1).
+#declare Mode = mod(clock, 4);
+#declare Blur = (clock >= 4);
 #declare W = 320;
 #declare H = 240;
 #declare Rows = 20;
@@ -74,6 +78,9 @@ camera {
       smooth
     }
     location <0, 0, 0.5>   // z: the origin moves this far along the normal
+  #end
+  #if (Blur)
+    aperture 0.4 focal_point <0, 1, 0> blur_samples (Mode = 0 ? 2 : 6) confidence 0.9 variance 1/256
   #end
 }
 

@@ -190,8 +190,13 @@ povtrace_image_test(mesh_camera         40  0.005)   # mesh_camera distribution 
 povtrace_image_test(mesh_camera_d1      40  0.005)   # distribution 1, direction -z
 povtrace_image_test(mesh_camera_d2      40  0.005)   # distribution 2 (side by side)
 povtrace_image_test(mesh_camera_d3      40  0.005)   # distribution 3, smooth, location z offset
+povtrace_image_test(mesh_camera_blur0   40  0.005)   # focal blur on a mesh_camera: sub-pixel samples, no lens; type 0 (sample n = mesh n)
+povtrace_image_test(mesh_camera_blur1   40  0.005)   # type 1: only sample 0 finds a face (the others count as transparent black)
+povtrace_image_test(mesh_camera_blur2   40  0.005)   # type 2
+povtrace_image_test(mesh_camera_blur3   40  0.005)   # type 3 (uv): the sub-pixel samples blur the uv lookup
 povtrace_image_test(light_group         40  0.005)   # light_group: own lights, global_lights, nested, no objects
 povtrace_image_test(area_illumination   40  0.005)   # area_illumination on an area spotlight and an area light (without it: 29.7 dB, 42% off)
+povtrace_image_test(area_light_orient   40  0.005)   # orient makes an area light circular (was 47.4 dB, 4.4% off)
 # Any example without a line above still gets a test, at the standard thresholds.
 file(GLOB _all_examples CONFIGURE_DEPENDS ${POVTRACE_EXAMPLES_DIR}/*.pov)
 foreach(f IN LISTS _all_examples)

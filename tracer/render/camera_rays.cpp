@@ -88,10 +88,10 @@ CameraRays::CameraRays(const Camera& camera, int width, int height, int noise_ge
     }
     if (cam_.kind == K::Mesh && cam_.mesh) {
         // POV-Ray reads the camera location's z as the origin's offset along the normal and
-        // a direction z below -1e-10 as "shoot backwards"; focal blur does not apply.
+        // a direction z below -1e-10 as "shoot backwards". Focal blur keeps its sample loop
+        // but moves no ray through the aperture (docs/atmosphere.md, mesh_camera).
         mesh_ = std::make_unique<MeshCameraRays>(*cam_.mesh, width, height, cam_.location.z,
                                                  cam_.direction.z < -kEpsilon);
-        cam_.aperture = 0.0;
     }
     if (cam_.normal) {
         normal_pool_ = std::make_unique<tex::TexturePool>(noise_generator);

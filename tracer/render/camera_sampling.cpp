@@ -27,7 +27,7 @@ TraceColour Integrator::sample(double x, double y, RayCounts& counts, const Radi
     ctx.counts = &counts;
     ctx.rng = Rng(hash_position(x, y, kAreaLightSalt));
     ctx.alpha_background = settings_.alpha;
-    if (camera_.mesh()) return sample_mesh_camera(x, y, ctx);
+    if (camera_.mesh() && !camera_.focal_blur()) return sample_mesh_camera(x, y, ctx);
     return camera_.focal_blur() ? sample_focal_blur(x, y, ctx) : sample_pinhole(x, y, ctx);
 }
 
@@ -70,7 +70,7 @@ TraceColour Integrator::sample_focal_blur(double x, double y, TraceContext& ctx)
     const std::vector<int>& steps = camera_.samples_per_step();
     const int seed = povrand::focal_seed(x, y);
     RGB sum(0.0), sum2(0.0);
-    double tsum = 0.0, tsum2 = 0.0;
+    double tsum = 0.0, tvsum = 0.0, tsum2 = 0.0;  // transmit: of the colour, of the variance
     int n = 0;
     size_t step = 0;
     do {
@@ -84,28 +84,44 @@ TraceColour Integrator::sample_focal_blur(double x, double y, TraceContext& ctx)
             const int dyi = povrand::permutation(seed + n + 1) % kBlurSubGrid;
             const Vec2 cell = blur_cell_offset_[size_t(dyi * kBlurSubGrid + dxi)];
             const double sx = x + cell.x, sy = y + cell.y;
-            // The aperture jitter is looked up at POV-Ray's shifted position (its camera
-            // ray code moves x by +1/2 and y by -1/2 before jittering).
-            double jx, jy;
-            povrand::jitter2d(sx + 0.5, sy - 0.5, jx, jy);
-            const Ray ray = camera_.blur_ray(sx, sy, n, jx, jy);
-            ++ctx.counts->camera;
-            const TraceColour c = ray.dir == Vec3(0.0)  // no ray there (fisheye circle)
-                                      ? TraceColour{RGB(0.0), 1.0}
-                                      : trace(ray, ctx, 0, 1.0, media_at(ray.origin), RayKind::Camera, false);
+            Ray ray;
+            double max_distance = 0.0;  // trace's default
+            if (camera_.mesh()) {
+                // mesh_camera (POV-Ray 3.7): the sample's sub-pixel position and its number
+                // choose the face (the number is the mesh of type 0 and the face-list offset
+                // of type 1); no lens. A sample without a face counts as transparent black
+                // in the variance and in the number of samples, not in the colour.
+                if (!camera_.mesh_ray(sx, sy, n, ray)) ray.dir = Vec3(0.0);
+                max_distance = camera_.max_distance();
+            } else {
+                // The aperture jitter is looked up at POV-Ray's shifted position (its camera
+                // ray code moves x by +1/2 and y by -1/2 before jittering).
+                double jx, jy;
+                povrand::jitter2d(sx + 0.5, sy - 0.5, jx, jy);
+                ray = camera_.blur_ray(sx, sy, n, jx, jy);
+            }
+            TraceColour c{RGB(0.0), 1.0};  // no ray there (fisheye circle, no mesh face)
+            if (ray.dir != Vec3(0.0)) {
+                ++ctx.counts->camera;
+                c = trace(ray, ctx, 0, 1.0, media_at(ray.origin), RayKind::Camera, false, max_distance);
+            }
             sum += c.rgb;
             sum2 += c.rgb * c.rgb;
-            tsum += c.transmit;
-            tsum2 += c.transmit * c.transmit;
+            const bool traced = ray.dir != Vec3(0.0);
+            if (traced || !camera_.mesh()) tsum += c.transmit;
+            // The variance's transmit: a traced ray reports none without an alpha channel;
+            // a sample with no ray is POV-Ray's explicit transparent black.
+            const double tv = (traced && !settings_.alpha) ? 0.0 : c.transmit;
+            tvsum += tv;
+            tsum2 += tv * tv;
         }
-        // Stop once the variance of the mean is small in every channel. The transmit
-        // channel only counts with an alpha channel: without one POV-Ray's rays report no
+        // Stop once the variance of the mean is small in every channel. A traced ray's
+        // transmit only counts with an alpha channel: without one POV-Ray's rays report no
         // background transmit (measured: with it counted, horizon pixels mixing sky and
-        // floor took more samples than POV-Ray's).
+        // floor took more samples than POV-Ray's). A sample with no ray counts its 1.
         const double dn = n;
         const RGB var = (sum2 / dn - (sum / dn) * (sum / dn)) / dn;
-        const double tvar =
-            settings_.alpha ? (tsum2 / dn - (tsum / dn) * (tsum / dn)) / dn : 0.0;
+        const double tvar = (tsum2 / dn - (tvsum / dn) * (tvsum / dn)) / dn;
         const double thr = camera_.threshold(n);
         if (n >= min_samples && std::abs(var.r) < thr && std::abs(var.g) < thr &&
             std::abs(var.b) < thr && std::abs(tvar) < thr)

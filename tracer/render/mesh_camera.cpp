@@ -110,6 +110,9 @@ bool MeshCameraRays::ray(double x, double y, int ray_number, Ray& out) const {
     const size_t xi = size_t(x), yi = size_t(y), w = size_t(width_);
     switch (distribution_) {
         case 0: {  // ray n of each pixel from mesh n, face = pixel index
+            // (With focal blur n is the blur sample: POV-Ray reads past its mesh list there
+            // and crashes; here a sample without a mesh traces no ray.)
+            if (size_t(ray_number) >= meshes_.size()) return false;
             const Part& part = meshes_[size_t(ray_number)];
             const size_t face = yi * w + xi;
             if (face >= part.faces.size()) return false;
