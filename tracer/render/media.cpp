@@ -13,6 +13,7 @@
 #include <array>
 #include <cmath>
 
+#include "tracer/geometry/small_vector.hpp"
 #include "tracer/render/constants.hpp"
 #include "tracer/render/integrator.hpp"
 #include "tracer/render/optics.hpp"
@@ -122,7 +123,7 @@ struct MediaSampler {
     bool shadow;
     const InteriorStack& stack;
     TraceContext& ctx;
-    std::vector<LightEntry> lights;
+    SmallVec<LightEntry, 8> lights;  // (no heap on the hot path: a sampler runs per ray segment)
     bool use_scattering = false;
     double jitter = 0.0;
     double aa_threshold = 0.0;
@@ -336,10 +337,10 @@ struct MediaSampler {
             bool lit;
             double s0, s1;
         };
-        std::vector<Lit> lit;
+        SmallVec<Lit, 8> lit;
         if (!shadow) light_intervals(depth);
         if (!lights.empty()) {
-            std::vector<double> s0, s1;
+            SmallVec<double, 8> s0, s1;
             for (const LightEntry& le : lights) {
                 s0.push_back(le.s0);
                 s1.push_back(le.s1);
@@ -362,7 +363,7 @@ struct MediaSampler {
         if (lit.empty()) lit.push_back({false, 0.0, depth});
 
         // Sampling intervals (POV-Ray's ComputeMediaSampleInterval).
-        std::vector<Interval> ivs;
+        SmallVec<Interval, 16> ivs;
         const size_t intervals = std::max(size_t(imedia.intervals), lit.size());
         auto add = [&](bool l, double s0, double s1, double ds) {
             Interval iv;
@@ -396,10 +397,13 @@ struct MediaSampler {
                 remaining -= n;
             }
         }
-        if (ivs.front().s0 > 0.0) {
+        if (ivs[0].s0 > 0.0) {  // (the lit list starts at 0, so this is only a safeguard)
+            SmallVec<Interval, 16> front;
             Interval iv;
-            iv.s1 = iv.ds = ivs.front().s0;
-            ivs.insert(ivs.begin(), iv);
+            iv.s1 = iv.ds = ivs[0].s0;
+            front.push_back(iv);
+            for (const Interval& x : ivs) front.push_back(x);
+            ivs = front;
         }
         if (ivs.back().s1 < depth) add(false, ivs.back().s1, depth, depth - ivs.back().s1);
 
@@ -512,7 +516,7 @@ void Integrator::apply_media(const Ray& ray, double depth, bool hit, TraceColour
     if (!media_set_) return;
     if (!hit) depth = kBoundHuge;
     const Vec3 mid = ray.origin + (0.5 * std::min(depth, kMaxDistance)) * ray.dir;
-    std::vector<const MediaEval*> list;
+    SmallVec<const MediaEval*, 16> list;
     if (!media_around(scene_, *media_set_, mid, list)) return;
     if (hit && !list.empty()) {
         MediaSampler s{*this, list.data(), list.size(), ray, false, stack, ctx, {}};
@@ -521,7 +525,7 @@ void Integrator::apply_media(const Ray& ray, double depth, bool hit, TraceColour
     }
     const auto& atm = media_set_->atmosphere();
     if (!atm.empty()) {
-        std::vector<const MediaEval*> a;
+        SmallVec<const MediaEval*, 16> a;
         for (const MediaEval& m : atm) a.push_back(&m);
         MediaSampler s{*this, a.data(), a.size(), ray, false, stack, ctx, {}};
         s.hit_flags = hit ? hit_flags : nullptr;
@@ -535,7 +539,7 @@ RGB Integrator::media_shadow(const Ray& ray, double t0, double t1, bool interior
     if (!media_set_ || !(t1 > t0)) return c;
     Ray r{ray.origin + t0 * ray.dir, ray.dir};
     const double depth = t1 - t0;
-    std::vector<const MediaEval*> list;
+    SmallVec<const MediaEval*, 16> list;
     if (!media_around(scene_, *media_set_, r.origin + (0.5 * depth) * r.dir, list)) return c;
     static const InteriorStack empty{};
     if (interior && !list.empty()) {
@@ -544,7 +548,7 @@ RGB Integrator::media_shadow(const Ray& ray, double t0, double t1, bool interior
     }
     const auto& atm = media_set_->atmosphere();
     if (atmosphere && !atm.empty()) {
-        std::vector<const MediaEval*> a;
+        SmallVec<const MediaEval*, 16> a;
         for (const MediaEval& m : atm) a.push_back(&m);
         MediaSampler s{*this, a.data(), a.size(), r, true, empty, ctx, {}};
         s.run(depth, c, nullptr);

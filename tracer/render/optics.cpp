@@ -69,22 +69,43 @@ RGB interior_fade(const Interior& in, double distance) {
     return in.fade_color + (RGB(1.0) - in.fade_color) / att;
 }
 
+namespace {
+// x^t for the tightness exponents: 0, 1 and 2 exactly as pow gives them; other small whole
+// numbers by repeated squaring (within an ulp or two of pow, and several times faster: a
+// spotlight's tightness is computed for every shadow ray and every media sample it lights).
+double tightness_pow(double x, double t) {
+    if (t == 0.0) return 1.0;
+    if (t == 1.0) return x;
+    if (t > 0.0 && t <= 64.0 && t == std::floor(t)) {
+        unsigned n = unsigned(t);
+        double r = 1.0, b = x;
+        for (;;) {
+            if (n & 1u) r *= b;
+            n >>= 1u;
+            if (!n) return r;
+            b *= b;
+        }
+    }
+    return std::pow(x, t);
+}
+}  // namespace
+
 double spotlight_factor(double cos_theta, double tightness, double cos_radius, double cos_falloff) {
     if (cos_theta <= 0.0) return 0.0;
-    double a = std::pow(cos_theta, tightness);
+    double s = 1.0;
     if (cos_radius > 0.0 && cos_theta < cos_radius) {
-        // Hermite smoothstep between the falloff and radius cones.
+        // Hermite smoothstep between the falloff and radius cones (nothing outside the falloff).
         if (cos_theta < cos_falloff) return 0.0;
-        const double s = (cos_theta - cos_falloff) / (cos_radius - cos_falloff);
-        a *= (3.0 - 2.0 * s) * s * s;
+        s = (cos_theta - cos_falloff) / (cos_radius - cos_falloff);
+        return tightness_pow(cos_theta, tightness) * ((3.0 - 2.0 * s) * s * s);
     }
-    return a;
+    return tightness_pow(cos_theta, tightness);
 }
 
 double cylinder_factor(double from_axis, double tightness, double radius, double falloff) {
     if (!(from_axis < falloff)) return 0.0;
     const double dist = 1.0 - from_axis / falloff;
-    double a = std::pow(dist, tightness);
+    double a = tightness_pow(dist, tightness);
     if (radius > 0.0 && from_axis > radius) {
         const double hi = 1.0 - radius / falloff;  // 0 at the falloff, 1 at the radius
         if (dist < hi) {
