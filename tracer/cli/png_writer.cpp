@@ -13,6 +13,7 @@ namespace pov::cli {
 
 namespace {
 
+constexpr int kDeflateLevel = 4;                   // see deflate_piece
 constexpr std::size_t kWindow = 32768;           // deflate's history: the dictionary of a piece
 constexpr std::size_t kMinPiece = 256 * 1024;    // smaller pieces would cost more than they save
 constexpr std::size_t kMaxIdat = 1u << 20;       // IDAT chunk size (any is valid)
@@ -40,7 +41,10 @@ void put_chunk(std::vector<unsigned char>& out, const char* type, const unsigned
 std::vector<unsigned char> deflate_piece(const std::vector<unsigned char>& in, std::size_t begin, std::size_t end,
                                          bool last) {
     z_stream z{};
-    if (deflateInit2(&z, 6, Z_DEFLATED, -15, 8, Z_FILTERED) != Z_OK) throw std::runtime_error("zlib: deflateInit2 failed");
+    // Level 4 (zlib's "fast" group): about 3x faster than the default 6 on rendered images, for
+    // files about 9% larger (a 1280x960 16-bit render: 0.09 s instead of 0.28 s of one core,
+    // 30% of a fog and sky scene's whole CPU time at level 6).
+    if (deflateInit2(&z, kDeflateLevel, Z_DEFLATED, -15, 8, Z_FILTERED) != Z_OK) throw std::runtime_error("zlib: deflateInit2 failed");
     if (begin > 0) {
         const std::size_t d = std::min(begin, kWindow);
         deflateSetDictionary(&z, in.data() + begin - d, static_cast<uInt>(d));
@@ -97,8 +101,9 @@ std::vector<unsigned char> png_file(int width, int height, int channels, int bit
     uLong sum = adler[0];
     for (std::size_t k = 1; k < pieces; ++k) sum = adler32_combine(sum, adler[k], z_off_t(cut[k + 1] - cut[k]));
 
-    // The zlib stream: header (deflate, 32 KiB window, default level), pieces, Adler-32.
-    std::vector<unsigned char> stream{0x78, 0x9c};
+    // The zlib stream: header (deflate, 32 KiB window, level group 1 = "fast" for levels 2-5,
+    // with its check bits), pieces, Adler-32.
+    std::vector<unsigned char> stream{0x78, 0x5e};
     for (const auto& d : deflated) stream.insert(stream.end(), d.begin(), d.end());
     put32(stream, static_cast<uint32_t>(sum));
 
