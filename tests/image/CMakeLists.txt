@@ -194,6 +194,9 @@ povtrace_image_test(mesh_camera_blur0   40  0.005)   # focal blur on a mesh_came
 povtrace_image_test(mesh_camera_blur1   40  0.005)   # type 1: only sample 0 finds a face (the others count as transparent black)
 povtrace_image_test(mesh_camera_blur2   40  0.005)   # type 2
 povtrace_image_test(mesh_camera_blur3   40  0.005)   # type 3 (uv): the sub-pixel samples blur the uv lookup
+povtrace_image_test(camera_focal_blur      40  0.005)  # orthographic + focal blur: rays start at the location (was 12.2 dB)
+povtrace_image_test(camera_focal_blur_c1   40  0.005)  # cylinder 3 + focal blur (was 24.6 dB)
+povtrace_image_test(camera_focal_blur_c2   40  0.005)  # spherical + focal blur
 povtrace_image_test(light_group         40  0.005)   # light_group: own lights, global_lights, nested, no objects
 povtrace_image_test(area_illumination   40  0.005)   # area_illumination on an area spotlight and an area light (without it: 29.7 dB, 42% off)
 povtrace_image_test(area_light_orient   40  0.005)   # orient makes an area light circular (was 47.4 dB, 4.4% off)

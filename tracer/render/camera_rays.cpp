@@ -326,7 +326,10 @@ Ray CameraRays::blur_ray(double x, double y, int index, double jx, double jy) co
     const double ylen = r * (grid_[index].y + jy * max_jitter_ * 2.0);
     const Vec3 deflection = xperp_ * xlen - yperp_ * ylen;
     Ray ray;
-    ray.origin = base.origin + deflection;
+    // POV-Ray's JitterCameraRay starts every blurred ray at the camera location plus the
+    // deflection, whatever the projection: an orthographic camera (or cylinder 3 and 4)
+    // loses its spread of origins there, so its blurred image is a view from the location.
+    ray.origin = cam_.location + deflection;
     ray.dir = glm::normalize(dir * focal_scale_ - deflection);
     finish_direction(ray.dir, pert);
     return ray;
