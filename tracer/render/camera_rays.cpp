@@ -88,10 +88,10 @@ CameraRays::CameraRays(const Camera& camera, int width, int height, int noise_ge
     }
     if (cam_.kind == K::Mesh && cam_.mesh) {
         // POV-Ray reads the camera location's z as the origin's offset along the normal and
-        // a direction z below -1e-10 as "shoot backwards"; focal blur does not apply.
+        // a direction z below -1e-10 as "shoot backwards". Focal blur keeps its sample loop
+        // but moves no ray through the aperture (docs/atmosphere.md, mesh_camera).
         mesh_ = std::make_unique<MeshCameraRays>(*cam_.mesh, width, height, cam_.location.z,
                                                  cam_.direction.z < -kEpsilon);
-        cam_.aperture = 0.0;
     }
     if (cam_.normal) {
         normal_pool_ = std::make_unique<tex::TexturePool>(noise_generator);
@@ -326,7 +326,10 @@ Ray CameraRays::blur_ray(double x, double y, int index, double jx, double jy) co
     const double ylen = r * (grid_[index].y + jy * max_jitter_ * 2.0);
     const Vec3 deflection = xperp_ * xlen - yperp_ * ylen;
     Ray ray;
-    ray.origin = base.origin + deflection;
+    // POV-Ray's JitterCameraRay starts every blurred ray at the camera location plus the
+    // deflection, whatever the projection: an orthographic camera (or cylinder 3 and 4)
+    // loses its spread of origins there, so its blurred image is a view from the location.
+    ray.origin = cam_.location + deflection;
     ray.dir = glm::normalize(dir * focal_scale_ - deflection);
     finish_direction(ray.dir, pert);
     return ray;
