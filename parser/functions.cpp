@@ -100,6 +100,40 @@ bool object_extent(const Object& o, const Transform& parent, Vec3& lo, Vec3& hi,
         extend_box(blo, bhi, t, lo, hi);
         return true;
     }
+    if (const auto* s = std::get_if<SphereSweep>(&o.geometry)) {
+        // POV-Ray's box of a sphere_sweep (sphsweep.cpp, Compute_BBox): the modeling spheres,
+        // with twice their radius for a cubic_spline sweep
+        const double k = s->spline == SweepSpline::CatmullRom ? 2.0 : 1.0;
+        Vec3 blo(std::numeric_limits<double>::infinity()), bhi(-std::numeric_limits<double>::infinity());
+        for (std::size_t i = 0; i < s->centers.size() && i < s->radii.size(); ++i) {
+            blo = glm::min(blo, s->centers[i] - Vec3(k * s->radii[i]));
+            bhi = glm::max(bhi, s->centers[i] + Vec3(k * s->radii[i]));
+        }
+        extend_box(blo, bhi, t, lo, hi);
+        return true;
+    }
+    if (const auto* ov = std::get_if<Ovus>(&o.geometry)) {
+        // POV-Ray's box of an ovus (ovus.cpp, Compute_BBox): the widest of the two spheres and
+        // the joining lemon, from the bottom pole to the top sphere's top
+        const double b = ov->bottom, tp = ov->top;
+        double rc, v, h;
+        if (b > tp) {
+            rc = 2.0 * b;
+            v = 2.0 * tp - b - tp * tp / (2.0 * b);
+            h = std::sqrt(std::max(0.0, b * b - v * v));
+        } else {
+            rc = 2.0 * tp;
+            v = -2.0 * tp + b + 1.5 * tp * tp / b;
+            h = std::sqrt(std::max(0.0, tp * tp - (v - b) * (v - b)));
+        }
+        const double w = std::max({rc - h, b, tp});
+        extend_box(Vec3(-w, -b, -w), Vec3(w, b + tp, w), t, lo, hi);
+        return true;
+    }
+    if (std::holds_alternative<Superellipsoid>(o.geometry)) {
+        extend_box(Vec3(-1.0001), Vec3(1.0001), t, lo, hi);  // super.cpp, Compute_BBox
+        return true;
+    }
     if (const auto* c = std::get_if<Csg>(&o.geometry)) {
         bool first = true;
         for (const Object& ch : c->children) {

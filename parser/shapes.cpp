@@ -1,7 +1,6 @@
 // Parsers of the primitive shapes (see shapes.hpp).
 #include "parser/shapes.hpp"
 #include "parser/text.hpp"
-#include "tracer/texture/image.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -146,15 +145,9 @@ Poly standard_poly(Parser& p, const Token& kw, int order) {
     return poly;
 }
 
-// POV-Ray 3.7 accepts orders 2 to 35; povtrace's root solver goes to kMaxPolyOrder.
-constexpr int kMaxPolyOrder = 8;
-
-int poly_order(Parser& p, const Token& kw) {
-    const Token at = p.peek();
+// POV-Ray 3.7 accepts orders 2 to 35 (Parse_Poly, MAX_ORDER); so does povtrace's root solver.
+int poly_order(Parser& p, const Token&) {
     const int order = p.parse_int("the order of a poly", 2, 35);
-    if (order > kMaxPolyOrder)
-        p.error(at, kw.text + " of order " + std::to_string(order) + " is not supported (at most " +
-                        std::to_string(kMaxPolyOrder) + ")");
     p.optional_comma();
     return order;
 }
@@ -376,57 +369,6 @@ Geometry parse_lathe(Parser& p, const Token&) {
     return la;
 }
 
-// height_field { type "file" [water_level w] [smooth] [hierarchy [bool]] }: POV-Ray's heights
-// (backend/support/imageutil.cpp, image_height_at): palette index * 256, grey * 65535, 16-bit
-// colour grey * 65535, 8-bit colour (red * 256 + green) * 255, truncated to 16 bits; no gamma.
-Geometry parse_height_field(Parser& p, const Token& kw) {
-    static const Kw types[] = {Kw::k_png, Kw::k_gif, Kw::k_tga, Kw::k_iff, Kw::k_ppm, Kw::k_pgm, Kw::k_jpeg,
-                               Kw::k_tiff, Kw::k_sys, Kw::k_exr, Kw::k_hdr};
-    static const char* exts[] = {".png", ".gif", ".tga", ".iff", ".ppm", ".pgm", ".jpg", ".tif", ".png", ".exr", ".hdr"};
-    const char* ext = nullptr;
-    if (p.peek().is(Kw::k_function) || p.peek().is(Kw::k_pot))
-        p.unsupported_stop(p.peek(), "height_field " + p.peek().text);
-    for (std::size_t i = 0; i < std::size(types); ++i)
-        if (p.accept(types[i])) {
-            ext = exts[i];
-            break;
-        }
-    const Token name_tok = p.peek();
-    const std::string name = p.parse_string();
-    std::string path = p.find_file(name);
-    if (path.empty() && ext && name.find('.') == std::string::npos) path = p.find_file(name + ext);
-    if (path.empty()) p.error(name_tok, "cannot find height_field image \"" + name + "\"");
-    std::string err;
-    const std::optional<tex::ImageData> img = tex::load_image(path, err);
-    if (!img) p.error(name_tok, err);
-    if (img->width < 2 || img->height < 2) p.error(name_tok, "a height_field image needs at least 2 x 2 pixels");
-    HeightField hf;
-    hf.w = img->width;
-    hf.h = img->height;
-    auto heights = std::make_shared<std::vector<double>>(std::size_t(hf.w) * std::size_t(hf.h));
-    for (int y = 0; y < hf.h; ++y)
-        for (int x = 0; x < hf.w; ++x) {
-            const std::size_t k = std::size_t(y) * std::size_t(hf.w) + std::size_t(x);
-            const float* px = img->at(x, y);
-            double v;
-            if (img->indexed) v = double(img->indices[k]) * 256.0;
-            else if (img->is_gray) v = double(px[0] * 65535.0f);
-            else if (img->bits_per_sample > 8 || img->is_float)
-                v = double(float(0.297 * px[0] + 0.589 * px[1] + 0.114 * px[2]) * 65535.0f);
-            else v = (double(px[0]) * 256.0 + double(px[1])) * 255.0;
-            (*heights)[k] = std::trunc(std::clamp(v, 0.0, 65535.0));
-        }
-    hf.heights = heights;
-    for (;;) {
-        if (p.accept(Kw::k_water_level)) hf.water_level = p.parse_float();
-        else if (p.accept(Kw::k_smooth)) hf.smooth = true;
-        else if (p.accept(Kw::k_hierarchy)) p.optional_bool();
-        else break;
-    }
-    (void)kw;
-    return hf;
-}
-
 // blob { threshold t  sphere { c, r, [strength] s }  cylinder { a, b, r, [strength] s }
 // component s, r, c ... }: components with their own transforms.
 Geometry parse_blob(Parser& p, const Token& kw) {
@@ -532,13 +474,15 @@ ShapeParser shape_parser(Kw k) {
         case Kw::k_julia_fractal: return parse_julia_fractal;
         case Kw::k_bicubic_patch: return parse_bicubic_patch;
         case Kw::k_parametric: return parse_parametric;
+        case Kw::k_sphere_sweep: return parse_sphere_sweep;
+        case Kw::k_ovus: return parse_ovus;
         default: return nullptr;
     }
 }
 
 bool unsupported_shape_keyword(Kw k) {
     switch (k) {
-        case Kw::k_sphere_sweep: case Kw::k_light_group:
+        case Kw::k_light_group:
             return true;
         default: return false;
     }

@@ -21,6 +21,9 @@ bool unsupported_shape_keyword(Kw k);
 // Shapes with a parser of their own file.
 Geometry parse_julia_fractal(Parser& p, const Token& kw);  // shapes_julia.cpp
 Geometry parse_bicubic_patch(Parser& p, const Token& kw);  // shapes_bicubic.cpp
+Geometry parse_height_field(Parser& p, const Token& kw);  // shapes_height_field.cpp
+Geometry parse_sphere_sweep(Parser& p, const Token& kw);  // shapes_sphere_sweep.cpp
+Geometry parse_ovus(Parser& p, const Token& kw);          // shapes_sphere_sweep.cpp
 // parametric { ... } (parser/parametric.cpp)
 Geometry parse_parametric(Parser& p, const Token& kw);
 // contained_by { box { a, b } | sphere { c, r } } after the keyword (isosurface, parametric).

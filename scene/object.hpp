@@ -162,6 +162,21 @@ struct Parametric {
     bool precompute[3] = {false, false, false};  // which of x, y, z
 };
 
+// sphere_sweep { linear_spline | b_spline | cubic_spline  n, <c>, r, ... [tolerance t] } (POV-Ray
+// 3.7 shape/sphsweep.cpp): the union of the spheres whose centre and radius follow the spline.
+enum class SweepSpline { Linear, BSpline, CatmullRom };
+struct SphereSweep {
+    SweepSpline spline = SweepSpline::Linear;
+    std::vector<Vec3> centers;
+    std::vector<double> radii;
+    double tolerance = 1e-6;  // POV-Ray's minimum hit depth; povtrace's crossings are exact
+};
+
+// ovus { bottom_radius, top_radius } (POV-Ray 3.7 shape/ovus.cpp): a sphere of the bottom radius
+// at the origin and one of the top radius at <0, bottom, 0>, joined by the inner ("lemon") part
+// of a spindle torus tangent to both. top >= 2 bottom is a sphere (the parser substitutes it).
+struct Ovus { double bottom = 1.0, top = 0.5; };
+
 enum class CsgOp { Union, Merge, Intersection, Difference };
 struct Csg {
     CsgOp op = CsgOp::Union;
@@ -171,7 +186,7 @@ struct Csg {
 using Geometry = std::variant<Sphere, Box, Cylinder, Cone, Plane, Torus, Disc, Triangle,
                               SmoothTriangle, Mesh, Polygon, Csg, Quadric, Poly,
                               Superellipsoid, Sor, Glyph, Isosurface, HeightField, Blob, Prism, Lathe,
-                              JuliaFractal, BicubicPatch, Parametric>;
+                              JuliaFractal, BicubicPatch, Parametric, SphereSweep, Ovus>;
 
 struct ObjectFlags {
     bool no_shadow = false;

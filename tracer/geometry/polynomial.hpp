@@ -5,7 +5,7 @@
 // safeguarded by bisection inside the bracket. Recursion on the derivative handles any degree.
 namespace pov::trace {
 
-constexpr int kMaxPolyDegree = 8;
+constexpr int kMaxPolyDegree = 35;  // POV-Ray 3.7 allows poly orders up to 35
 
 // p(x) = c[0] + c[1] x + ... + c[degree] x^degree.
 double poly_eval(const double* c, int degree, double x);

@@ -366,6 +366,12 @@ LeafSpec to_render(const Blob& b, const SourceLoc& where) {
     return {shape, {}};
 }
 
+LeafSpec to_render(const SphereSweep& s, const SourceLoc&) {
+    return {make_sphere_sweep(int(s.spline), s.centers, s.radii), {}};
+}
+
+LeafSpec to_render(const Ovus& o, const SourceLoc&) { return {make_ovus(o.bottom, o.top), {}}; }
+
 LeafSpec to_render(const JuliaFractal& f, const SourceLoc&) {
     JuliaShape j;
     j.c = f.c;

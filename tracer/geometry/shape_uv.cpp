@@ -28,6 +28,8 @@ double turn_xz(double x, double z) {
 
 // Sphere: longitude from +x towards +z, latitude from the south pole (0) to the north (1),
 // both of the point as seen from the centre in the sphere's own frame.
+Vec2 shape_uv_of(const OvusShape& s, const Vec3& op, int) { return s.uv(op); }
+
 Vec2 shape_uv_of(const SphereShape& s, const Vec3& op, int) {
     Vec3 d = op - s.c;
     const double len = glm::length(d);

@@ -210,6 +210,41 @@ struct ParametricShape {
     POV_RENDER_SHAPE_MEMBERS
 };
 
+// sphere_sweep (sphere_sweep.cpp): the union of the spheres of centre c(u) and radius r(u),
+// u in [0, 1], of each segment (polynomials of degree 1 or 3 in u). Crossings: the end spheres
+// of each segment and the envelope (the spheres at the roots in u of the line's envelope
+// polynomial, degree 2 or 10), each kept where the inside state changes (tested between
+// them), so spans are exact. Parts: the segment index.
+struct SweepSegment {
+    Vec3 C[4] = {Vec3(0.0), Vec3(0.0), Vec3(0.0), Vec3(0.0)};  // c(u) = C[0] + C[1] u + C[2] u^2 + C[3] u^3
+    double R[4] = {0.0, 0.0, 0.0, 0.0};
+    int degree = 1;     // 1 or 3
+    AABB box;           // holds every sphere of the segment
+    Vec3 center(double u) const { return C[0] + u * (C[1] + u * (C[2] + u * C[3])); }
+    double radius(double u) const { return R[0] + u * (R[1] + u * (R[2] + u * R[3])); }
+    // G(u) = |p - c(u)|^2 - r(u)^2, its least value on [0, 1] and where
+    double least(const Vec3& p, double& u_at) const;
+};
+struct SphereSweepShape {
+    std::shared_ptr<const std::vector<SweepSegment>> segs;
+    AABB box;
+    POV_RENDER_SHAPE_MEMBERS
+};
+// kind: 0 linear, 1 uniform cubic B-spline, 2 Catmull-Rom (POV-Ray's cubic_spline).
+SphereSweepShape make_sphere_sweep(int kind, const std::vector<Vec3>& centers, const std::vector<double>& radii);
+
+// ovus (ovus.cpp): bottom sphere (origin, rb), top sphere (<0, rb, 0>, rt) and, for bottom_y < y
+// < top_y, the inner part of the spindle torus (rho + h)^2 + (y - v)^2 < rc^2 (rho the distance
+// to the y axis), as POV-Ray's inside test; crossings of the three surfaces kept where the
+// inside state changes. Parts: 0 bottom sphere, 1 top sphere, 2 torus.
+struct OvusShape {
+    double rb = 1.0, rt = 0.5;
+    double rc = 2.0, h = 0.0, v = 0.0, bottom_y = 0.0, top_y = 0.0;
+    POV_RENDER_SHAPE_MEMBERS
+    Vec2 uv(const Vec3& p) const;  // POV-Ray's uv_mapping coordinates
+};
+OvusShape make_ovus(double bottom, double top);
+
 class MeshAccel;  // mesh.hpp
 struct MeshShape {
     std::shared_ptr<const MeshAccel> mesh;
@@ -220,7 +255,7 @@ struct MeshShape {
 using Shape = std::variant<SphereShape, BoxShape, PlaneShape, ConeShape, TorusShape, DiscShape,
                            TriangleShape, PolygonShape, MeshShape, QuadricShape, PolyShape,
                            SuperellipsoidShape, SorShape, GlyphShape, IsosurfaceShape, HeightFieldShape, BlobShape,
-                           PrismShape, LatheShape, JuliaShape, ParametricShape>;
+                           PrismShape, LatheShape, JuliaShape, ParametricShape, SphereSweepShape, OvusShape>;
 
 template <class S>
 concept RenderShape = requires(const S& s, const Leaf* leaf, const Vec3& v, double t, Hits& out, Vec2& uv, int part) {

@@ -13,24 +13,24 @@ using namespace povtrace::test;
 
 namespace {
 
-// Two features that no povtrace release has yet (sphere_sweep; subsurface light transport), the
+// Two features that no povtrace release has yet (blob component textures; subsurface light transport), the
 // second in two places.
 const char* kTwoFeatures =
     "#version 3.7;\n"
     "global_settings { assumed_gamma 1 }\n"
-    "sphere_sweep { linear_spline 2, <0, 0, 0>, 0.5, <1, 0, 0>, 0.5 }\n"
+    "blob { sphere { 0, 1, 1 pigment { rgb 1 } } }\n"
     "light_source { <5, 5, -5> rgb 1 }\n"
     "sphere { 0, 1 pigment { rgb 1 } finish { subsurface { translucency 0.5 } } }\n"
     "sphere { 1, 1 pigment { rgb 1 } finish { subsurface { translucency 0.5 } } }\n";
 
 }  // namespace
 
-TEST_CASE("povtrace --check lists a sphere_sweep and a subsurface finish with their locations, exit 1", "[cli][check]") {
+TEST_CASE("povtrace --check lists a blob component texture and a subsurface finish with their locations, exit 1", "[cli][check]") {
     const fs::path scene = scratch() / "two.pov";
     write_file(scene, kTwoFeatures);
     const Run r = run_povtrace("--check +I" + scene.string());
     CHECK(r.exit_code == 1);
-    CHECK(r.out == scene.string() + ":3:1: unsupported: sphere_sweep\n" + scene.string() +
+    CHECK(r.out == scene.string() + ":3:25: unsupported: blob component textures\n" + scene.string() +
                        ":5:42: unsupported: finish 'subsurface' (2 places)\n");
 }
 
@@ -57,9 +57,9 @@ TEST_CASE("a render still stops at the first unsupported feature, with the norma
     fs::remove(image);
     const Run r = run_povtrace("+I" + scene.string() + " +O" + image.string() + " +W8 +H8");
     CHECK(r.exit_code == 1);
-    CHECK(r.err == scene.string() + ":3:1: error: sphere_sweep is not supported yet\n"
-                                    "sphere_sweep { linear_spline 2, <0, 0, 0>, 0.5, <1, 0, 0>, 0.5 }\n"
-                                    "^\n");
+    CHECK(r.err == scene.string() + ":3:25: error: blob component textures is not supported yet\n"
+                                    "blob { sphere { 0, 1, 1 pigment { rgb 1 } } }\n"
+                                    "                        ^\n");
     CHECK(r.out.empty());
     CHECK_FALSE(fs::exists(image));
 }

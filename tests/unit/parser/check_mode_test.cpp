@@ -28,17 +28,17 @@ std::string where(const pov::UnsupportedFeature& u) {
 
 }  // namespace
 
-TEST_CASE("check mode lists a tiling pigment and a sphere_sweep, each at its place", "[parser][check]") {
+TEST_CASE("check mode lists a tiling pigment and a blob component texture, each at its place", "[parser][check]") {
     const std::string scene =
         "sphere { 0, 1 pigment { tiling } }\n"
-        "sphere_sweep { linear_spline 2, <0, 0, 0>, 1, <1, 0, 0>, 1 }\n"
+        "blob { sphere { 0, 1, 1 pigment { rgb 1 } } }\n"
         "sphere { 2, 1 }\n";
     const Checked c = check(scene);
     REQUIRE(c.found.size() == 2);
     CHECK(c.found[0].feature == "pigment pattern 'tiling'");
     CHECK(where(c.found[0]) == "test.pov:1:25");
-    CHECK(c.found[1].feature == "sphere_sweep");
-    CHECK(where(c.found[1]) == "test.pov:2:1");
+    CHECK(c.found[1].feature == "blob component textures");
+    CHECK(where(c.found[1]) == "test.pov:2:25");
     // parsing went on past both: the last sphere is in the scene
     REQUIRE_FALSE(c.scene.objects.empty());
     CHECK(std::get<pov::Sphere>(c.scene.objects.back().geometry).center.x == 2.0);
@@ -51,7 +51,7 @@ TEST_CASE("check mode goes on past unsupported blocks, modifiers, functions and 
     const Checked c = check(
         "camera { fisheye location <0, 0, -5> look_at 0 angle 180 }\n"                  // 1
         "fog { distance 10 rgb 1 }\n"                                                  // 2
-        "union { sphere { 0, 1 } sphere_sweep { linear_spline 2, <0, 0, 0>, 1, <1, 0, 0>, 1 } torus { 1, 0.1 } }\n"  // 3
+        "union { sphere { 0, 1 } blob { sphere { 0, 1, 1 pigment { rgb 1 } } } torus { 1, 0.1 } }\n"  // 3
         "#declare F = function(a) { a }\n"                                              // 4
         "sphere { 0, F(1) + 1.0 finish { subsurface { translucency 1 } } }\n"          // 5
         "sphere { 0, 1 normal { pavement 0.5 } }\n"                                    // 6
@@ -59,7 +59,7 @@ TEST_CASE("check mode goes on past unsupported blocks, modifiers, functions and 
     std::vector<std::string> got;
     for (const auto& u : c.found) got.push_back(u.feature + " @ " + where(u));
     CHECK(got == std::vector<std::string>{
-                     "sphere_sweep @ test.pov:3:25",
+                     "blob component textures @ test.pov:3:49",
                      "finish 'subsurface' @ test.pov:5:33", "normal pattern 'pavement' @ test.pov:6:24"});
     // light_group (line 7) is supported now
     // the fisheye camera and the fog are supported now; a fisheye's angle may be 180 or more
@@ -74,7 +74,7 @@ TEST_CASE("check mode: a parse error after an unsupported feature is still an er
     opt.message_sink = [](const std::string&) {};
     opt.unsupported_sink = [&](const pov::UnsupportedFeature& u) { found.push_back(u); };
     try {
-        pov::parse::load_scene_from_string("sphere_sweep { linear_spline 2, <0, 0, 0>, 1, <1, 0, 0>, 1 }\nsphere { 0, 1 pigment { rgb } }\n", "test.pov", opt);
+        pov::parse::load_scene_from_string("blob { sphere { 0, 1, 1 pigment { rgb 1 } } }\nsphere { 0, 1 pigment { rgb } }\n", "test.pov", opt);
         FAIL("no error");
     } catch (const pov::CheckStopped&) {
         FAIL("a parse error is not an unsupported feature");
@@ -82,5 +82,5 @@ TEST_CASE("check mode: a parse error after an unsupported feature is still an er
         CHECK(e.loc().line == 2);
     }
     REQUIRE(found.size() == 1);
-    CHECK(found[0].feature == "sphere_sweep");
+    CHECK(found[0].feature == "blob component textures");
 }

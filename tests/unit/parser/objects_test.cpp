@@ -254,9 +254,9 @@ TEST_CASE("unsupported patterns are errors only when used", "[objects][textures]
     CHECK(parse_error("sphere { 0, 1 texture { bozo texture_map { [0 pigment { rgb 1 }] [1 pigment { tiling 1 }] } } }").find("pigment pattern 'tiling' is not supported yet") != std::string::npos);
     CHECK(parse_error("sphere { 0, 1 finish { subsurface { translucency 0.3 } } }").find("finish 'subsurface' is not supported yet") != std::string::npos);
     CHECK(parse("sphere { 0, 1 normal { } }").scene.objects[0].texture->layers[0].normal == nullptr);
-    // shapes not supported yet: declaring is fine, using is the error
-    CHECK_NOTHROW(parse("#declare Q = sphere_sweep { linear_spline 2, <0, 0, 0>, 1, <1, 0, 0>, 1 }\nsphere { 0, 1 }"));
-    CHECK(parse_error("#declare Q = sphere_sweep { linear_spline 2, <0, 0, 0>, 1, <1, 0, 0>, 1 }\nunion { object { Q } sphere { 0, 1 } }").find("test.pov:1:14: error: sphere_sweep is not supported yet") != std::string::npos);
+    // objects with a feature not supported yet: declaring is fine, using is the error
+    CHECK_NOTHROW(parse("#declare Q = blob { sphere { 0, 1, 1 pigment { rgb 1 } } }\nsphere { 0, 1 }"));
+    CHECK(parse_error("#declare Q = blob { sphere { 0, 1, 1 pigment { rgb 1 } } }\nunion { object { Q } sphere { 0, 1 } }").find("test.pov:1:38: error: blob component textures is not supported yet") != std::string::npos);
     CHECK_NOTHROW(parse("sky_sphere { pigment { rgb 1 } }"));  // supported now (parser/atmosphere.cpp)
     // photons are ignored with one warning; radiosity is read (parser/radiosity.cpp)
     auto p = parse("global_settings { radiosity { brightness 1 } photons { count 100 } } sphere { 0, 1 photons { target } no_radiosity radiosity { importance 1 } }");
@@ -312,7 +312,7 @@ TEST_CASE("object errors name the location", "[objects][errors]") {
     CHECK(parse_error("sphere { 0, 1 translate }").find("test.pov:1:25: error: expected an expression, found '}'") != std::string::npos);
     CHECK(parse_error("sphere { 0, 1 frobble }").find("test.pov:1:15: error: undefined identifier 'frobble'") != std::string::npos);
     CHECK(parse_error("sphere { 0, 1 } }").find("test.pov:1:17: error: unmatched '}'") != std::string::npos);
-    CHECK(parse_error("sphere_sweep { linear_spline 2, <0, 0, 0>, 1, <1, 0, 0>, 1 }").find("test.pov:1:1: error: sphere_sweep is not supported yet") != std::string::npos);
+    CHECK(parse_error("blob { sphere { 0, 1, 1 pigment { rgb 1 } } }").find("test.pov:1:25: error: blob component textures is not supported yet") != std::string::npos);
 }
 
 TEST_CASE("finish { F } shares F, anything after F in the block makes a changed copy", "[textures]") {

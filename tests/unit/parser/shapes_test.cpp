@@ -71,7 +71,7 @@ TEST_CASE("polynomial { N, xyz(i,j,k): c }", "[objects][poly]") {
 TEST_CASE("poly errors: coefficient count, order, term degree", "[objects][poly]") {
     CHECK(parse_error("poly { 2, <1, 2, 3> }").find("needs 10 coefficients, not 3") != std::string::npos);
     CHECK(parse_error("quartic { <1, 2> }").find("needs 35 coefficients") != std::string::npos);
-    CHECK(parse_error("poly { 9, <1> }").find("order 9 is not supported") != std::string::npos);
+    CHECK(parse_error("poly { 9, <1> }").find("needs 220 coefficients, not 1") != std::string::npos);
     CHECK(parse_error("poly { 1, <1> }").find("order of a poly") != std::string::npos);
     CHECK(parse_error("polynomial { 3, xyz(2,2,0): 1 }").find("higher degree") != std::string::npos);
 }

@@ -246,6 +246,20 @@ inline std::vector<SolidCase> closed_solids() {
                      return obj(l);
                  },
                  [=](const V3L& p, LD m) { return std::abs(p.y) < 1 - m && m < 1 && p.x * p.x + p.z * p.z < sq(1 - m); }});
+    // sphere_sweep: a linear sweep of two equal spheres, the capsule around x in [-1, 1] of
+    // radius 0.8 (docs/shapes.md: end spheres and the degree-2 envelope, classified by its
+    // inside test)
+    v.push_back({"sphere_sweep_capsule",
+                 [] {
+                     pov::SphereSweep s;
+                     s.centers = {Vec3(-1, 0, 0), Vec3(1, 0, 0)};
+                     s.radii = {0.8, 0.8};
+                     return obj(s);
+                 },
+                 [=](const V3L& p, LD m) {
+                     const LD x = std::max(-1.0L, std::min(1.0L, p.x));
+                     return m < 0.8L && (p.x - x) * (p.x - x) + p.y * p.y + p.z * p.z < sq(0.8L - m);
+                 }, 1.8});
     v.push_back({"cylinder", [] { return cylinder(Vec3(0, -1, 0), Vec3(0, 1, 0), 1.0); },
                  [=](const V3L& p, LD m) { return std::abs(p.y) < 1 - m && m < 1 && p.x * p.x + p.z * p.z < sq(1 - m); }});
     // cone: radius 1 at y = -1 to 0.2 at y = 1 (slope 0.4: distance to the side ~ radial gap / 1.08)
