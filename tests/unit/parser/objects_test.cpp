@@ -254,8 +254,8 @@ TEST_CASE("unsupported patterns are errors only when used", "[objects][textures]
     CHECK(parse_error("sphere { 0, 1 texture { bozo texture_map { [0 pigment { rgb 1 }] [1 pigment { tiling 1 }] } } }").find("pigment pattern 'tiling' is not supported yet") != std::string::npos);
     CHECK(parse_error("sphere { 0, 1 finish { subsurface { translucency 0.3 } } }").find("finish 'subsurface' is not supported yet") != std::string::npos);
     CHECK(parse("sphere { 0, 1 normal { } }").scene.objects[0].texture->layers[0].normal == nullptr);
-    // objects with a feature not supported yet: declaring is fine, using is the error
-    CHECK_NOTHROW(parse("#declare Q = blob { sphere { 0, 1, 1 pigment { rgb 1 } } }\nsphere { 0, 1 }"));
+    // a blob component's texture is reported where it is written, also in a declaration
+    CHECK(parse_error("#declare Q = blob { sphere { 0, 1, 1 pigment { rgb 1 } } }\nsphere { 0, 1 }").find("test.pov:1:38: error: blob component textures is not supported yet") != std::string::npos);
     CHECK(parse_error("#declare Q = blob { sphere { 0, 1, 1 pigment { rgb 1 } } }\nunion { object { Q } sphere { 0, 1 } }").find("test.pov:1:38: error: blob component textures is not supported yet") != std::string::npos);
     CHECK_NOTHROW(parse("sky_sphere { pigment { rgb 1 } }"));  // supported now (parser/atmosphere.cpp)
     // photons are ignored with one warning; radiosity is read (parser/radiosity.cpp)
