@@ -267,6 +267,10 @@ void apply_argument(Options& o, const std::string& arg) {
         o.memory_limit = bytes;
         return;
     }
+    if (arg.rfind("--radiosity-reference=", 0) == 0) {  // docs/radiosity.md, "Reference mode"
+        o.render.radiosity_reference = parse_int(arg.substr(22), arg, 1, 1 << 20);
+        return;
+    }
     if (arg.rfind("--", 0) == 0) throw OptionError("unknown option '" + arg + "' (see --help)");
     if ((arg[0] == '+' || arg[0] == '-') && arg.size() > 1) {
         if (!apply_switch(o, arg[0] == '+', arg.substr(1), arg))
@@ -349,6 +353,9 @@ Renders a POV-Ray 3.7 scene. Options follow POV-Ray's syntax:
   --memory-limit=SIZE  stop with an error at the growing directive when the scene needs
                   more memory than SIZE (K, M, G; 0 = no limit; default: half the
                   machine's memory)
+  --radiosity-reference=N  radiosity without its cache: N rays per shading point,
+                  one-ray paths for the deeper bounces (slow; a converged image to
+                  measure radiosity's error against, see docs/radiosity.md)
   --check         parse only and list every feature of the scene povtrace does not
                   support yet, one line each: file:line:column: unsupported: <feature>
                   (its first use, and how many places use it when several);

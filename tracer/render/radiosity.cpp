@@ -21,6 +21,7 @@ constexpr double kNearEpsilon = 1e-6;      // below this distance a sample is "a
 constexpr double kInFrontLimit = -0.05;    // how far in front of the point a sample may lie
 constexpr double kWeightEpsilon = 0.001;   // smaller reuse weights are dropped
 constexpr double kLowWeight = 0.25;        // rays weighing less get a larger error bound
+constexpr double kOverfill = 8.0;         // POV-Ray's octree overfill factor below bounce 0
 constexpr int kPretraceTile = 32;          // pretrace tile size in pixels (POV-Ray's block size)
 constexpr uint64_t kDirectionSalt = 0x72616469ull;  // "radi"
 constexpr uint64_t kJitterSalt = 0x6a697474ull;     // "jitt"
@@ -76,17 +77,24 @@ void RadiositySampleIndex::add(int depth, const RadiositySample& s, double reach
     const uint32_t index = uint32_t(d.samples.size());
     d.samples.push_back(s);
     d.reach.push_back(reach);
-    // The size class: cells at least twice the reach, so the sphere touches at most 2 per axis.
+    // The size class: cells at least as large as the reach, so the sphere touches at most 3
+    // per axis (a look-up scans fewer samples than with cells of twice the reach).
     int level = 0;
-    std::frexp(std::max(2.0 * reach, 1e-9), &level);
+    std::frexp(std::max(reach, 1e-9), &level);
     level = std::clamp(level, -40, 60);
     const auto pos = std::lower_bound(d.levels.begin(), d.levels.end(), level);
     if (pos == d.levels.end() || *pos != level) d.levels.insert(pos, level);
     const Cell lo = key(level, s.point - Vec3(reach)), hi = key(level, s.point + Vec3(reach));
     for (int64_t x = lo.x; x <= hi.x; ++x)
         for (int64_t y = lo.y; y <= hi.y; ++y)
-            for (int64_t z = lo.z; z <= hi.z; ++z)
-                d.cells[Cell{level, x, y, z}].push_back(Entry{s.point, s.harmonic_mean, index});
+            for (int64_t z = lo.z; z <= hi.z; ++z) {
+                CellList& c = d.cells[Cell{level, x, y, z}];
+                c.x.push_back(s.point.x);
+                c.y.push_back(s.point.y);
+                c.z.push_back(s.point.z);
+                c.harmonic_mean.push_back(s.harmonic_mean);
+                c.index.push_back(index);
+            }
 }
 
 void RadiositySampleIndex::merge(const RadiositySampleIndex& other) {
@@ -104,8 +112,10 @@ size_t RadiositySampleIndex::size() const {
 
 // ---- the per-bounce settings (POV-Ray's GetRecursionSettings) ----
 
-Radiosity::Radiosity(const RadiositySettings& s, const Vec3& camera_location, double default_importance)
-    : s_(s), camera_(camera_location), default_importance_(default_importance) {
+Radiosity::Radiosity(const RadiositySettings& s, const Vec3& camera_location, double default_importance,
+                     int reference_rays)
+    : s_(s), camera_(camera_location), default_importance_(default_importance),
+      reference_rays_(std::max(0, reference_rays)) {
     for (int depth = 0; depth < std::max(1, s_.recursion_limit); ++depth) {
         Bounce b;
         b.rays = std::max(5, int(s_.count * std::pow(0.5, depth)));
@@ -115,9 +125,13 @@ Radiosity::Radiosity(const RadiositySettings& s, const Vec3& camera_location, do
         b.max_reuse = s_.maximum_reuse * std::pow(2.0, depth);
         b.trace_level = int(1.5 * (depth + 1));
         b.weight = std::pow(0.5 * s_.brightness, depth + 1);
-        // The largest error bound a look-up can use at this depth (a low ray weight adds up
-        // to 0.25 to error_bound).
-        b.reach_factor = (s_.error_bound + kLowWeight) * b.error_factor;
+        // The radius (times the harmonic mean distance) within which the index must find a
+        // sample: POV-Ray files a sample in the octree node that holds the sphere of radius
+        // error_bound * 2^depth * harmonic mean, divided by 8 below the first bounce (its
+        // "octree overfill factor": deeper look-ups see only the samples near them, which
+        // POV-Ray chose for speed). The grid's cells also yield samples somewhat farther out,
+        // as POV-Ray's nodes do.
+        b.reach_factor = s_.error_bound * b.error_factor / (depth == 0 ? 1.0 : kOverfill);
         bounce_.push_back(b);
     }
     // POV-Ray's cosine-weighted Halton directions (bases 2 and 3), around +y.
@@ -181,6 +195,10 @@ RGB Radiosity::ambient(const Integrator& integ, const Vec3& p, const Vec3& raw_n
     const int depth = std::min(st.depth, int(bounce_.size()) - 1);
     const Bounce& b = bounce_[size_t(depth)];
     const Vec3 n = s_.normal ? layer_normal : raw_normal;
+    if (reference_rays_ > 0) {  // the reference mode: no cache
+        const RGB amb = reference_gather(integ, p, raw_normal, n, ctx);
+        return (amb * (1.0 - s_.gray_threshold) + RGB(s_.gray_threshold * grey(amb))) * s_.brightness;
+    }
     double bound = st.final_pass ? s_.error_bound : s_.error_bound * s_.low_error_factor;
     if (weight < kLowWeight) bound += kLowWeight - weight;
     bound *= b.error_factor;
@@ -308,9 +326,66 @@ double Radiosity::gather(const Integrator& integ, const Vec3& p, const Vec3& raw
     return quality;
 }
 
+// ---- the reference mode (docs/radiosity.md, "Reference mode") ----
+
+// The irradiance the cache approximates, estimated without it: at depth 0 `reference_rays_`
+// cosine-weighted directions (the Halton points in bases 2 and 3, shifted by a random offset
+// per shading point), deeper one random cosine-weighted direction, so that the bounces form
+// paths and the cost stays linear in the recursion limit. The rays are the sample rays of the
+// cached mode (same level, weight, interiors and ray kind); importance is not applied (every
+// ray counts), max_sample is.
+RGB Radiosity::reference_gather(const Integrator& integ, const Vec3& p, const Vec3& raw_normal, const Vec3& normal,
+                                TraceContext& ctx) const {
+    RadiosityRayState& st = ctx.rad;
+    const int depth = st.depth;
+    const Bounce& b = bounce_[size_t(std::min(depth, int(bounce_.size()) - 1))];
+    const int rays = depth == 0 ? reference_rays_ : 1;
+    const int level = std::max(0, std::min(b.trace_level, integ.max_trace_level() - 1));
+    const double ray_weight = std::max(s_.adc_bailout + 1e-10, b.weight);
+    const bool perturbed = !similar(raw_normal, normal);
+    const Frame frame(normal);
+    const double du = ctx.rng.next(), dv = ctx.rng.next();
+    const bool saved_alpha = ctx.alpha_background;
+    ctx.alpha_background = false;
+    const InteriorStack no_media{};
+    RGB sum(0.0);
+    int used = 0;
+    for (int i = 0; used < rays && i < 8 * rays; ++i) {
+        double u, v;
+        if (rays > 1) {
+            u = halton(size_t(i), 2) + du;
+            v = halton(size_t(i), 3) + dv;
+            u -= std::floor(u);
+            v -= std::floor(v);
+        } else {
+            u = ctx.rng.next();
+            v = ctx.rng.next();
+        }
+        const double r = std::sqrt(u), theta = 2.0 * std::numbers::pi * v;
+        const Vec3 dir = frame.map(Vec3(r * std::cos(theta), std::sqrt(std::max(0.0, 1.0 - u)), r * std::sin(theta)));
+        if (perturbed && !(glm::dot(dir, raw_normal) > 0.0)) continue;  // below the true surface
+        ++used;
+        st.depth = depth + 1;
+        st.gather = true;
+        st.importance_queried = 0.0f;
+        st.importance_found = 1.0f;
+        st.hit_depth = kInfinity;
+        const TraceColour c = integ.trace(Ray{p, dir}, ctx, level, ray_weight, no_media, RayKind::Radiosity, false);
+        st.gather = false;
+        st.depth = depth;
+        RGB col = c.rgb;
+        const double brightest = max3(col);
+        if (s_.max_sample > 0.0 && brightest > s_.max_sample) col *= s_.max_sample / brightest;
+        sum += col;
+    }
+    ctx.alpha_background = saved_alpha;
+    return used > 0 ? sum / double(used) : RGB(0.0);
+}
+
 // ---- the pretrace (POV-Ray's RadiosityTask, with a fixed tile order) ----
 
 void Radiosity::pretrace(const Integrator& integ, const RenderSettings& rs, RayCounts& counts) {
+    if (reference_rays_ > 0) return;  // the reference mode has no cache to fill
     const double max_wh = std::max(rs.width, rs.height);
     double start = max_wh * s_.pretrace_start;
     const double end = std::max(1.0, max_wh * s_.pretrace_end);

@@ -7,6 +7,7 @@
 // tiles' new samples join the cache in tile order. The final render only reads the cache; a
 // sample it has to take lives in a list private to that one image sample. Nothing depends on
 // the thread count or on which thread traced what.
+#include <algorithm>
 #include <cstdint>
 #include <limits>
 #include <memory>
@@ -36,8 +37,10 @@ struct RadiositySample {
 };
 
 // Samples of one bounce depth each, with a grid index per size class: a sample is filed in
-// every cell of the class its sphere of influence overlaps, so a look-up reads one cell per
-// class. The visiting order is the insertion order: deterministic.
+// every cell of the class its sphere of influence overlaps (cells at least as large as the
+// sphere's radius: at most 3 per axis), so a look-up reads one cell per class. A cell keeps
+// what the first distance test needs in arrays, tested in chunks the compiler vectorises. The
+// visiting order is the insertion order: deterministic.
 class RadiositySampleIndex {
 public:
     void add(int depth, const RadiositySample& s, double reach);
@@ -50,10 +53,18 @@ public:
         for (int level : d.levels) {
             const auto it = d.cells.find(key(level, p));
             if (it == d.cells.end()) continue;
-            for (const Entry& e : it->second) {
-                const Vec3 delta = p - e.point;
-                const double quick = e.harmonic_mean * bound;
-                if (glm::dot(delta, delta) < quick * quick) f(d.samples[e.index]);
+            const CellList& c = it->second;
+            const size_t n = c.index.size();
+            for (size_t base = 0; base < n; base += kChunk) {
+                const size_t m = std::min(kChunk, n - base);
+                bool near[kChunk];
+                for (size_t k = 0; k < m; ++k) {
+                    const double dx = p.x - c.x[base + k], dy = p.y - c.y[base + k], dz = p.z - c.z[base + k];
+                    const double quick = c.harmonic_mean[base + k] * bound;
+                    near[k] = dx * dx + dy * dy + dz * dz < quick * quick;
+                }
+                for (size_t k = 0; k < m; ++k)
+                    if (near[k]) f(d.samples[c.index[base + k]]);
             }
         }
     }
@@ -71,16 +82,17 @@ public:
     }
 
 private:
+    static constexpr size_t kChunk = 16;
     struct Cell {
         int level;
         int64_t x, y, z;
         bool operator==(const Cell&) const = default;
     };
-    // What a look-up's first test needs, stored in the cell itself (scanned in order).
-    struct Entry {
-        Vec3 point;
-        double harmonic_mean;
-        uint32_t index;
+    // The samples filed in one cell, in insertion order: their points and harmonic mean
+    // distances (for the first test) and their places in Depth::samples.
+    struct CellList {
+        std::vector<double> x, y, z, harmonic_mean;
+        std::vector<uint32_t> index;
     };
     struct CellHash {
         size_t operator()(const Cell& c) const;
@@ -89,7 +101,7 @@ private:
         std::vector<RadiositySample> samples;
         std::vector<double> reach;
         std::vector<int> levels;  // sorted size classes in use
-        std::unordered_map<Cell, std::vector<Entry>, CellHash> cells;
+        std::unordered_map<Cell, CellList, CellHash> cells;
     };
     static Cell key(int level, const Vec3& p);
     std::vector<Depth> depths_;
@@ -118,10 +130,13 @@ struct RadiosityRayState {
 
 class Radiosity {
 public:
-    Radiosity(const RadiositySettings& s, const Vec3& camera_location, double default_importance);
+    Radiosity(const RadiositySettings& s, const Vec3& camera_location, double default_importance,
+              int reference_rays = 0);
 
     const RadiositySettings& settings() const { return s_; }
     bool volume() const { return s_.media; }
+    // The reference mode (no cache, no pretrace): rays per shading point at depth 0, or 0.
+    int reference_rays() const { return reference_rays_; }
 
     // POV-Ray's ComputeAmbient: the irradiance at p for the normals given (facing the ray);
     // `weight` is the ray weight times the largest share the result can have in the pixel.
@@ -156,11 +171,16 @@ private:
     // Shoots the sample rays and caches the result (POV-Ray's GatherLight); returns the quality.
     double gather(const Integrator& integ, const Vec3& p, const Vec3& raw_normal, const Vec3& normal,
                   RGB& irradiance, TraceContext& ctx) const;
+    // The reference mode's estimate of the same irradiance: `reference_rays_` stratified
+    // cosine-weighted rays at depth 0, one random ray deeper.
+    RGB reference_gather(const Integrator& integ, const Vec3& p, const Vec3& raw_normal, const Vec3& normal,
+                         TraceContext& ctx) const;
     Vec3 direction(size_t i) const { return directions_[i % directions_.size()]; }
 
     RadiositySettings s_;
     Vec3 camera_;
     double default_importance_ = 1.0;
+    int reference_rays_ = 0;
     std::vector<Bounce> bounce_;
     std::vector<Vec3> directions_;  // the cosine-weighted direction sequence (+y is the normal)
     RadiositySampleIndex cache_;

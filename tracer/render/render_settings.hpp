@@ -31,6 +31,9 @@ struct RenderSettings {
     int aa_block_size = 32;
     // +Q / Quality: only its radiosity rule is implemented (radiosity needs quality >= 9).
     int quality = 9;
+    // --radiosity-reference=N: radiosity without the cache, N rays per shading point at the
+    // first bounce and one-ray paths below it (docs/radiosity.md, "Reference mode"); 0: off.
+    int radiosity_reference = 0;
 };
 
 }  // namespace pov::trace

@@ -71,7 +71,8 @@ Integrator::Integrator(const RenderScene& scene, const RenderSettings& settings)
     init_media();  // participating media (media.cpp)
     if (pov_.settings.radiosity.enabled && settings_.quality >= 9)  // radiosity (radiosity.cpp)
         radiosity_ = std::make_unique<Radiosity>(pov_.settings.radiosity, pov_.camera.location,
-                                                 pov_.settings.radiosity.default_importance);
+                                                 pov_.settings.radiosity.default_importance,
+                                                 settings_.radiosity_reference);
     init_photons();  // the photon map (photons.cpp)
     if (camera_.focal_blur())
         for (int dyi = 0; dyi < kBlurSubGrid; ++dyi)

@@ -220,3 +220,80 @@ TEST_CASE("radiosity: the image does not depend on the thread count or the tile 
     }
     CHECK(with > 1.2 * without);
 }
+
+TEST_CASE("radiosity reference mode: no cache, the same irradiance", "[radiosity]") {
+    // In the glowing enclosure every ray sees the glow, so the estimate is exact for any N.
+    const RGB glow(0.5, 0.4, 0.3);
+    const Scene s = enclosure(glow, 0.6, 1.0);
+    const trace::RenderScene rs(s);
+    trace::RenderSettings st;
+    st.width = st.height = 3;
+    st.progress = false;
+    st.radiosity_reference = 16;
+    const trace::RenderResult r = trace::render(rs, st);
+    const RGB c = r.image.color[4];
+    CHECK(c.r == Approx(0.6 * 0.5).epsilon(1e-9));
+    CHECK(c.b == Approx(0.6 * 0.3).epsilon(1e-9));
+    const trace::Integrator integ(rs, st);
+    REQUIRE(integ.radiosity() != nullptr);
+    CHECK(integ.radiosity()->reference_rays() == 16);
+
+    SECTION("a glowing ball overhead: the cosine-weighted solid angle, without the cache") {
+        Scene b;
+        b.camera = camera_z(Vec3(0.0, 0.0, -10.0));
+        b.objects.push_back(sphere(Vec3(0.0, 2.0, 0.0), 1.0, texture(RGBFT{RGB(1.0), 0.0, 0.0}, emissive(1.0))));
+        b.settings.radiosity.enabled = true;
+        const trace::RenderScene rb(b);
+        trace::RenderSettings sb;
+        sb.width = sb.height = 4;
+        sb.radiosity_reference = 4000;
+        const trace::Integrator ib(rb, sb);
+        trace::RayCounts counts;
+        trace::TraceContext ctx;
+        ctx.counts = &counts;
+        const Vec3 up(0.0, 1.0, 0.0);
+        const RGB e = ib.radiosity()->ambient(ib, Vec3(0.0), up, up, 1.0, ctx);
+        CHECK(e.g == Approx(0.25).epsilon(0.01));  // sin^2 a = (1/2)^2
+        CHECK(ctx.rad.local == nullptr);             // nothing cached
+    }
+}
+
+TEST_CASE("radiosity reference mode: the same image for any thread count, near the cached one", "[radiosity]") {
+    Scene s;
+    s.camera = camera_z(Vec3(0.0, 1.0, -4.5));
+    const auto red = texture(RGBFT{RGB(0.8, 0.1, 0.1), 0.0, 0.0}, matte(0.7, 0.0));
+    const auto white = texture(RGBFT{RGB(0.8), 0.0, 0.0}, matte(0.7, 0.0));
+    s.objects.push_back(plane(Vec3(0.0, 1.0, 0.0), 0.0, white));
+    s.objects.push_back(plane(Vec3(0.0, -1.0, 0.0), -3.0, white));
+    s.objects.push_back(plane(Vec3(1.0, 0.0, 0.0), -1.5, red));
+    s.objects.push_back(plane(Vec3(0.0, 0.0, -1.0), -2.0, white));
+    Light l;
+    l.location = Vec3(0.0, 2.8, 0.0);
+    l.color = RGB(1.0);
+    s.lights.push_back(l);
+    s.settings.radiosity.enabled = true;
+    s.settings.radiosity.count = 100;
+    s.settings.radiosity.error_bound = 0.5;
+    s.settings.radiosity.recursion_limit = 1;
+    const trace::RenderScene rs(s);
+    auto render_with = [&](int threads, int reference) {
+        trace::RenderSettings st;
+        st.width = 24;
+        st.height = 18;
+        st.progress = false;
+        st.threads = threads;
+        st.radiosity_reference = reference;
+        return trace::render(rs, st).image;
+    };
+    const trace::Image one = render_with(1, 256), two = render_with(2, 256), cached = render_with(1, 0);
+    size_t differ = 0;
+    double ref_sum = 0.0, cached_sum = 0.0;
+    for (size_t i = 0; i < one.color.size(); ++i) {
+        differ += one.color[i] != two.color[i];
+        ref_sum += grey(one.color[i]);
+        cached_sum += grey(cached.color[i]);
+    }
+    CHECK(differ == 0);
+    // one bounce: the cache interpolates the same integral the reference estimates
+    CHECK(cached_sum == Approx(ref_sum).epsilon(0.05));
+}
