@@ -12,6 +12,11 @@ void Parser::parse_global_photons(const Token& kw) {
     const Token open = expect('{', "after photons");
     DepthGuard guard(*this, open);
     PhotonSettings ps;  // a new block starts from the defaults, as in POV-Ray
+    // An int-valued float expression (POV-Ray's (int)Parse_Float(), range-checked).
+    auto whole_number = [this](const char* what) {
+        const Token at = peek();
+        return whole(parse_float(), at, what, -2147483647, 2147483647);
+    };
     for (;;) {
         Token t = next();
         if (t.is('}')) break;
@@ -27,16 +32,11 @@ void Parser::parse_global_photons(const Token& kw) {
                 ps.media_radius_mult = optional_float(1.0);
                 break;
             case Kw::k_spacing: ps.spacing = parse_float(); break;
-            case Kw::k_count: {
-                const Token at = peek();
-                ps.count = whole(parse_float(), at, "photon count", -2147483647, 2147483647);
-                break;
-            }
+            case Kw::k_count: ps.count = whole_number("photon count"); break;
             case Kw::k_expand_thresholds: {
                 ps.expand_tolerance = parse_float();
                 optional_comma();
-                const Token at = peek();
-                ps.expand_min = whole(parse_float(), at, "expand_thresholds", -2147483647, 2147483647);
+                ps.expand_min = whole_number("expand_thresholds");
                 if (ps.expand_tolerance < 0.0) {
                     warning(t, "The first parameter of expand_thresholds must be greater than or equal to 0; "
                                "setting it to 0 now");
@@ -49,35 +49,36 @@ void Parser::parse_global_photons(const Token& kw) {
                 }
                 break;
             }
-            case Kw::k_gather: {
-                Token at = peek();
-                ps.gather_min = whole(parse_float(), at, "gather", -2147483647, 2147483647);
+            case Kw::k_gather:
+                ps.gather_min = whole_number("gather");
                 optional_comma();
-                at = peek();
-                ps.gather_max = whole(parse_float(), at, "gather", -2147483647, 2147483647);
+                ps.gather_max = whole_number("gather");
                 break;
-            }
             case Kw::k_jitter: ps.jitter = parse_float(); break;
             case Kw::k_autostop: ps.autostop = parse_float(); break;
             case Kw::k_adc_bailout: ps.adc_bailout = parse_float(); break;
-            case Kw::k_max_trace_level: {
+            case Kw::k_max_trace_level: ps.max_trace_level = whole_number("max_trace_level"); break;
+            case Kw::k_load_file: {  // found as data files are (tracer/render/photon_file.cpp)
                 const Token at = peek();
-                ps.max_trace_level = whole(parse_float(), at, "max_trace_level", -2147483647, 2147483647);
-                break;
-            }
-            case Kw::k_load_file:
-                warning_once("photon-file", t, "photon map files are not supported yet; the photons are shot");
-                ps.load_file = parse_string();
+                const std::string name = parse_string();
+                ps.load_file = find_data_file(name, sources_.empty() ? nullptr : sources_.back().file);
+                if (ps.load_file.empty()) error(at, "cannot find photon file \"" + name + "\" (load_file)");
                 ps.save_file.clear();
                 break;
-            case Kw::k_save_file:
-                warning_once("photon-file", t, "photon map files are not supported yet; no file is written");
+            }
+            case Kw::k_save_file: {  // written where #fopen may write
+                const Token at = peek();
                 ps.save_file = parse_string();
+                if (!may_write(ps.save_file))
+                    error(at, "writing the photon file \"" + ps.save_file +
+                                  "\" is not allowed: files may be written only in the scene's folder, the output "
+                                  "image's folder, the current folder and folders given with --allow-write=DIR");
                 ps.load_file.clear();
                 break;
+            }
             case Kw::k_media: {
                 const Token at = peek();
-                ps.media_steps = whole(parse_float(), at, "media photon steps", -2147483647, 2147483647);
+                ps.media_steps = whole_number("media photon steps");
                 if (ps.media_steps < 0) error(at, "max media steps must be non-negative");
                 optional_comma();
                 ps.media_factor = optional_float(1.0);

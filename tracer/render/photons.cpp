@@ -1,6 +1,11 @@
 // Surface photon mapping (docs/photons.md): shooting, the kd-tree and the gather.
 #include "tracer/render/photons.hpp"
 
+#include <iostream>
+#include <stdexcept>
+
+#include "tracer/render/photon_file.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -633,6 +638,19 @@ ScenePhotons::ScenePhotons(const RenderScene& scene, int threads) {
     const Scene& sc = scene.scene();
     const PhotonSettings& ps = sc.settings.photons;
     if (!ps.enabled) return;
+    spacing_ = ps.spacing;
+    if (!ps.load_file.empty()) {  // the map of an earlier render (photon_file.cpp), not shot again
+        std::vector<Photon> loaded;
+        size_t media_count = 0;
+        std::string error;
+        if (!load_photon_file(ps.load_file, loaded, media_count, error)) throw std::runtime_error(error);
+        if (media_count > 0)
+            std::cerr << "povtrace: warning: the " << media_count << " media photons of \"" << ps.load_file
+                      << "\" are not used (photons in media are not supported yet)\n";
+        map_.adopt(std::move(loaded));  // saved in tree order, as POV-Ray saves it
+        map_.set_gather_options(ps);
+        return;
+    }
     std::vector<Target> targets;
     for (const Object& o : sc.objects) find_targets(sc, o, Transform{}, ObjectPhotons{}, targets);
     if (targets.empty()) return;
@@ -674,6 +692,13 @@ ScenePhotons::ScenePhotons(const RenderScene& scene, int threads) {
     }
     map_.build(std::move(all));
     map_.set_gather_options(ps);
+    if (!ps.save_file.empty()) {  // POV-Ray saves the map once it is built, and only warns on failure
+        std::string error;
+        if (map_.size() == 0)
+            std::cerr << "povtrace: warning: could not save photon map - no photons\n";
+        else if (!save_photon_file(ps.save_file, map_.photons(), error))
+            std::cerr << "povtrace: warning: could not save photon map: " << error << "\n";
+    }
 }
 
 RGB ScenePhotons::layer_light(const Finish& fin, const Vec3& point, const Vec3& ray_dir, const Vec3& layer_normal,

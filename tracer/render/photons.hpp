@@ -38,6 +38,9 @@ public:
     // Takes the photons and builds the kd-tree (a balanced tree stored in the array: the
     // median of each range on the axis of its largest extent).
     void build(std::vector<Photon> photons);
+    // Takes photons already in that tree order, with their axis bytes (a map read from a
+    // photon file, saved by POV-Ray or povtrace after building the same kind of tree).
+    void adopt(std::vector<Photon> photons) { photons_ = std::move(photons); }
     size_t size() const { return photons_.size(); }
     const std::vector<Photon>& photons() const { return photons_; }
 

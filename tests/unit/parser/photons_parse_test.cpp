@@ -71,3 +71,15 @@ TEST_CASE("interior caustics is stored as 45 N, dispersion and its samples", "[p
     CHECK(in.dispersion == 1.1);
     CHECK(in.dispersion_samples == 12);
 }
+
+TEST_CASE("global photons save_file: kept where files may be written, refused elsewhere", "[photons]") {
+    const std::string text = "global_settings { photons { spacing 0.1 save_file \"/tmp/map.ph\" } }\n";
+    pov::parse::ParseOptions allowed;
+    allowed.write_dirs.push_back({"/tmp", true});
+    const pov::Scene s = pov::parse::load_scene_from_string(text, "test.pov", allowed);
+    CHECK(s.settings.photons.save_file == "/tmp/map.ph");
+    CHECK(s.settings.photons.load_file.empty());
+    pov::parse::ParseOptions none;  // no folder may be written
+    CHECK_THROWS_WITH(pov::parse::load_scene_from_string(text, "test.pov", none),
+                      Catch::Contains("is not allowed"));
+}
