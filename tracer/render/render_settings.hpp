@@ -35,6 +35,9 @@ struct RenderSettings {
     // half-open pixel bounds, x1/y1 < 0 meaning the image's edge. Pixels inside are exactly
     // those of a full render; those outside are left unwritten (the caller blacks them out).
     int region_x0 = 0, region_y0 = 0, region_x1 = -1, region_y1 = -1;
+    // --radiosity-reference=N: radiosity without the cache, N rays per shading point at the
+    // first bounce and one-ray paths below it (docs/radiosity.md, "Reference mode"); 0: off.
+    int radiosity_reference = 0;
 };
 
 }  // namespace pov::trace
