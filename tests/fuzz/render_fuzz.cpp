@@ -18,7 +18,7 @@
 namespace {
 // The work one render may cause, as the token budget bounds the parse: the recursion depth
 // (2^depth rays through glass when adc_bailout is 0), area-light grids and focal-blur samples
-// are clamped. The clamps change the picture, never whether the code paths run.
+// are clamped, and so are photon and radiosity sample counts. The clamps change the picture, never whether the code paths run.
 void bound_work(pov::Scene& scene) {
     scene.settings.max_trace_level = std::min(scene.settings.max_trace_level, 6);
     for (pov::Light& l : scene.lights) {
@@ -28,6 +28,13 @@ void bound_work(pov::Scene& scene) {
     }
     scene.camera.blur_samples_min = std::min(scene.camera.blur_samples_min, 4);
     scene.camera.blur_samples_max = std::min(scene.camera.blur_samples_max, 8);
+    // Photon density (spacing 0.02 on a unit sphere shoots ~10^5 photons: 20 s under ASan)
+    // and the radiosity gather, whose rays multiply per bounce.
+    scene.settings.photons.spacing = std::max(scene.settings.photons.spacing, 0.2);
+    scene.settings.photons.count = std::min(scene.settings.photons.count, 2000);
+    scene.settings.photons.media_steps = std::min(scene.settings.photons.media_steps, 8);
+    scene.settings.radiosity.count = std::min(scene.settings.radiosity.count, 20);
+    scene.settings.radiosity.recursion_limit = std::min(scene.settings.radiosity.recursion_limit, 2);
 }
 }  // namespace
 
