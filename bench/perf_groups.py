@@ -28,17 +28,24 @@ GROUPS = [
 ]
 
 
-def main():
+def summarise(lines, groups):
+    """Prints the percentages of a flat perf report summed per (name, regex) group; the
+    first group whose regex matches a line takes it, the rest is "other". perf_phases.py
+    uses this with its own table."""
     tot = {}
-    for line in sys.stdin:
+    for line in lines:
         m = re.match(r"\s+([\d.]+)%\s+(.*)$", line)
         if not m:
             continue
         pct, rest = float(m.group(1)), m.group(2)
-        g = next((name for name, rx in GROUPS if re.search(rx, rest)), "other")
+        g = next((name for name, rx in groups if re.search(rx, rest)), "other")
         tot[g] = tot.get(g, 0.0) + pct
     for g, p in sorted(tot.items(), key=lambda kv: -kv[1]):
         print("%6.1f%%  %s" % (p, g))
+
+
+def main():
+    summarise(sys.stdin, GROUPS)
 
 
 if __name__ == "__main__":

@@ -9,8 +9,11 @@ Inlining merges some phases: the BVH walk and the roots of lone spheres, boxes a
 inlined into RenderScene::closest_hit / shadow_hits (counted as traversal), and the shadow
 query's callbacks into shadow rays. First matching rule wins.
 """
-import re
+import os
 import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from perf_groups import summarise  # noqa: E402
 
 PHASES = [
     ("shadow rays (shadow_hits, point_shadow, light_ray, shadow filtering)",
@@ -33,17 +36,9 @@ PHASES = [
 ]
 
 
+
 def main():
-    tot = {}
-    for line in sys.stdin:
-        m = re.match(r"\s+([\d.]+)%\s+(.*)$", line)
-        if not m:
-            continue
-        pct, rest = float(m.group(1)), m.group(2)
-        g = next((name for name, rx in PHASES if re.search(rx, rest)), "other")
-        tot[g] = tot.get(g, 0.0) + pct
-    for g, p in sorted(tot.items(), key=lambda kv: -kv[1]):
-        print("%6.1f%%  %s" % (p, g))
+    summarise(sys.stdin, PHASES)
 
 
 if __name__ == "__main__":
