@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <cstring>
+#include <utility>
 
 #include "tracer/texture/png_chunks.hpp"
 #include "tracer/texture/png_palette.hpp"
@@ -17,6 +18,8 @@ std::optional<ImageData> decode_png_direct(const std::vector<uint8_t>& file) {
     if (!read_png_chunks(file, c, err)) return std::nullopt;
     const uint32_t width = c.width, height = c.height;
     const int depth = c.depth, ctype = c.colour_type;
+    const bool srgb = c.srgb, has_trns = c.has_trns;
+    const double gama = c.gama;
     if (!c.header || !c.ended || c.interlace != 0 || width == 0 || height == 0 || width > (1u << 20) ||
         height > (1u << 20) || uint64_t(width) * height > (uint64_t(1) << 26))
         return std::nullopt;
@@ -29,11 +32,11 @@ std::optional<ImageData> decode_png_direct(const std::vector<uint8_t>& file) {
         case 3: samples = 1; if (!(depth == 1 || depth == 2 || depth == 4 || depth == 8)) return std::nullopt; break;
         default: return std::nullopt;
     }
-    if (c.has_trns && ctype != 3) return std::nullopt;  // a colour key: OpenImageIO adds an alpha channel
+    if (has_trns && ctype != 3) return std::nullopt;  // a colour key: OpenImageIO adds an alpha channel
     // A palette image: its palette (with tRNS alpha) and indices from the palette reader.
     PngInfo info;
     if (ctype == 3) {
-        auto parsed = parse_png_info(file, err);
+        auto parsed = png_info_from_chunks(std::move(c), err);  // c's data is not used after this
         if (!parsed || !parsed->indexed) return std::nullopt;
         info = std::move(*parsed);
     }
@@ -48,9 +51,9 @@ std::optional<ImageData> decode_png_direct(const std::vector<uint8_t>& file) {
     img.format = "png";
     img.bits_per_sample = ctype == 3 ? 8 : depth;  // a palette is expanded to 8-bit colours
     img.palette_in_file = ctype == 3;
-    img.srgb_in_file = c.srgb;
-    img.file_gamma = c.gama > 0.0 ? 1.0 / c.gama : 0.0;
-    const bool alpha = ctype == 4 || ctype == 6 || (ctype == 3 && c.has_trns);
+    img.srgb_in_file = srgb;
+    img.file_gamma = gama > 0.0 ? 1.0 / gama : 0.0;
+    const bool alpha = ctype == 4 || ctype == 6 || (ctype == 3 && has_trns);
     const int colours = (ctype == 0 || ctype == 4) ? 1 : 3;
     img.channels = colours + (alpha ? 1 : 0);
     img.has_alpha = alpha;

@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <memory>
+#include <utility>
 
 namespace pov::tex {
 
@@ -21,6 +22,10 @@ std::optional<PngInfo> read_png_info(const std::string& path, std::string& error
 std::optional<PngInfo> parse_png_info(const std::vector<uint8_t>& file, std::string& error) {
     PngChunks c;
     if (!read_png_chunks(file, c, error)) return std::nullopt;
+    return png_info_from_chunks(std::move(c), error);
+}
+
+std::optional<PngInfo> png_info_from_chunks(PngChunks c, std::string& error) {
     if (!c.header) {
         error = "PNG without a header";
         return std::nullopt;

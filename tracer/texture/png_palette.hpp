@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "tracer/texture/png_chunks.hpp"
+
 namespace pov::tex {
 
 struct PngInfo {
@@ -27,5 +29,7 @@ struct PngInfo {
 std::optional<PngInfo> read_png_info(const std::string& path, std::string& error);
 // The same from the file's bytes.
 std::optional<PngInfo> parse_png_info(const std::vector<uint8_t>& file, std::string& error);
+// The same from its chunks, already read.
+std::optional<PngInfo> png_info_from_chunks(PngChunks chunks, std::string& error);
 
 }  // namespace pov::tex
